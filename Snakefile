@@ -1,0 +1,21 @@
+# vtu-pipeline: lip-marker motion capture -> Viseme Transition Units.
+# Run: snakemake --cores N [--configfile config/config.yaml]. See README.md and config/README.md.
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+validate(config, "schemas/config.schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+
+
+rule all:
+    input:
+        simulated_outputs(),
+    default_target: True

@@ -1,0 +1,28 @@
+# The embedded demo study: simulated with known ground truth, small enough for a laptop.
+# Every key is documented in config/README.md and validated by schemas/config.schema.yaml.
+study: demo
+data_dir: results/demo/raw         # raw input, exactly the layout a real study must follow
+truth_dir: results/demo/truth      # simulator ground truth (the pipeline never reads it)
+layout: config/markers.yaml
+capture_script: config/capture_script.yaml
+viseme_map: config/visemes/thesis20.yaml
+cameras: [front, left, right]
+fps: 30
+participants:
+  P01: {}
+  P02: {}
+simulate:
+  enabled: true
+  seed: 2015
+  script_takes: cover              # capture-script takes covering the direct words' transitions
+  direct_words:                    # test words, recorded directly (take id w_<word>_<k>)
+    - {word: map}
+    - {word: beef}
+    - {word: shoot}
+    - {word: wash}
+    - {word: antidisestablishmentarianism, repeats: 2}   # the thesis's evaluation word + noise floor
+  image_format: png
+calibration:
+  board: 9x6
+  square_mm: 10.0
+  min_views: 8

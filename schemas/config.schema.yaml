@@ -1,0 +1,182 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  vtu-pipeline configuration (config/config.yaml). Validated at workflow start with
+  snakemake.utils.validate; defaults below are filled in. Unknown keys are errors.
+type: object
+additionalProperties: false
+$defs:
+  id:
+    type: string
+    pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"
+  path:
+    type: string
+    minLength: 1
+  hsv_range:
+    type: object
+    additionalProperties: false
+    description: OpenCV HSV scale (H 0-180, S and V 0-255).
+    properties:
+      low: {type: array, items: {type: integer, minimum: 0, maximum: 255}, minItems: 3, maxItems: 3}
+      high: {type: array, items: {type: integer, minimum: 0, maximum: 255}, minItems: 3, maxItems: 3}
+  participant:
+    type: object
+    additionalProperties: false
+    properties:
+      takes:
+        description: take ids for this participant (default = the study's takes)
+        type: array
+        items: {$ref: "#/$defs/id"}
+      hsv:
+        $ref: "#/$defs/hsv_range"
+properties:
+  study:
+    $ref: "#/$defs/id"
+    description: name of the study (used in provenance)
+  data_dir:
+    $ref: "#/$defs/path"
+    description: raw input root, laid out as ARCHITECTURE.md "Raw input layout"
+  truth_dir:
+    $ref: "#/$defs/path"
+    description: where the simulator writes ground truth (never inside data_dir)
+  layout:
+    $ref: "#/$defs/path"
+    default: config/markers.yaml
+  capture_script:
+    $ref: "#/$defs/path"
+    default: config/capture_script.yaml
+  viseme_map:
+    $ref: "#/$defs/path"
+    default: config/visemes/thesis20.yaml
+  cameras:
+    type: array
+    items: {$ref: "#/$defs/id"}
+    minItems: 1
+    uniqueItems: true
+    default: [front, left, right]
+  fps:
+    type: number
+    exclusiveMinimum: 0
+    default: 30
+  participants:
+    type: object
+    minProperties: 1
+    propertyNames: {$ref: "#/$defs/id"}
+    additionalProperties: {$ref: "#/$defs/participant"}
+  takes:
+    description: >
+      take ids recorded for every participant. Empty with simulate.enabled: the takes the
+      simulator plans (capture-script takes covering the direct words, plus the direct words).
+    type: array
+    items: {$ref: "#/$defs/id"}
+    uniqueItems: true
+    default: []
+  simulate:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled:
+        type: boolean
+        default: false
+      seed:
+        type: integer
+        minimum: 0
+        default: 2015
+      script_takes:
+        description: >
+          'cover' = the capture-script takes covering every viseme transition of the direct
+          words (those the script can cover at all); 'all' = Table 4.3 in full
+        enum: [cover, all]
+        default: cover
+      direct_words:
+        description: words recorded directly (take id w_<word>_<k>), each `repeats` times
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [word]
+          properties:
+            word: {type: string, pattern: "^[a-z']+$"}
+            repeats: {type: integer, minimum: 1, default: 1}
+        default: []
+      image_format:
+        enum: [png, jpg, tiff16]
+        default: png
+      jpeg_quality:
+        type: integer
+        minimum: 50
+        maximum: 100
+        default: 95
+      noise_sigma:
+        description: sensor noise, standard deviation in 8-bit grey levels
+        type: number
+        minimum: 0
+        default: 2.0
+      motion_blur_subframes:
+        description: sub-frame poses averaged per frame (1 = no motion blur)
+        type: integer
+        minimum: 1
+        maximum: 16
+        default: 1
+      supersample:
+        type: integer
+        minimum: 1
+        maximum: 8
+        default: 4
+      neutral_frames:
+        type: integer
+        minimum: 1
+        default: 3
+      calibration:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          good_views: {type: integer, minimum: 3, default: 14}
+          cut_off_views: {type: integer, minimum: 0, default: 2}
+          blurred_views: {type: integer, minimum: 0, default: 2}
+          extrinsic_views: {type: integer, minimum: 0, default: 6}
+      rig:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          resolution:
+            type: array
+            items: {type: integer, minimum: 64}
+            minItems: 2
+            maxItems: 2
+            default: [640, 480]
+          jitter: {type: boolean, default: true}
+          cameras:
+            type: object
+            propertyNames: {$ref: "#/$defs/id"}
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [azimuth_deg]
+              properties:
+                azimuth_deg: {type: number, minimum: -180, maximum: 180}
+                distance_mm: {type: number, exclusiveMinimum: 0}
+                focal_px: {type: number, exclusiveMinimum: 0}
+                dist:
+                  type: array
+                  items: {type: number}
+                  minItems: 5
+                  maxItems: 5
+            default:
+              front: {azimuth_deg: 0}
+              left: {azimuth_deg: -90}
+              right: {azimuth_deg: 90}
+  calibration:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      board: {type: string, pattern: "^[0-9]+x[0-9]+$", default: "9x6"}
+      square_mm: {type: number, exclusiveMinimum: 0, default: 10.0}
+      min_views: {type: integer, minimum: 3, default: 8}
+  hsv:
+    $ref: "#/$defs/hsv_range"
+    default: {low: [89, 90, 40], high: [160, 255, 255]}
+required: [study, data_dir, participants]

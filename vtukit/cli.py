@@ -1,0 +1,71 @@
+"""Command line: `vtu <command>` - the library's stages outside Snakemake."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .config import ConfigError, load_config, resolve
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    from .simulate import simulate_calibration, simulate_take, write_participant_yaml
+    from .study import participant_takes, take_spec
+
+    config = load_config(args.config)
+    config["simulate"]["enabled"] = True
+    data, truth = resolve(config["data_dir"]), resolve(config.get("truth_dir", "results/truth"))
+    participants = args.participant or list(config["participants"])
+    for p in participants:
+        if p not in config["participants"]:
+            raise ConfigError(f"{args.config}: participant {p!r} is not in 'participants'")
+        if not args.take:
+            simulate_calibration(config, p, data / p / "calibration", truth / p)
+            write_participant_yaml(config, p, data / p / "participant.yaml")
+        for take in args.take or participant_takes(config, p):
+            print(f"simulating {p}/{take}", file=sys.stderr)
+            spec = take_spec(config, take)
+            simulate_take(config, p, spec, data / p / "takes" / take, truth / p / "takes" / take)
+    return 0
+
+
+def _plan(args: argparse.Namespace) -> int:
+    from .study import participant_takes, take_spec
+
+    config = load_config(args.config)
+    for p in config["participants"]:
+        for take in participant_takes(config, p):
+            spec = take_spec(config, take) if config["simulate"]["enabled"] else None
+            words = " | ".join(" ".join(w) for w in spec.words) if spec else ""
+            print(f"{p}\t{take}\t{spec.text if spec else ''}\t{words}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="vtu", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    sim = sub.add_parser("simulate", help="render a simulated study (raw input + ground truth)")
+    sim.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    sim.add_argument("--participant", action="append", help="only this participant (repeatable)")
+    sim.add_argument("--take", action="append", help="only this take (repeatable)")
+    sim.set_defaults(func=_simulate)
+
+    plan = sub.add_parser("plan", help="list every participant's takes with text and phones")
+    plan.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    plan.set_defaults(func=_plan)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ConfigError, FileNotFoundError, KeyError, ValueError) as exc:
+        print(f"vtu {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

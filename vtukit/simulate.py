@@ -1,0 +1,303 @@
+"""The capture simulator: renders a study in the raw input layout, with ground truth beside it.
+
+Everything is drawn from numpy Generators seeded by (config seed, participant, what), so a job's
+output depends only on the config, never on which jobs ran before or in which order.
+
+Raw output (what the pipeline reads), per participant p:
+    <data_dir>/p/participant.yaml
+    <data_dir>/p/calibration/<camera>/<view>.<ext>
+    <data_dir>/p/calibration/extrinsics/<camera>/<view>.<ext>
+    <data_dir>/p/takes/<take>/<camera>/<frame>.<ext>, alignment.TextGrid
+Ground truth (never inside data_dir), per participant p:
+    <truth_dir>/p/cameras.yaml                  true K, dist, pose of every camera
+    <truth_dir>/p/speaker.yaml                  the speaker's neutral marker positions (mm)
+    <truth_dir>/p/calibration.yaml              every view: kind (good/cut_off/blurred), board pose
+    <truth_dir>/p/takes/<take>/markers.csv      frame, marker, x, y, z (mm), rel_x, rel_y, rel_z
+    <truth_dir>/p/takes/<take>/pixels_<cam>.csv frame, marker, u, v (visible-region centroid),
+                                                u_proj, v_proj (projected centre), visible, area
+    <truth_dir>/p/takes/<take>/phones.yaml      phone timings (s and frames)
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .config import resolve
+from .frames import write_frame
+from .fsutil import atomic_dir, write_yaml
+from .layout import MarkerLayout, load_layout
+from .motion import Speaker, articulate, make_speaker, plan_timing
+from .optics import Camera, build_rig
+from .render import FaceScene, board_corners_px, chessboard_poses, render_chessboard
+from .study import TakeSpec
+from .textgrid import write_textgrid
+from .units import lip_scale, to_lip_relative
+
+EXTRINSIC_PAIRS = (("front", "left"), ("front", "right"))
+
+
+def rng_for(seed: int, *keys: str) -> np.random.Generator:
+    """A generator that depends only on the seed and the keys (stable across runs and hosts)."""
+    words = [
+        int.from_bytes(hashlib.sha256(k.encode()).digest()[:4], "little") for k in keys
+    ]
+    return np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=words))
+
+
+@dataclass(frozen=True)
+class Session:
+    """One participant's recording session: the rig as it stood and the speaker in it."""
+
+    layout: MarkerLayout
+    cameras: dict[str, Camera]
+    speaker: Speaker
+
+
+def session(config: dict, participant: str) -> Session:
+    seed = config["simulate"]["seed"]
+    layout = load_layout(resolve(config["layout"]))
+    rig = build_rig(config["simulate"]["rig"], rng_for(seed, participant, "rig"))
+    cameras = {name: rig[name] for name in config["cameras"]}
+    speaker = make_speaker(layout, rng_for(seed, participant, "speaker"))
+    return Session(layout, cameras, speaker)
+
+
+# ----------------------------------------------------------------------------- calibration
+
+
+def simulate_calibration(config: dict, participant: str, raw_dir: Path, truth_dir: Path) -> None:
+    """Chessboard views per camera (some meant to be rejected) and synchronized pair views."""
+    sim = config["simulate"]
+    cols, rows = (int(n) for n in config["calibration"]["board"].split("x"))
+    square = float(config["calibration"]["square_mm"])
+    ses = session(config, participant)
+    views: dict[str, list[dict]] = {}
+    with atomic_dir(raw_dir) as out:
+        for name, camera in ses.cameras.items():
+            rng = rng_for(sim["seed"], participant, "calibration", name)
+            n_bad = sim["calibration"]["cut_off_views"] + sim["calibration"]["blurred_views"]
+            poses = chessboard_poses(
+                camera, sim["calibration"]["good_views"], n_bad, rng, cols, rows, square
+            )
+            views[name] = []
+            for k, (rvec, tvec, kind) in enumerate(poses):
+                blur = rng.uniform(2.5, 4.0) if kind == "blurred" else 0.0
+                image = render_chessboard(
+                    camera, cols, rows, square, (rvec, tvec), rng, blur_sigma=blur,
+                    noise_sigma=sim["noise_sigma"] / 255.0,
+                )
+                view = f"view{k:02d}"
+                _write(out / name / view, image, sim)
+                views[name].append(_view_truth(view, kind, rvec, tvec))
+        views["extrinsics"] = _simulate_extrinsics(config, participant, ses, out, cols, rows, square)
+    truth = {
+        "board": {"cols": cols, "rows": rows, "square_mm": square},
+        "views": views,
+    }
+    write_yaml(truth_dir / "calibration.yaml", truth)
+    write_yaml(truth_dir / "cameras.yaml", {n: c.to_dict() for n, c in ses.cameras.items()})
+    write_yaml(truth_dir / "speaker.yaml", _speaker_truth(ses))
+
+
+def _simulate_extrinsics(config, participant, ses, out, cols, rows, square) -> list[dict]:
+    sim = config["simulate"]
+    n_views = sim["calibration"]["extrinsic_views"]
+    records = []
+    for a, b in EXTRINSIC_PAIRS:
+        if n_views == 0 or a not in ses.cameras or b not in ses.cameras:
+            continue
+        rng = rng_for(sim["seed"], participant, "extrinsics", a, b)
+        for k in range(n_views):
+            rvec, tvec = _shared_board_pose(ses.cameras[a], ses.cameras[b], rng, cols, rows, square)
+            view = f"{a}_{b}_{k:02d}"
+            for name in (a, b):
+                image = render_chessboard(
+                    ses.cameras[name], cols, rows, square, (rvec, tvec), rng,
+                    noise_sigma=sim["noise_sigma"] / 255.0,
+                )
+                _write(out / "extrinsics" / name / view, image, sim)
+            records.append(_view_truth(view, f"pair:{a}+{b}", rvec, tvec))
+    return records
+
+
+def _shared_board_pose(cam_a: Camera, cam_b: Camera, rng, cols, rows, square):
+    """A board pose (board -> world) facing both cameras, fully inside both views."""
+    centre_mm = np.array([0.0, -12.0, 0.0])
+    for _ in range(200):
+        centre = centre_mm + rng.normal(0.0, [8.0, 6.0, 8.0])
+        to_a = _unit(cam_a.position_mm - centre)
+        to_b = _unit(cam_b.position_mm - centre)
+        normal = _unit(to_a + to_b + rng.normal(0.0, 0.08, 3))
+        z_axis = -normal  # OpenCV board z points away from the cameras that see it
+        x_axis = _unit(np.cross([0.0, -1.0, 0.0], z_axis))
+        y_axis = np.cross(z_axis, x_axis)
+        spin = rng.uniform(-0.15, 0.15)
+        c, s = np.cos(spin), np.sin(spin)
+        x_axis, y_axis = c * x_axis + s * y_axis, -s * x_axis + c * y_axis
+        rotation = np.column_stack([x_axis, y_axis, z_axis])
+        half = np.array([(cols - 1) * square / 2, (rows - 1) * square / 2, 0.0])
+        tvec = centre - rotation @ half
+        rvec = cv2.Rodrigues(rotation)[0].ravel()
+        if all(_board_inside(cam, (rvec, tvec), cols, rows, square) for cam in (cam_a, cam_b)):
+            return rvec, tvec
+    raise RuntimeError(f"no board pose is visible to both {cam_a.name} and {cam_b.name}")
+
+
+def _board_inside(camera: Camera, pose, cols, rows, square, margin=25.0) -> bool:
+    corners = board_corners_px(camera, pose, cols, rows, square)
+    w, h = camera.size
+    return bool(
+        np.all(corners[:, 0] > margin)
+        and np.all(corners[:, 0] < w - margin)
+        and np.all(corners[:, 1] > margin)
+        and np.all(corners[:, 1] < h - margin)
+    )
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v)
+
+
+def _view_truth(view: str, kind: str, rvec, tvec) -> dict:
+    return {
+        "view": view,
+        "kind": kind,
+        "rvec": [round(float(v), 9) for v in np.ravel(rvec)],
+        "tvec_mm": [round(float(v), 6) for v in np.ravel(tvec)],
+    }
+
+
+def _speaker_truth(ses: Session) -> dict:
+    scale = lip_scale(ses.speaker.neutral_mm, ses.layout)
+    return {
+        "neutral_mm": {
+            int(i): [round(float(v), 6) for v in p]
+            for i, p in zip(ses.layout.ids, ses.speaker.neutral_mm, strict=True)
+        },
+        "lip_width_mm": round(scale.width, 6),
+        "lip_height_mm": round(scale.height, 6),
+        "lip_depth_mm": {k: round(v, 6) for k, v in scale.depth.items()},
+    }
+
+
+# ----------------------------------------------------------------------------- takes
+
+
+def simulate_take(
+    config: dict, participant: str, spec: TakeSpec, raw_dir: Path, truth_dir: Path
+) -> None:
+    """Render one take: frames per camera, its alignment, and its ground truth."""
+    sim = config["simulate"]
+    fps = float(config["fps"])
+    ses = session(config, participant)
+    rng = rng_for(sim["seed"], participant, "take", spec.take)
+    segments = plan_timing([list(w) for w in spec.words], ses.speaker, rng)
+    positions = articulate(segments, fps, ses.speaker, rng, neutral_frames=sim["neutral_frames"])
+    subframes = _subframe_positions(positions, sim["motion_blur_subframes"])
+    scene = FaceScene(ses.layout, ses.speaker.neutral_mm)
+    with atomic_dir(raw_dir) as raw, atomic_dir(truth_dir) as truth:
+        for name, camera in ses.cameras.items():
+            cam_rng = rng_for(sim["seed"], participant, "take", spec.take, name)
+            rows = []
+            for frame, poses in enumerate(subframes):
+                rendered = scene.render(
+                    camera, poses, cam_rng,
+                    noise_sigma=sim["noise_sigma"] / 255.0, supersample=sim["supersample"],
+                )
+                _write(raw / name / f"{frame:06d}", rendered.image, sim)
+                rows.extend(_pixel_rows(frame, ses.layout, rendered))
+            _write_csv(
+                truth / f"pixels_{name}.csv",
+                "frame,marker,u,v,u_proj,v_proj,visible,area",
+                rows,
+            )
+        write_textgrid(raw / "alignment.TextGrid", _tiers(segments, spec), 0.0, segments[-1].end)
+        _write_motion_truth(truth / "markers.csv", positions, ses.layout)
+        write_yaml(truth / "phones.yaml", _phone_truth(segments, fps, spec, len(positions)))
+
+
+def _subframe_positions(positions: np.ndarray, subframes: int) -> np.ndarray:
+    """(frames, s, n, 3): poses within each frame's exposure (s = 1: the frame's own pose)."""
+    if subframes == 1:
+        return positions[:, None]
+    # exposure centred on the frame time, half a frame long, linearly interpolated
+    offsets = (np.arange(subframes) + 0.5) / subframes * 0.5 - 0.25
+    frames = np.arange(len(positions))[:, None] + offsets[None, :]
+    frames = np.clip(frames, 0, len(positions) - 1)
+    lo = np.floor(frames).astype(int)
+    hi = np.minimum(lo + 1, len(positions) - 1)
+    w = (frames - lo)[..., None, None]
+    return positions[lo] * (1 - w) + positions[hi] * w
+
+
+def _tiers(segments, spec: TakeSpec) -> dict:
+    phones = [(s.start, s.end, s.phone) for s in segments]
+    speech = [s for s in segments if s.phone]
+    words = [(0.0, speech[0].start, "")] if speech[0].start > 0 else []
+    words.append((speech[0].start, speech[-1].end, spec.text))
+    words.append((speech[-1].end, segments[-1].end, ""))
+    return {"phones": phones, "words": words}
+
+
+def _pixel_rows(frame: int, layout: MarkerLayout, rendered) -> list[str]:
+    rows = []
+    for i, marker in enumerate(layout.ids):
+        u, v = rendered.centroid_uv[i]
+        up, vp = rendered.projected_uv[i]
+        seen = bool(rendered.visible[i])
+        centroid = f"{u:.5f},{v:.5f}" if seen else ","
+        rows.append(
+            f"{frame},{marker},{centroid},{up:.5f},{vp:.5f},{int(seen)},{rendered.area_px[i]:.3f}"
+        )
+    return rows
+
+
+def _write_motion_truth(path: Path, positions: np.ndarray, layout: MarkerLayout) -> None:
+    relative = to_lip_relative(positions, layout)
+    rows = []
+    for frame in range(len(positions)):
+        for i, marker in enumerate(layout.ids):
+            x, y, z = positions[frame, i]
+            rx, ry, rz = relative[frame, i]
+            rows.append(f"{frame},{marker},{x:.6f},{y:.6f},{z:.6f},{rx:.7f},{ry:.7f},{rz:.7f}")
+    _write_csv(path, "frame,marker,x_mm,y_mm,z_mm,rel_x,rel_y,rel_z", rows)
+
+
+def _phone_truth(segments, fps: float, spec: TakeSpec, n_frames: int) -> dict:
+    return {
+        "take": spec.take,
+        "text": spec.text,
+        "kind": spec.kind,
+        "fps": fps,
+        "frames": n_frames,
+        "phones": [
+            {
+                "phone": s.phone,
+                "start_s": round(s.start, 6),
+                "end_s": round(s.end, 6),
+                "start_frame": round(s.start * fps, 4),
+                "end_frame": round(s.end * fps, 4),
+            }
+            for s in segments
+        ],
+    }
+
+
+def _write_csv(path: Path, header: str, rows: list[str]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(header + "\n" + "\n".join(rows) + "\n")
+
+
+def _write(path_without_suffix: Path, image: np.ndarray, sim: dict) -> None:
+    path_without_suffix.parent.mkdir(parents=True, exist_ok=True)
+    write_frame(path_without_suffix, image, sim["image_format"], sim["jpeg_quality"])
+
+
+def write_participant_yaml(config: dict, participant: str, path: Path) -> None:
+    """The per-participant overrides file a real study may carry; the simulator states fps."""
+    write_yaml(path, {"participant": participant, "fps": float(config["fps"])})

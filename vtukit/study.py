@@ -1,0 +1,94 @@
+"""What a study records: its participants and takes, and each take's text and phones."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+from .config import ConfigError, resolve
+from .script import covering_takes, load_script, pronounce
+from .visemes import load_map
+
+
+@dataclass(frozen=True)
+class TakeSpec:
+    take: str
+    text: str
+    words: tuple[tuple[str, ...], ...]  # ARPAbet phones per word, spoken as one utterance
+    kind: str  # "script" (Table 4.3 entry) or "direct" (a test word recorded whole)
+
+
+def direct_take_id(word: str, k: int) -> str:
+    return f"w_{word.replace(chr(39), '')}_{k}"
+
+
+@cache
+def _script(path: str):
+    return tuple(load_script(path))
+
+
+@cache
+def _viseme_map(path: str):
+    return load_map(path)
+
+
+def script_entries(config: dict):
+    return _script(str(resolve(config["capture_script"])))
+
+
+def viseme_map(config: dict):
+    return _viseme_map(str(resolve(config["viseme_map"])))
+
+
+def direct_takes(config: dict) -> list[TakeSpec]:
+    specs = []
+    for item in config["simulate"]["direct_words"]:
+        words = tuple(tuple(w) for w in pronounce(item["word"]))
+        for k in range(1, item.get("repeats", 1) + 1):
+            specs.append(TakeSpec(direct_take_id(item["word"], k), item["word"], words, "direct"))
+    return specs
+
+
+def script_takes(config: dict) -> list[TakeSpec]:
+    entries = script_entries(config)
+    if config["simulate"]["script_takes"] == "all":
+        chosen = [e.take for e in entries]
+    else:
+        words = [item["word"] for item in config["simulate"]["direct_words"]]
+        chosen = covering_takes(words, entries, viseme_map(config)).takes
+    by_id = {e.take: e for e in entries}
+    return [
+        TakeSpec(t, by_id[t].text, tuple(tuple(w) for w in by_id[t].words), "script")
+        for t in chosen
+    ]
+
+
+def planned_takes(config: dict) -> list[TakeSpec]:
+    """The takes the simulator records for every participant (script takes, then direct words)."""
+    return script_takes(config) + direct_takes(config)
+
+
+def take_spec(config: dict, take: str) -> TakeSpec:
+    for spec in planned_takes(config):
+        if spec.take == take:
+            return spec
+    raise ConfigError(f"take {take!r} is neither a capture-script take nor a direct word")
+
+
+def study_takes(config: dict) -> list[str]:
+    """Take ids every participant has: config `takes`, or the simulator's plan when empty."""
+    if config["takes"]:
+        return list(config["takes"])
+    if config["simulate"]["enabled"]:
+        return [spec.take for spec in planned_takes(config)]
+    raise ConfigError("config key 'takes' is empty and simulate.enabled is false: list the takes")
+
+
+def participant_takes(config: dict, participant: str) -> list[str]:
+    own = config["participants"][participant] or {}
+    return list(own.get("takes") or study_takes(config))
+
+
+def participant_dir(config: dict, participant: str) -> Path:
+    return resolve(config["data_dir"]) / participant
