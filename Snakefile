@@ -5,7 +5,10 @@ from snakemake.utils import min_version, validate
 min_version("9.0")
 
 
-configfile: "config/config.yaml"
+# --configfile replaces the demo config rather than merging into it (Snakemake merges dicts).
+if not config:
+
+    configfile: "config/config.yaml"
 
 
 validate(config, "schemas/config.schema.yaml")

@@ -38,6 +38,7 @@ properties:
   truth_dir:
     $ref: "#/$defs/path"
     description: where the simulator writes ground truth (never inside data_dir)
+    default: results/truth
   layout:
     $ref: "#/$defs/path"
     default: config/markers.yaml

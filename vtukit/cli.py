@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .config import ConfigError, load_config, resolve
+from .config import ConfigError, load_config
 
 
 def _simulate(args: argparse.Namespace) -> int:
@@ -15,7 +15,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
     config = load_config(args.config)
     config["simulate"]["enabled"] = True
-    data, truth = resolve(config["data_dir"]), resolve(config.get("truth_dir", "results/truth"))
+    data, truth = Path(config["data_dir"]), Path(config["truth_dir"])
     participants = args.participant or list(config["participants"])
     for p in participants:
         if p not in config["participants"]:

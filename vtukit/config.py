@@ -41,7 +41,10 @@ def load_config(path: str | Path) -> dict:
     return validate_config(data, source=str(path))
 
 
-def resolve(path: str | Path, base: str | Path = PROJECT_DIR) -> Path:
-    """Config paths are relative to the project directory (where the Snakefile is)."""
+def resolve(path: str | Path) -> Path:
+    """A config resource (layout, capture script, viseme map): relative paths are looked up in
+    the working directory first, then in the project directory that ships config/."""
     path = Path(path)
-    return path if path.is_absolute() else Path(base) / path
+    if path.is_absolute() or path.exists():
+        return path
+    return PROJECT_DIR / path

@@ -91,4 +91,4 @@ def participant_takes(config: dict, participant: str) -> list[str]:
 
 
 def participant_dir(config: dict, participant: str) -> Path:
-    return resolve(config["data_dir"]) / participant
+    return Path(config["data_dir"]) / participant

@@ -8,7 +8,7 @@ from vtukit.config import ID_PATTERN
 from vtukit.study import participant_takes, take_spec
 
 DATA = config["data_dir"]
-TRUTH = config.get("truth_dir", "results/truth")
+TRUTH = config["truth_dir"]
 RESULTS = "results"
 PARTICIPANTS = list(config["participants"])
 CAMERAS = list(config["cameras"])

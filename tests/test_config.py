@@ -1,0 +1,65 @@
+"""Config validation: the schema names the offending key; ids cannot carry path tricks."""
+
+from __future__ import annotations
+
+import copy
+
+import pytest
+import yaml
+
+from vtukit.config import PROJECT_DIR, ConfigError, load_config, validate_config
+
+
+@pytest.fixture(scope="module")
+def demo() -> dict:
+    return yaml.safe_load((PROJECT_DIR / "config" / "config.yaml").read_text())
+
+
+def test_demo_config_is_valid_and_gets_defaults(demo):
+    config = validate_config(demo)
+    assert config["simulate"]["rig"]["resolution"] == [640, 480]
+    assert config["hsv"]["low"][0] == 89  # the thesis's hue floor, OpenCV 0-180 scale
+    assert config["calibration"]["board"] == "9x6"
+    assert set(config["simulate"]["rig"]["cameras"]) == {"front", "left", "right"}
+
+
+def test_full_study_config_is_valid():
+    config = load_config(PROJECT_DIR / "config" / "study_full.yaml")
+    assert len(config["participants"]) == 5
+    assert config["simulate"]["script_takes"] == "all"
+
+
+def test_unknown_key_is_named(demo):
+    bad = copy.deepcopy(demo)
+    bad["simulate"]["noise_sigmaa"] = 3
+    with pytest.raises(ConfigError, match="noise_sigmaa"):
+        validate_config(bad)
+
+
+def test_wrong_type_names_the_key(demo):
+    bad = copy.deepcopy(demo)
+    bad["simulate"]["seed"] = "twenty"
+    with pytest.raises(ConfigError, match="seed"):
+        validate_config(bad)
+
+
+@pytest.mark.parametrize("bad_id", ["../P01", "P 01", "-P01", "P01/x", ""])
+def test_participant_ids_follow_the_id_pattern(demo, bad_id):
+    bad = copy.deepcopy(demo)
+    bad["participants"][bad_id] = {}
+    with pytest.raises(ConfigError):
+        validate_config(bad)
+
+
+def test_take_ids_follow_the_id_pattern(demo):
+    bad = copy.deepcopy(demo)
+    bad["takes"] = ["ok_take", "../escape"]
+    with pytest.raises(ConfigError, match="escape"):
+        validate_config(bad)
+
+
+def test_unreadable_config_names_the_file(tmp_path):
+    path = tmp_path / "broken.yaml"
+    path.write_text("study: [unclosed\n")
+    with pytest.raises(ConfigError, match="broken.yaml"):
+        load_config(path)

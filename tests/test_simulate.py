@@ -1,0 +1,178 @@
+"""The capture simulator against its own ground truth: optics, pixels, blobs, boards, alignment."""
+
+from __future__ import annotations
+
+import csv
+import filecmp
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+
+from vtukit.layout import load_layout
+from vtukit.simulate import rng_for, simulate_take
+from vtukit.study import planned_takes, take_spec
+from vtukit.textgrid import read_textgrid
+from vtukit.visemes import load_map
+
+from .conftest import tiny_config
+
+
+def _rows(path: Path) -> list[dict]:
+    with path.open() as handle:
+        return list(csv.DictReader(handle))
+
+
+def _cameras(root: Path) -> dict:
+    return yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
+
+
+def test_rng_depends_only_on_keys():
+    a = rng_for(1, "P01", "take", "x").random(3)
+    b = rng_for(1, "P01", "take", "x").random(3)
+    c = rng_for(1, "P01", "take", "y").random(3)
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+
+
+def test_raw_layout_and_truth_are_apart(tiny_study):
+    config, root = tiny_study
+    take = root / "raw/T01/takes/w_map_1"
+    assert (take / "alignment.TextGrid").is_file()
+    for camera in config["cameras"]:
+        frames = sorted((take / camera).glob("*.png"))
+        assert len(frames) > 20
+        assert frames[0].name == "000000.png"
+        assert len(list((root / "raw/T01/calibration" / camera).glob("*.png"))) == 10
+    assert not list((root / "raw").rglob("*.csv")), "ground truth must not be inside data_dir"
+    assert (root / "truth/T01/takes/w_map_1/markers.csv").is_file()
+
+
+def test_rerun_is_byte_identical(tiny_study, tmp_path):
+    config, root = tiny_study
+    spec = take_spec(config, "w_map_1")
+    simulate_take(config, "T01", spec, tmp_path / "raw", tmp_path / "truth")
+    for ours, theirs in ((tmp_path / "raw", root / "raw/T01/takes/w_map_1"),
+                         (tmp_path / "truth", root / "truth/T01/takes/w_map_1")):
+        names = sorted(p.relative_to(ours) for p in ours.rglob("*") if p.is_file())
+        assert names == sorted(p.relative_to(theirs) for p in theirs.rglob("*") if p.is_file())
+        match, mismatch, errors = filecmp.cmpfiles(ours, theirs, [str(n) for n in names], shallow=False)
+        assert not mismatch and not errors
+
+
+def test_projection_of_3d_truth_reproduces_pixel_truth(tiny_study):
+    config, root = tiny_study
+    truth = root / "truth/T01/takes/w_map_1"
+    markers = _rows(truth / "markers.csv")
+    xyz = np.array([[float(r["x_mm"]), float(r["y_mm"]), float(r["z_mm"])] for r in markers])
+    for name, cam in _cameras(root).items():
+        uv, _ = cv2.projectPoints(
+            xyz, np.array(cam["rvec"]), np.array(cam["tvec"]), np.array(cam["K"]),
+            np.array(cam["dist"]),
+        )
+        pixels = _rows(truth / f"pixels_{name}.csv")
+        written = np.array([[float(r["u_proj"]), float(r["v_proj"])] for r in pixels])
+        assert np.abs(uv.reshape(-1, 2) - written).max() <= 0.01
+
+
+def test_plain_threshold_blob_centroids_match_pixel_truth(tiny_study):
+    """A plain HSV threshold + connected components on the written PNGs finds the markers where
+    the truth says they are (visible-region centroid), to <= 0.3 px RMS."""
+    config, root = tiny_study
+    take, truth = root / "raw/T01/takes/w_map_1", root / "truth/T01/takes/w_map_1"
+    low, high = np.array(config["hsv"]["low"]), np.array(config["hsv"]["high"])
+    errors, visible_total, matched = [], 0, 0
+    for name in config["cameras"]:
+        pixels = _rows(truth / f"pixels_{name}.csv")
+        for frame_path in sorted((take / name).glob("*.png"))[::4]:
+            frame = int(frame_path.stem)
+            mask = cv2.inRange(cv2.cvtColor(cv2.imread(str(frame_path)), cv2.COLOR_BGR2HSV), low, high)
+            n, _, stats, centroids = cv2.connectedComponentsWithStats(mask, connectivity=8)
+            blobs = centroids[1:][stats[1:, cv2.CC_STAT_AREA] >= 4]
+            truth_uv = np.array([
+                [float(r["u"]), float(r["v"])] for r in pixels
+                if int(r["frame"]) == frame and r["visible"] == "1"
+            ])
+            visible_total += len(truth_uv)
+            for uv in truth_uv:
+                d = np.linalg.norm(blobs - uv, axis=1)
+                others = np.linalg.norm(truth_uv - uv, axis=1)
+                # only markers whose blob stands alone (no other visible marker within 2 domes)
+                if d.min() < 2.0 and np.sort(others)[1] > 12.0:
+                    errors.append(d.min())
+                    matched += 1
+    rms = float(np.sqrt(np.mean(np.square(errors))))
+    assert matched > 0.6 * visible_total
+    assert rms <= 0.3, f"blob centroid RMS {rms:.3f} px over {matched} markers"
+
+
+def test_a_chessboard_view_is_found(tiny_study):
+    config, root = tiny_study
+    views = yaml.safe_load((root / "truth/T01/calibration.yaml").read_text())["views"]
+    good = next(v for v in views["front"] if v["kind"] == "good")
+    image = cv2.imread(str(root / "raw/T01/calibration/front" / f"{good['view']}.png"), cv2.IMREAD_GRAYSCALE)
+    found, corners = cv2.findChessboardCorners(image, (9, 6))
+    assert found and len(corners) == 54
+    cut = next(v for v in views["front"] if v["kind"] == "cut_off")
+    image = cv2.imread(str(root / "raw/T01/calibration/front" / f"{cut['view']}.png"), cv2.IMREAD_GRAYSCALE)
+    assert not cv2.findChessboardCorners(image, (9, 6))[0]
+
+
+def test_extrinsic_views_share_names_across_cameras(tiny_study):
+    _, root = tiny_study
+    ext = root / "raw/T01/calibration/extrinsics"
+    front = {p.name for p in (ext / "front").iterdir()}
+    left = {p.name for p in (ext / "left").iterdir()}
+    assert len(left) == 2 and left <= front
+
+
+def test_textgrid_phones_match_frames_and_map_to_visemes(tiny_study):
+    config, root = tiny_study
+    tiers = read_textgrid(root / "raw/T01/takes/w_map_1/alignment.TextGrid")
+    vmap = load_map(Path("config/visemes/thesis20.yaml").resolve())
+    phones = [iv.label for iv in tiers["phones"] if iv.label]
+    assert phones == ["M", "AE", "P"]
+    assert vmap.sequence(phones) == [19, 1, 19]
+    n_frames = len(list((root / "raw/T01/takes/w_map_1/front").glob("*.png")))
+    assert tiers["phones"][-1].end == pytest.approx(n_frames / config["fps"], abs=1.0 / config["fps"])
+    phone_truth = yaml.safe_load((root / "truth/T01/takes/w_map_1/phones.yaml").read_text())
+    assert [p["phone"] for p in phone_truth["phones"] if p["phone"]] == phones
+
+
+def test_truth_units_are_lip_relative(tiny_study):
+    config, root = tiny_study
+    rows = _rows(root / "truth/T01/takes/w_map_1/markers.csv")
+    first = [r for r in rows if r["frame"] == "0"]
+    assert all(float(r[k]) == 0.0 for r in first for k in ("rel_x", "rel_y", "rel_z"))
+    layout = load_layout("config/markers.yaml")
+    speaker = yaml.safe_load((root / "truth/T01/speaker.yaml").read_text())
+    chin = layout.index_of(17) + 1
+    dy_mm = [float(r["y_mm"]) - float(first[chin - 1]["y_mm"]) for r in rows if r["marker"] == "17"]
+    rel = [float(r["rel_y"]) for r in rows if r["marker"] == "17"]
+    assert np.allclose(np.array(dy_mm) / speaker["lip_height_mm"], rel, atol=1e-6)
+    assert min(rel) < -0.1, "the jaw opens for AE in 'map'"
+
+
+def test_demo_plan_covers_the_direct_words():
+    from vtukit.config import load_config
+
+    config = load_config("config/config.yaml")
+    specs = planned_takes(config)
+    ids = [s.take for s in specs]
+    assert len(ids) == len(set(ids))
+    assert ids.count("w_antidisestablishmentarianism_1") == 1
+    assert "w_antidisestablishmentarianism_2" in ids
+    assert sum(s.kind == "script" for s in specs) >= 4
+
+
+def test_other_image_formats_are_written(tmp_path):
+    config = tiny_config(image_format="tiff16")
+    spec = take_spec(config, "w_map_1")
+    short = type(spec)(spec.take, spec.text, (("M",),), spec.kind)
+    simulate_take(config, "T01", short, tmp_path / "raw", tmp_path / "truth")
+    import OpenImageIO as oiio
+
+    first = sorted((tmp_path / "raw/front").glob("*.tif"))[0]
+    image = oiio.ImageBuf(str(first))
+    assert image.spec().format == oiio.UINT16 and image.spec().nchannels == 3

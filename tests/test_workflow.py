@@ -1,0 +1,67 @@
+"""Real snakemake runs on the tiny simulated study (tests/data/tiny.yaml)."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+import yaml
+
+from vtukit.config import PROJECT_DIR
+
+from .conftest import TINY, snakemake_bin
+
+pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("workflow")]
+
+
+def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    cmd = [
+        snakemake_bin(), "-s", str(PROJECT_DIR / "Snakefile"), "--directory", str(workdir),
+        "--configfile", str(workdir / "config.yaml"), *args,
+    ]
+    result = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
+    if check and result.returncode != 0:
+        raise AssertionError(f"snakemake failed:\n{result.stdout[-3000:]}\n{result.stderr[-5000:]}")
+    return result
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("wf")
+    shutil.copy(TINY, root / "config.yaml")
+    snakemake(root, "--cores", "2")
+    return root
+
+
+def test_simulated_study_has_the_raw_layout(workdir):
+    config = yaml.safe_load((workdir / "config.yaml").read_text())
+    participant = workdir / "raw" / "T01"
+    assert (participant / "participant.yaml").is_file()
+    takes = sorted(p.name for p in (participant / "takes").iterdir())
+    assert "w_map_1" in takes and len(takes) >= 2
+    for take in takes:
+        for camera in config["cameras"]:
+            assert list((participant / "takes" / take / camera).glob("*.png"))
+    assert (workdir / "truth/T01/cameras.yaml").is_file()
+
+
+def test_every_job_wrote_its_log_and_benchmark(workdir):
+    logs = list((workdir / "results/logs").rglob("*.log"))
+    benchmarks = list((workdir / "results/benchmarks").rglob("*.tsv"))
+    assert logs and len(logs) == len(benchmarks)
+
+
+def test_second_run_has_nothing_to_do(workdir):
+    result = snakemake(workdir, "--cores", "1", "-n")
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_bad_config_key_stops_the_run_and_names_the_key(tmp_path):
+    config = yaml.safe_load(TINY.read_text())
+    config["simulate"]["rig"]["resolutoin"] = [10, 10]
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
+    assert result.returncode != 0
+    assert "resolutoin" in result.stdout + result.stderr
