@@ -62,6 +62,8 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
+    except BrokenPipeError:  # output piped into head & co.
+        return 0
     except (ConfigError, FileNotFoundError, KeyError, ValueError) as exc:
         print(f"vtu {args.command}: error: {exc}", file=sys.stderr)
         return 2

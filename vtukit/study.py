@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -66,7 +67,21 @@ def script_takes(config: dict) -> list[TakeSpec]:
 
 def planned_takes(config: dict) -> list[TakeSpec]:
     """The takes the simulator records for every participant (script takes, then direct words)."""
-    return script_takes(config) + direct_takes(config)
+    key = json.dumps(
+        [config["capture_script"], config["viseme_map"], config["simulate"]["script_takes"],
+         config["simulate"]["direct_words"]],
+        sort_keys=True,
+    )
+    return list(_planned(key, config))
+
+
+_PLANS: dict[str, tuple[TakeSpec, ...]] = {}
+
+
+def _planned(key: str, config: dict) -> tuple[TakeSpec, ...]:
+    if key not in _PLANS:
+        _PLANS[key] = tuple(script_takes(config) + direct_takes(config))
+    return _PLANS[key]
 
 
 def take_spec(config: dict, take: str) -> TakeSpec:

@@ -13,8 +13,16 @@ import yaml
 _STRESS = re.compile(r"\d+$")
 _PHONE = re.compile(r"^[A-Z]+$")
 _ASSIMILATION_MODES = ("next",)
-_TOP_KEYS = {"name", "source", "silence", "silence_phones", "assimilate", "visemes",
-             "vowel_visemes", "notes"}
+_TOP_KEYS = {
+    "name",
+    "source",
+    "silence",
+    "silence_phones",
+    "assimilate",
+    "visemes",
+    "vowel_visemes",
+    "notes",
+}
 _VISEME_KEYS = {"label", "phones", "examples"}
 DEFAULT_SILENCE_PHONES = ("", "sil", "sp", "spn")
 
@@ -45,8 +53,11 @@ class _StrictLoader(yaml.SafeLoader):
             key = self.construct_object(key_node, deep=deep)
             if key in seen:
                 raise yaml.constructor.ConstructorError(
-                    "while constructing a mapping", node.start_mark,
-                    f"found duplicate key {key!r}", key_node.start_mark)
+                    "while constructing a mapping",
+                    node.start_mark,
+                    f"found duplicate key {key!r}",
+                    key_node.start_mark,
+                )
             seen.add(key)
         return super().construct_mapping(node, deep=deep)
 
@@ -56,6 +67,9 @@ def read_yaml(path: str | Path, error: type[Exception] = ValueError) -> Any:
     path = Path(path)
     try:
         return yaml.load(path.read_text(encoding="utf-8"), Loader=_StrictLoader)
+    except yaml.MarkedYAMLError as exc:
+        line = f":{exc.problem_mark.line + 1}" if exc.problem_mark else ""
+        raise error(f"{path}{line}: invalid YAML: {exc.problem}") from exc
     except yaml.YAMLError as exc:
         raise error(f"{path}: invalid YAML: {exc}") from exc
 
@@ -116,7 +130,7 @@ class VisemeMap:
     def transitions(self, phones: Sequence[str]) -> list[tuple[int, int]]:
         """Viseme transitions from neutral through the phones back to neutral, in order."""
         chain = _merge_repeats([self.silence, *self.sequence(phones), self.silence])
-        return list(zip(chain, chain[1:]))
+        return list(zip(chain[:-1], chain[1:], strict=True))
 
     def is_vowel(self, viseme: int) -> bool:
         if viseme not in self.visemes:
@@ -148,8 +162,11 @@ def load_map(path: str | Path) -> VisemeMap:
         raise VisemeMapError(f"{path}: a viseme map must be a mapping")
     _require_keys(path, data)
     silence_phones = frozenset(
-        normalise_phone(p) for p in _str_list(path, "silence_phones",
-                                              data.get("silence_phones", DEFAULT_SILENCE_PHONES)))
+        normalise_phone(p)
+        for p in _str_list(
+            path, "silence_phones", data.get("silence_phones", DEFAULT_SILENCE_PHONES)
+        )
+    )
     assimilate = _assimilation_rules(path, data.get("assimilate") or {})
     visemes = _visemes(path, data["visemes"])
     phone_to_viseme = _phone_index(path, visemes, silence_phones, assimilate)
@@ -161,9 +178,14 @@ def load_map(path: str | Path) -> VisemeMap:
         if vowel not in visemes or vowel == silence:
             raise VisemeMapError(f"{path}: vowel_visemes: {vowel} is not a non-silence viseme id")
     return VisemeMap(
-        name=str(data["name"]), source=str(data["source"]), silence=silence,
-        silence_phones=silence_phones, visemes=visemes, vowel_visemes=vowels,
-        assimilate=assimilate, notes=str(data.get("notes") or ""),
+        name=str(data["name"]),
+        source=str(data["source"]),
+        silence=silence,
+        silence_phones=silence_phones,
+        visemes=visemes,
+        vowel_visemes=vowels,
+        assimilate=assimilate,
+        notes=str(data.get("notes") or ""),
         _phone_to_viseme=phone_to_viseme,
     )
 
@@ -197,7 +219,9 @@ def _assimilation_rules(path: Path, rules: Any) -> dict[str, str]:
         key = f"assimilate.{phone}"
         _check_phone(path, key, phone)
         if mode not in _ASSIMILATION_MODES:
-            raise VisemeMapError(f"{path}: {key}: mode {mode!r} is not one of {_ASSIMILATION_MODES}")
+            raise VisemeMapError(
+                f"{path}: {key}: mode {mode!r} is not one of {_ASSIMILATION_MODES}"
+            )
         out[phone] = mode
     return out
 
@@ -205,7 +229,8 @@ def _assimilation_rules(path: Path, rules: Any) -> dict[str, str]:
 def _check_phone(path: Path, key: str, phone: Any) -> None:
     if not isinstance(phone, str) or not _PHONE.match(phone):
         raise VisemeMapError(
-            f"{path}: {key}: phone {phone!r} is not upper-case ARPAbet without stress digits")
+            f"{path}: {key}: phone {phone!r} is not upper-case ARPAbet without stress digits"
+        )
 
 
 def _visemes(path: Path, raw: Any) -> dict[int, Viseme]:
@@ -228,17 +253,23 @@ def _visemes(path: Path, raw: Any) -> dict[int, Viseme]:
     return visemes
 
 
-def _phone_index(path: Path, visemes: dict[int, Viseme], silence_phones: frozenset[str],
-                 assimilate: dict[str, str]) -> dict[str, int]:
+def _phone_index(
+    path: Path,
+    visemes: dict[int, Viseme],
+    silence_phones: frozenset[str],
+    assimilate: dict[str, str],
+) -> dict[str, int]:
     index: dict[str, int] = {}
     for viseme in visemes.values():
         key = f"visemes.{viseme.id}.phones"
         for phone in viseme.phones:
             if phone in index:
                 raise VisemeMapError(
-                    f"{path}: {key}: phone {phone!r} is already in viseme {index[phone]}")
+                    f"{path}: {key}: phone {phone!r} is already in viseme {index[phone]}"
+                )
             if phone in silence_phones or phone in assimilate:
                 raise VisemeMapError(
-                    f"{path}: {key}: phone {phone!r} is also a silence phone or assimilated")
+                    f"{path}: {key}: phone {phone!r} is also a silence phone or assimilated"
+                )
             index[phone] = viseme.id
     return index
