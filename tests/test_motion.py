@@ -28,6 +28,7 @@ LAYOUT = load_layout(Path(__file__).resolve().parents[1] / "config" / "markers.y
 LEFT, RIGHT = LAYOUT.index_of(1), LAYOUT.index_of(16)
 UPPER_CENTRE, LOWER_CENTRE, CHIN = LAYOUT.index_of(8), LAYOUT.index_of(9), LAYOUT.index_of(17)
 CENTRE_COLUMN = 3  # lip_aperture columns run left to right; the fourth is markers 8/9
+# fmt: off
 CMU_PHONES = [
     "AA", "AE", "AH", "AO", "AW", "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH",
     "IH", "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S", "SH", "T", "TH", "UH",
@@ -37,6 +38,7 @@ LONG_WORD = [  # antidisestablishmentarianism, CMUdict
     "AE2", "N", "T", "IY0", "D", "IH0", "S", "IH0", "S", "T", "AE1", "B", "L", "IH0", "SH", "M",
     "AH0", "N", "T", "EH1", "R", "IY0", "AH0", "N", "IH2", "Z", "AH0", "M",
 ]
+# fmt: on
 SPEAKER_SEEDS = (0, 1, 2, 3)
 
 
@@ -110,7 +112,7 @@ def test_bilabial_closure_reaches_zero_aperture_at_each_b(seed):
     for b in (segments[1], segments[3]):
         at_b = aperture[in_segment(b, 30.0, len(positions))]
         assert at_b.size > 0
-        closest = at_b[np.argmin(np.abs(at_b[:, CENTRE_COLUMN]))]
+        closest = at_b[np.argmin(at_b[:, CENTRE_COLUMN])]
         # every column closed, compressed by at most the contact's bound, never overlapping
         assert np.all(closest <= 0.3) and np.all(closest >= -COMPRESSION_MM - 0.2)
     at_aa = aperture[in_segment(segments[2], 30.0, len(positions)), CENTRE_COLUMN]
@@ -201,8 +203,9 @@ def test_repeated_takes_differ_but_by_little():
         assert difference.max() > 0.05
         assert difference.mean() < 0.05 * motion_range
         assert difference.max() < 0.3 * motion_range
-    durations = [speech_duration(plan_timing([LONG_WORD], spk, np.random.default_rng(s)))
-                 for s in range(6)]
+    durations = [
+        speech_duration(plan_timing([LONG_WORD], spk, np.random.default_rng(s))) for s in range(6)
+    ]
     assert np.ptp(durations) > 0.0
     assert np.ptp(durations) < 0.2 * np.mean(durations)
 

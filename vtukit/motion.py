@@ -45,8 +45,8 @@ ROLES = (*LIP_ROLES, "chin")
 
 # Dominance shape per parameter: exponent c, reach before (anticipation) and after (carry-over).
 _EXPONENT = np.array([1.5, 1.0, 1.0, 1.5, 2.0, 2.0])
-_SIGMA_ANT = np.array([0.06, 0.07, 0.07, 0.05, 0.04, 0.035])
-_SIGMA_CAR = np.array([0.06, 0.06, 0.06, 0.05, 0.04, 0.03])
+_SIGMA_ANT = np.array([0.06, 0.07, 0.07, 0.05, 0.04, 0.025])
+_SIGMA_CAR = np.array([0.06, 0.06, 0.06, 0.05, 0.04, 0.028])
 # Rounded gestures reach much further ahead on spreading/rounding and protrusion.
 _ROUNDED_SIGMA_ANT, _ROUNDED_SIGMA_CAR = 0.14, 0.08
 _REST_SIGMA = 0.06
@@ -55,10 +55,10 @@ _REST_SIGMA = 0.06
 # closure), and whether the class is lip-rounded (long anticipatory reach). The jaw is weak for
 # most consonants but constrained (high) for labiodentals and sibilants.
 _CLASSES: dict[str, tuple[tuple[float, ...], bool]] = {
-    "vowel": ((1.0, 0.8, 0.6, 0.6, 0.3, 0.3), False),
-    "rounded_vowel": ((1.0, 1.0, 1.0, 0.6, 0.3, 0.3), True),
-    "reduced_vowel": ((0.5, 0.4, 0.4, 0.3, 0.2, 0.2), False),
-    "bilabial": ((0.5, 0.15, 0.15, 0.3, 1.0, 8.0), False),
+    "vowel": ((1.0, 0.8, 0.6, 0.6, 0.3, 1.0), False),
+    "rounded_vowel": ((1.0, 1.0, 1.0, 0.6, 0.3, 1.0), True),
+    "reduced_vowel": ((0.5, 0.4, 0.4, 0.3, 0.2, 0.6), False),
+    "bilabial": ((0.7, 0.15, 0.15, 0.3, 1.0, 8.0), False),
     "labiodental": ((1.5, 0.2, 0.3, 0.8, 3.0, 1.0), False),
     "dental": ((0.5, 0.2, 0.2, 0.4, 0.5, 0.5), False),
     "alveolar": ((0.35, 0.15, 0.15, 0.3, 0.3, 0.4), False),
@@ -80,15 +80,22 @@ class _Gesture:
     target: tuple[float, float, float, float, float, float]
 
 
-def _g(kind: str, jaw: float, spread: float, protrusion: float = 0.0, raise_: float = 0.0,
-       tuck: float = 0.0, closure: float = 0.0) -> _Gesture:
+def _g(
+    kind: str,
+    jaw: float,
+    spread: float,
+    protrusion: float = 0.0,
+    raise_: float = 0.0,
+    tuck: float = 0.0,
+    closure: float = 0.0,
+) -> _Gesture:
     return _Gesture(kind, (jaw, spread, protrusion, raise_, tuck, closure))
 
 
 # Targets: jaw mm at the chin, spread mm per commissure (- = rounding), protrusion mm at the
 # centre, upper-lip raise mm, lower-lip tuck mm, closure effort. Diphthongs: two gestures.
 _PHONES: dict[str, tuple[_Gesture, ...]] = {
-    "AA": (_g("vowel", 13.0, 0.5, 0.0, 1.5),),
+    "AA": (_g("vowel", 14.0, 0.5, 0.0, 1.5),),
     "AE": (_g("vowel", 10.0, 2.5, 0.0, 2.0),),
     "AH": (_g("vowel", 8.0, 0.5, 0.0, 1.0),),
     "AO": (_g("rounded_vowel", 11.0, -3.0, 2.0, 1.0),),
@@ -123,6 +130,7 @@ _PHONES: dict[str, tuple[_Gesture, ...]] = {
 
 # Base durations (s) at speaker rate 1: vowels 110-150 ms, reduced vowels shorter, diphthongs
 # longer, stops 70-90 ms including the closure, fricatives ~90 ms, sonorants 60-80 ms.
+# fmt: off
 _BASE_S: dict[str, float] = {
     "AA": 0.150, "AE": 0.150, "AH": 0.110, "AO": 0.150, "AX": 0.070, "AXR": 0.110,
     "EH": 0.120, "ER": 0.140, "IH": 0.100, "IX": 0.070, "IY": 0.130, "UH": 0.110, "UW": 0.140,
@@ -133,13 +141,14 @@ _BASE_S: dict[str, float] = {
     "SH": 0.105, "ZH": 0.090, "HH": 0.065,
     "M": 0.075, "N": 0.065, "NG": 0.075, "L": 0.070, "R": 0.070, "W": 0.070, "Y": 0.060,
 }
+# fmt: on
 _VOWELS = frozenset(p for p, g in _PHONES.items() if g[0].kind.endswith("vowel") or len(g) == 2)
 _STRESS_FACTOR = {"1": 1.1, "2": 1.0, "0": 0.85, "": 1.0}
-_SILENCE_LABELS = frozenset({"", "SIL", "SP", "SIL0"})
+_SILENCE_LABELS = frozenset({"", "SIL", "SP"})
 _MIN_PHONE_S = 0.03
 
 # Natural frequency (Hz) and damping ratio per parameter, before per-speaker variation.
-_NATURAL_HZ = np.array([8.0, 9.0, 8.0, 11.0, 13.0, 15.0])
+_NATURAL_HZ = np.array([8.0, 9.0, 8.0, 11.0, 13.0, 12.0])
 _DAMPING = np.array([1.0, 1.0, 1.0, 0.9, 0.85, 0.65])
 _INTERNAL_HZ = 1000.0
 
@@ -193,8 +202,9 @@ class Segment:
     end: float
 
 
-def _clipped_normal(rng: np.random.Generator, mean: float, sd: float, size=None,
-                    n_sd: float = 2.5) -> np.ndarray | float:
+def _clipped_normal(
+    rng: np.random.Generator, mean: float, sd: float, size=None, n_sd: float = 2.5
+) -> np.ndarray | float:
     return np.clip(rng.normal(mean, sd, size), mean - n_sd * sd, mean + n_sd * sd)
 
 
@@ -203,8 +213,13 @@ def make_speaker(layout: MarkerLayout, rng: np.random.Generator) -> Speaker:
     unknown = set(layout.roles) - set(ROLES)
     if unknown:
         raise ValueError(f"marker roles {sorted(unknown)} unknown to the motion model")
-    scale = np.array([_clipped_normal(rng, 1.0, 0.07), _clipped_normal(rng, 1.0, 0.1),
-                      _clipped_normal(rng, 1.0, 0.1)])
+    scale = np.array(
+        [
+            _clipped_normal(rng, 1.0, 0.07),
+            _clipped_normal(rng, 1.0, 0.1),
+            _clipped_normal(rng, 1.0, 0.1),
+        ]
+    )
     neutral = layout.neutral_mm * scale + _symmetric_jitter(layout.neutral_mm, rng)
     gains = Gains(*(float(g) for g in _clipped_normal(rng, 1.0, 0.12, 6)))
     natural_hz = _NATURAL_HZ * _clipped_normal(rng, 1.0, 0.08, len(PARAMS))
@@ -220,8 +235,9 @@ def make_speaker(layout: MarkerLayout, rng: np.random.Generator) -> Speaker:
     )
 
 
-def _symmetric_jitter(neutral: np.ndarray, rng: np.random.Generator,
-                      limit_mm: float = 0.35) -> np.ndarray:
+def _symmetric_jitter(
+    neutral: np.ndarray, rng: np.random.Generator, limit_mm: float = 0.35
+) -> np.ndarray:
     """Per-marker jitter, mirrored left/right (midline markers stay on x = 0) plus a trace."""
     mirrored = neutral * np.array([-1.0, 1.0, 1.0])
     partner = np.argmin(np.linalg.norm(neutral[:, None] - mirrored[None], axis=2), axis=1)
@@ -275,8 +291,13 @@ def word_rate_factor(syllables: int) -> float:
     return 1.0 - 0.3 * float(np.clip((syllables - 2) / 6.0, 0.0, 1.0))
 
 
-def plan_timing(words: list[list[str]], speaker: Speaker, rng: np.random.Generator,
-                lead_in: float = 0.5, lead_out: float = 0.5) -> list[Segment]:
+def plan_timing(
+    words: list[list[str]],
+    speaker: Speaker,
+    rng: np.random.Generator,
+    lead_in: float = 0.5,
+    lead_out: float = 0.5,
+) -> list[Segment]:
     """Phone segments of one continuous take, tiling [0, total]; silence "" before and after."""
     if not words or not any(words):
         raise ValueError("plan_timing needs at least one phone")
@@ -346,8 +367,9 @@ def _gestures(segments: list[Segment]) -> _GestureTrack:
     )
 
 
-def _speaker_targets(track: _GestureTrack, speaker: Speaker,
-                     rng: np.random.Generator) -> np.ndarray:
+def _speaker_targets(
+    track: _GestureTrack, speaker: Speaker, rng: np.random.Generator
+) -> np.ndarray:
     """Targets scaled by the speaker's gains and jittered per gesture for this take."""
     g = speaker.gains
     target = track.target.copy()
@@ -373,8 +395,9 @@ def _speech_window(t: np.ndarray, hold_end: float, total: float) -> np.ndarray:
     return rise * fall
 
 
-def _target_tracks(t: np.ndarray, track: _GestureTrack, target: np.ndarray,
-                   window: np.ndarray) -> np.ndarray:
+def _target_tracks(
+    t: np.ndarray, track: _GestureTrack, target: np.ndarray, window: np.ndarray
+) -> np.ndarray:
     """(T, P) dominance-weighted mean of the gestures' targets (Cohen-Massaro blending)."""
     before = np.maximum(track.core_start[:, None] - t[None, :], 0.0)  # (G, T)
     after = np.maximum(t[None, :] - track.core_end[:, None], 0.0)
@@ -386,8 +409,8 @@ def _target_tracks(t: np.ndarray, track: _GestureTrack, target: np.ndarray,
         dominance = np.exp(-_power(reach, _EXPONENT[p]))
         dominance *= speech_weight
         # The tiny constant is an everywhere-present rest (target 0) for takes without silence.
-        out[:, p] = (target[:, p] * track.alpha[:, p]) @ dominance / (
-            track.alpha[:, p] @ dominance + 1e-9
+        out[:, p] = (
+            (target[:, p] * track.alpha[:, p]) @ dominance / (track.alpha[:, p] @ dominance + 1e-9)
         )
     return out
 
@@ -402,8 +425,9 @@ def _power(x: np.ndarray, exponent: float) -> np.ndarray:
     return x**exponent
 
 
-def _second_order_response(target: np.ndarray, dt: float, hz: np.ndarray,
-                           damping: np.ndarray) -> np.ndarray:
+def _second_order_response(
+    target: np.ndarray, dt: float, hz: np.ndarray, damping: np.ndarray
+) -> np.ndarray:
     """x'' = w^2 (target - x) - 2 zeta w x', from rest, exact for piecewise-constant input."""
     out = np.empty_like(target)
     for p in range(target.shape[1]):
@@ -443,8 +467,13 @@ def _validate(segments: list[Segment], fps: float, neutral_frames: int) -> None:
         raise ValueError("speech starts inside the neutral frames: lengthen the lead-in")
 
 
-def articulatory_parameters(segments: list[Segment], fps: float, speaker: Speaker,
-                            rng: np.random.Generator, neutral_frames: int = 3) -> np.ndarray:
+def articulatory_parameters(
+    segments: list[Segment],
+    fps: float,
+    speaker: Speaker,
+    rng: np.random.Generator,
+    neutral_frames: int = 3,
+) -> np.ndarray:
     """(n_frames, len(PARAMS)) articulatory parameter tracks sampled at the frame times."""
     _validate(segments, fps, neutral_frames)
     total = segments[-1].end
@@ -525,8 +554,17 @@ def markers_from_parameters(params: np.ndarray, speaker: Speaker) -> np.ndarray:
     """(F, P) parameter tracks -> (F, n, 3) marker positions in mm."""
     geo = _marker_geometry(speaker.neutral_mm, speaker.roles)
     spread = params[:, SPREAD]
-    channels = np.stack([params[:, JAW], _smooth_positive(spread), _smooth_positive(-spread),
-                         params[:, PROTRUSION], params[:, UPPER_RAISE], params[:, LOWER_TUCK]], 1)
+    channels = np.stack(
+        [
+            params[:, JAW],
+            _smooth_positive(spread),
+            _smooth_positive(-spread),
+            params[:, PROTRUSION],
+            params[:, UPPER_RAISE],
+            params[:, LOWER_TUCK],
+        ],
+        1,
+    )
     disp = np.einsum("fc,cnk->fnk", channels, geo.basis)
     _close_lips(disp, params[:, CLOSURE], geo)
     return speaker.neutral_mm[None] + disp
@@ -548,8 +586,13 @@ def _close_lips(disp: np.ndarray, closure: np.ndarray, geo: _MarkerGeometry) -> 
     disp[:, geo.commissures, 1] += column_shift[:, geo.commissure_column]
 
 
-def articulate(segments: list[Segment], fps: float, speaker: Speaker, rng: np.random.Generator,
-               neutral_frames: int = 3) -> np.ndarray:
+def articulate(
+    segments: list[Segment],
+    fps: float,
+    speaker: Speaker,
+    rng: np.random.Generator,
+    neutral_frames: int = 3,
+) -> np.ndarray:
     """(n_frames, n, 3) marker positions (mm); n_frames = round(total * fps), frame i at i/fps.
 
     Frames 0..neutral_frames-1 equal speaker.neutral_mm exactly; the last frames are back at
