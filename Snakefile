@@ -16,9 +16,11 @@ validate(config, "schemas/config.schema.yaml")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
+include: "workflow/rules/calibrate.smk"
 
 
 rule all:
     input:
         simulated_outputs(),
+        calibration_outputs(),
     default_target: True

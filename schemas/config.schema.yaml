@@ -177,6 +177,17 @@ properties:
       board: {type: string, pattern: "^[0-9]+x[0-9]+$", default: "9x6"}
       square_mm: {type: number, exclusiveMinimum: 0, default: 10.0}
       min_views: {type: integer, minimum: 3, default: 8}
+      max_blur_px:
+        description: views whose corner edges are blurrier than this (px) are rejected
+        type: number
+        exclusiveMinimum: 0
+        default: 1.5
+      outlier_factor:
+        description: a view whose reprojection error exceeds max(factor x median, floor) is rejected
+        type: number
+        exclusiveMinimum: 1
+        default: 3.0
+      outlier_floor_px: {type: number, exclusiveMinimum: 0, default: 0.5}
   hsv:
     $ref: "#/$defs/hsv_range"
     default: {low: [89, 90, 40], high: [160, 255, 255]}

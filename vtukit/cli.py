@@ -55,6 +55,10 @@ def build_parser() -> argparse.ArgumentParser:
     plan = sub.add_parser("plan", help="list every participant's takes with text and phones")
     plan.add_argument("--config", type=Path, default=Path("config/config.yaml"))
     plan.set_defaults(func=_plan)
+
+    from .calibrate import add_cli as add_calibrate_cli
+
+    add_calibrate_cli(sub)
     return parser
 
 

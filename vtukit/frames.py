@@ -1,7 +1,19 @@
-"""Frame files: write simulated frames (PNG, JPEG, 16-bit TIFF) and list a camera's frames."""
+"""Frame files: write simulated frames, list a camera's frames, and stream a take's frames.
+
+Reading (`iter_frames`) turns every supported input into 8-bit BGR for the threshold:
+- PNG / JPEG through OpenCV (`cv2.imdecode` of the file's bytes, which also lets a truncated file
+  be caught: a PNG must end with its IEND chunk, a JPEG with its EOI marker);
+- 16-bit TIFF, EXR and DPX through OpenImageIO, read as float and scaled to 8 bits: integer
+  formats map their full range to 0..255 (16-bit: value / 65535 * 255), float EXR is clipped to
+  0..1 (scene-linear values above 1 saturate) and then multiplied by 255; RGB(A) becomes BGR,
+  one channel is repeated three times;
+- a take given as one video per camera (`<camera>.mp4|avi|mkv`) through `cv2.VideoCapture`.
+Frames are decoded one at a time, so memory does not grow with the take's length.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from pathlib import Path
 
 import cv2
@@ -9,6 +21,16 @@ import numpy as np
 
 EXTENSIONS = {"png": ".png", "jpg": ".jpg", "tiff16": ".tif"}
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".dpx")
+OPENCV_SUFFIXES = (".png", ".jpg", ".jpeg")
+VIDEO_SUFFIXES = (".mp4", ".avi", ".mkv")
+PNG_END = b"IEND\xaeB`\x82"
+JPEG_END = b"\xff\xd9"
+
+Frame = tuple[int, str, "np.ndarray | None", "str | None"]
+
+
+class FrameError(Exception):
+    """An unreadable or truncated frame; the message names the file (and the frame index)."""
 
 
 def write_frame(path: Path, image: np.ndarray, fmt: str, jpeg_quality: int = 95) -> Path:
@@ -44,3 +66,126 @@ def _write_tiff16(path: Path, image: np.ndarray) -> None:
 def list_frames(folder: Path) -> list[Path]:
     """A camera's frame files in file-name order."""
     return sorted(p for p in Path(folder).iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
+
+
+def camera_source(take_dir: Path, camera: str) -> Path:
+    """A camera's frames in a take: its folder of frames, else its video file."""
+    take_dir = Path(take_dir)
+    folder = take_dir / camera
+    if folder.is_dir():
+        return folder
+    for suffix in VIDEO_SUFFIXES:
+        video = take_dir / f"{camera}{suffix}"
+        if video.is_file():
+            return video
+    tried = ", ".join(f"{camera}{s}" for s in VIDEO_SUFFIXES)
+    raise FileNotFoundError(f"{folder}: no frame folder for camera {camera!r} (nor {tried})")
+
+
+def iter_frames(source: Path) -> Iterator[Frame]:
+    """Stream (index, name, bgr uint8 or None, error or None) from a frame folder or a video.
+
+    A frame that cannot be read yields None and an error message instead of raising."""
+    source = Path(source)
+    if source.is_dir():
+        yield from _iter_folder(source)
+    elif source.suffix.lower() in VIDEO_SUFFIXES and source.is_file():
+        yield from _iter_video(source)
+    else:
+        raise FileNotFoundError(
+            f"{source}: not a frame folder or a video ({', '.join(VIDEO_SUFFIXES)})"
+        )
+
+
+def _iter_folder(folder: Path) -> Iterator[Frame]:
+    for index, path in enumerate(list_frames(folder)):
+        try:
+            yield index, path.stem, read_frame(path), None
+        except FrameError as exc:
+            yield index, path.stem, None, f"frame {index}: {exc}"
+
+
+def _iter_video(video: Path) -> Iterator[Frame]:
+    capture = cv2.VideoCapture(str(video))
+    if not capture.isOpened():
+        raise FrameError(f"{video}: cannot open the video")
+    try:
+        index = 0
+        while True:
+            ok, image = capture.read()
+            if not ok:
+                break
+            yield index, f"{index:06d}", _to_bgr8(image), None
+            index += 1
+    finally:
+        capture.release()
+
+
+def read_frame(path: Path) -> np.ndarray:
+    """One frame file as 8-bit BGR; FrameError when it is unreadable or truncated."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix in OPENCV_SUFFIXES:
+        return _read_opencv(path, suffix)
+    if suffix in IMAGE_SUFFIXES:
+        return _read_oiio(path)
+    raise FrameError(f"{path}: unsupported frame format {suffix!r}")
+
+
+def _read_opencv(path: Path, suffix: str) -> np.ndarray:
+    try:
+        data = np.fromfile(path, dtype=np.uint8)
+    except OSError as exc:
+        raise FrameError(f"{path}: {exc.strerror or exc}") from exc
+    _check_complete(path, suffix, data)
+    image = cv2.imdecode(data, cv2.IMREAD_COLOR)
+    if image is None:
+        raise FrameError(f"{path}: cannot decode the image")
+    return image
+
+
+def _check_complete(path: Path, suffix: str, data: np.ndarray) -> None:
+    """libjpeg pads a cut-off JPEG with grey instead of failing, so check the end marker."""
+    tail = data[-16:].tobytes()
+    if suffix == ".png" and not tail.endswith(PNG_END):
+        raise FrameError(f"{path}: truncated PNG (no IEND chunk at the end)")
+    if suffix in (".jpg", ".jpeg") and JPEG_END not in tail:
+        raise FrameError(f"{path}: truncated JPEG (no end-of-image marker)")
+
+
+def _read_oiio(path: Path) -> np.ndarray:
+    import OpenImageIO as oiio
+
+    image = oiio.ImageInput.open(str(path))
+    if image is None:
+        raise FrameError(f"{path}: cannot open ({oiio.geterror().strip()})")
+    try:
+        pixels = image.read_image(oiio.FLOAT)
+        error = image.geterror() if pixels is None or image.has_error else ""
+    finally:
+        image.close()
+    if pixels is None or error:
+        raise FrameError(f"{path}: cannot read ({error.strip() or 'no pixels'})")
+    return _float_to_bgr8(np.asarray(pixels, dtype=np.float32))
+
+
+def _float_to_bgr8(pixels: np.ndarray) -> np.ndarray:
+    """Float pixels (H, W[, C]) in 0..1 (RGB order) -> 8-bit BGR; values outside 0..1 are clipped."""
+    if pixels.ndim == 2:
+        pixels = pixels[..., None]
+    scaled = np.clip(pixels, 0.0, 1.0) * 255.0 + 0.5
+    eight_bit = scaled.astype(np.uint8)
+    channels = eight_bit.shape[2]
+    if channels == 1:
+        return cv2.cvtColor(eight_bit, cv2.COLOR_GRAY2BGR)
+    return np.ascontiguousarray(eight_bit[..., 2::-1])
+
+
+def _to_bgr8(image: np.ndarray) -> np.ndarray:
+    if image.ndim == 2:
+        return cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
+    if image.dtype != np.uint8:
+        return (image.astype(np.float32) * (255.0 / np.iinfo(image.dtype).max) + 0.5).astype(
+            np.uint8
+        )
+    return image

@@ -37,6 +37,7 @@ from .optics import Camera
 MIN_VISIBLE_AREA_PX = 6.0
 DEPTH_MARGIN_MM = 0.35  # skin this close behind a dome sample does not hide it
 TOUCH_COVERAGE = 0.25  # pixels at least this covered count when deciding if two blobs touch
+LENS_PSF_SIGMA_PX = 0.5  # chessboard views: the lens's blur, so printed edges are never aliased
 BLURRED_VIEW_SIGMA_PX = 9.0  # blur for chessboard views of kind "blurred" (see chessboard_poses)
 
 DEFAULT_APPEARANCE: dict[str, Any] = {
@@ -53,7 +54,8 @@ DEFAULT_APPEARANCE: dict[str, Any] = {
     "marker_specular": 0.22,
 }
 
-# Midline profile of the face without lips and nose: (y, z) mm.
+# Midline profile of the face without lips and nose: (y, z) mm; _FLAT_PROFILE is the same face
+# without the chin and the groove above it, which the profile blends into away from the midline.
 _PROFILE = np.array(
     [
         (-80, -56), (-70, -52), (-62, -44), (-56, -31), (-50, -18), (-44, -10), (-38, -6.0),
@@ -62,15 +64,25 @@ _PROFILE = np.array(
     ],
     dtype=float,
 )  # fmt: skip
+_FLAT_PROFILE = np.array(
+    [
+        (-80, -56), (-70, -52), (-62, -44), (-56, -31), (-50, -20), (-44, -14), (-38, -10.5),
+        (-30, -7.8), (-20, -5.6), (-10, -3.6), (0, -3.2), (10, -3.4), (16, -4.6), (22, -7.5),
+        (30, -10), (40, -12), (55, -15),
+    ],
+    dtype=float,
+)  # fmt: skip
+_CHIN_HALF_WIDTH_MM = 20.0
 _HEAD_HALF_WIDTH_MM = 76.0
 _LIP_DECAY = 0.55  # lip bulge decay beyond the vermilion border, in units of lip height
 _STOMION_LEVEL = 0.15  # lips meet at this fraction of their bulge
-_LIP_COLOUR_MARGIN_MM = 0.8  # vermilion colour extends this far beyond the marker line
+_LIP_COLOUR_MARGIN_MM = 2.6  # vermilion colour extends this far beyond the marker line
 _MOUTH_BAND_HALF_MM = 0.3  # half height of the dark line between the closed lips
 _BAND_ROWS = 5
 _RBF_SIGMA_MM = 7.0
 _FALLOFF = {"upper": (3.0, 9.0), "lower": (4.0, 16.0)}  # (flat radius, Gaussian sigma) mm
-_CAVITY_DEPTH = 0.6  # the stretched band recedes by this fraction of the lip gap
+_CAVITY_DEPTH = 0.6  # the stretched band recedes by this fraction of the lip gap ...
+_CAVITY_MAX_MM = 4.0  # ... but no deeper than the teeth, so side views cannot see across it
 
 
 @dataclass
@@ -96,6 +108,7 @@ class _FaceShape:
 
     def __init__(self, layout: MarkerLayout, neutral: np.ndarray) -> None:
         self.profile = PchipInterpolator(_PROFILE[:, 0], _PROFILE[:, 1], extrapolate=True)
+        self.flat_profile = PchipInterpolator(*_FLAT_PROFILE.T, extrapolate=True)
         commissures = neutral[layout.indices("commissure")]
         if len(commissures) != 2:
             raise ValueError("the face model needs exactly two commissure markers")
@@ -110,7 +123,8 @@ class _FaceShape:
 
     def _fit_head_depth(self, commissures: np.ndarray) -> float:
         unit = 1.0 - np.sqrt(1.0 - (commissures[:, 0] / _HEAD_HALF_WIDTH_MM) ** 2)
-        depth = (self.profile(commissures[:, 1]) - commissures[:, 2]) / unit
+        x, y = commissures[:, 0], commissures[:, 1]
+        depth = (self.midface(x, y) + self.nose(x, y) - commissures[:, 2]) / unit
         return float(np.clip(depth.mean(), 60.0, 400.0))
 
     @staticmethod
@@ -120,8 +134,13 @@ class _FaceShape:
         width = 6.0 + 5.0 * np.clip((40.0 - y) / 18.0, 0.0, 1.0)
         return height * np.exp(-0.5 * (x / width) ** 2)
 
+    def midface(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """The midline profile, with the chin fading out sideways."""
+        flat = self.flat_profile(y)
+        return flat + (self.profile(y) - flat) * np.exp(-0.5 * (x / _CHIN_HALF_WIDTH_MM) ** 2)
+
     def base(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        return self.profile(y) - self._curvature(x) + self.nose(x, y)
+        return self.midface(x, y) - self._curvature(x) + self.nose(x, y)
 
     def mouth_line(self, x: np.ndarray) -> np.ndarray:
         (xl, yl, _), (xr, yr, _) = self.corner_left, self.corner_right
@@ -180,11 +199,25 @@ class _FaceShape:
         y = np.asarray(y, float)
         return self._uncorrected(x, y) + self._fix_kernel(x, y) @ self.fix_weights
 
-    def lipness(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """0 = skin, 1 = vermilion, smooth over ~0.5 mm so the colour edge is anti-aliased."""
-        inside, _, v, height = self.lip_coords(x, y)
-        beyond_mm = (v - 1.0) * height - _LIP_COLOUR_MARGIN_MM
-        return np.where(inside, _smoothstep(0.5 - beyond_mm / 0.5), 0.0)
+    def lip_box(self) -> tuple[float, float, float, float]:
+        """(x min, x max, y min, y max) holding all vermilion colour."""
+        xs = np.linspace(self.corner_left[0], self.corner_right[0], 200)
+        pad = _LIP_COLOUR_MARGIN_MM + 1.0
+        return (
+            xs[0] - pad,
+            xs[-1] + pad,
+            float(self.lower_border(xs).min()) - pad,
+            float(self.upper_border(xs).max()) + pad,
+        )
+
+    def lipness_table(self, step: float = 0.05) -> tuple[np.ndarray, ...]:
+        """x samples with the mouth line and the colour edges above / below it, for np.interp."""
+        xs = np.arange(self.corner_left[0], self.corner_right[0] + step, step)
+        xs = np.clip(xs, self.corner_left[0], self.corner_right[0])
+        line = self.mouth_line(xs)
+        upper = np.maximum(self.upper_border(xs), line) + _LIP_COLOUR_MARGIN_MM
+        lower = np.minimum(self.lower_border(xs), line) - _LIP_COLOUR_MARGIN_MM
+        return xs, line, upper, lower
 
     def lens_half_height(self, x: np.ndarray) -> np.ndarray:
         """Half height of the dark band between the closed lips (0 beyond the corners)."""
@@ -197,26 +230,33 @@ class _FaceShape:
 
 
 def _mesh_columns() -> np.ndarray:
-    inner = np.arange(-30.0, 30.0 + 1e-9, 1.25)
-    t = np.linspace(np.arcsin(30.0 / _HEAD_HALF_WIDTH_MM), np.arcsin(74.0 / _HEAD_HALF_WIDTH_MM), 15)
-    outer = _HEAD_HALF_WIDTH_MM * np.sin(t[1:])
+    """Dense over the lips, then evenly spaced in angle so the steep cheeks keep their shape."""
+    inner = np.arange(-27.0, 27.0 + 1e-9, 1.5)
+    ends = np.arcsin(np.array([27.0, 74.0]) / _HEAD_HALF_WIDTH_MM)
+    outer = _HEAD_HALF_WIDTH_MM * np.sin(np.linspace(*ends, 14)[1:])
     return np.r_[-outer[::-1], inner, outer]
 
 
 def _mesh_row_offsets() -> tuple[np.ndarray, np.ndarray]:
     """Row offsets from the mouth line (top to bottom) and which rows form the mouth band."""
-    upper = np.r_[np.arange(55.0, 12.0, -2.5), np.arange(12.0, 0.5, -1.0)]
-    lower = np.r_[np.arange(-1.0, -13.5, -1.0), np.arange(-15.5, -80.5, -2.5)]
+    upper = np.r_[np.arange(55.0, 13.0, -2.5), np.arange(12.0, 0.5, -1.25)]
+    lower = np.r_[np.arange(-0.75, -13.5, -1.25), np.arange(-15.5, -80.5, -2.5)]
     band = np.full(_BAND_ROWS, np.nan)
     offsets = np.r_[upper, band, lower]
     return offsets, np.isnan(offsets)
 
 
-def _grid_triangles(rows: int, cols: int) -> np.ndarray:
+def _grid_quads(rows: int, cols: int) -> np.ndarray:
+    """(q, 4) vertex indices (a, b, c, d) going round each grid cell; a = top left."""
     r, c = np.meshgrid(np.arange(rows - 1), np.arange(cols - 1), indexing="ij")
     a = (r * cols + c).ravel()
-    b, d = a + 1, a + cols
-    return np.concatenate([np.stack([a, b, d], 1), np.stack([b, d + 1, d], 1)])
+    return np.stack([a, a + 1, a + cols + 1, a + cols], 1)
+
+
+def _quad_triangles(quads: np.ndarray) -> np.ndarray:
+    """Triangle q = (a, b, d) and triangle q + n_quads = (b, c, d) of every quad."""
+    a, b, c, d = quads.T
+    return np.concatenate([np.stack([a, b, d], 1), np.stack([b, c, d], 1)])
 
 
 def _normalised_rbf(points: np.ndarray, centres: np.ndarray, sigma: float) -> np.ndarray:
@@ -285,29 +325,18 @@ def _subsample_offsets(supersample: int) -> np.ndarray:
     return (np.arange(supersample) + 0.5) / supersample - 0.5
 
 
-def _interpolate_axis(values: np.ndarray, axis: int, supersample: int) -> np.ndarray:
-    """values has one extra pixel at each end of `axis`; returns supersample values per pixel."""
-    n = values.shape[axis] - 2
-    take = lambda start: np.take(values, np.arange(start, start + n), axis=axis)  # noqa: E731
-    before, here, after = take(0), take(1), take(2)
-    parts = []
-    for delta in _subsample_offsets(supersample):
-        neighbour = after if delta >= 0 else before
-        parts.append(here * (1.0 - abs(delta)) + neighbour * abs(delta))
-    stacked = np.stack(parts, axis=axis + 1)
-    shape = list(values.shape)
-    shape[axis] = n * supersample
-    return stacked.reshape(shape)
-
-
 def sample_rays(
     camera: Camera, window: tuple[int, int, int, int], supersample: int
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Sub-pixel samples of pixels [u0, u1) x [v0, v1): (u, v, ideal normalised coords)."""
+    """Sub-pixel samples of pixels [u0, u1) x [v0, v1): sample u (columns), sample v (rows) and
+    their ideal normalised coordinates (rows, columns, 2), bilinear in the cached pixel grid."""
     u0, u1, v0, v1 = window
     grid = _normalised_grid(camera)[v0 : v1 + 2, u0 : u1 + 2]
-    ideal = _interpolate_axis(_interpolate_axis(grid, 1, supersample), 0, supersample)
-    offsets = _subsample_offsets(supersample)
+    # cv2.resize's linear sampling of output pixel k is at input (k + 0.5) / ss - 0.5, which is
+    # exactly the sub-sample offset inside each pixel; the one-pixel border is cut off again.
+    ss = supersample
+    ideal = cv2.resize(grid, None, fx=ss, fy=ss, interpolation=cv2.INTER_LINEAR)[ss:-ss, ss:-ss]
+    offsets = _subsample_offsets(ss)
     us = (np.arange(u0, u1)[:, None] + offsets).ravel()
     vs = (np.arange(v0, v1)[:, None] + offsets).ravel()
     return us, vs, ideal
@@ -325,7 +354,75 @@ def _block_sum(values: np.ndarray, supersample: int) -> np.ndarray:
 class _Raster:
     ids: np.ndarray  # (H, W) int32 triangle index, -1 = background
     vertices: np.ndarray  # (nv, 3) world, mean pose
-    uv: np.ndarray  # (nv, 2) their distorted pixels
+    cam_vertices: np.ndarray  # (nv, 3) camera frame
+    uv: np.ndarray  # (nv, 2) distorted pixels
+
+
+_PIXEL_COORDS: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _pixel_coords(width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
+    """Flat float32 u and v of every pixel (row-major), cached per image size."""
+    if (width, height) not in _PIXEL_COORDS:
+        v, u = np.divmod(np.arange(width * height, dtype=np.int64), width)
+        _PIXEL_COORDS[(width, height)] = (u.astype(np.float32), v.astype(np.float32))
+    return _PIXEL_COORDS[(width, height)]
+
+
+def _plane_coefficients(uv: np.ndarray, tri: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """(t, 3, k) per triangle: value = u * c[0] + v * c[1] + c[2] (affine in the image)."""
+    p = uv[tri]  # (t, 3, 2)
+    e1, e2 = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
+    det = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
+    inv = np.where(np.abs(det) > 1e-9, 1.0 / np.where(det == 0, 1.0, det), 0.0)[:, None]
+    a = values[tri]  # (t, 3, k)
+    d1, d2 = a[:, 1] - a[:, 0], a[:, 2] - a[:, 0]
+    cu = (d1 * e2[:, 1:2] - d2 * e1[:, 1:2]) * inv
+    cv = (d2 * e1[:, 0:1] - d1 * e2[:, 0:1]) * inv
+    cc = a[:, 0] - cu * p[:, 0, 0:1] - cv * p[:, 0, 1:2]
+    return np.stack([cu, cv, cc], 1).astype(np.float32)
+
+
+def _signed_area2(uv: np.ndarray, tri: np.ndarray) -> np.ndarray:
+    """Twice the signed image area of each triangle; positive = facing the camera."""
+    p = uv[tri]
+    e1, e2 = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
+    return e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
+
+
+def _convex(uv: np.ndarray, quads: np.ndarray) -> np.ndarray:
+    """Quads whose image is a convex polygon turning the front-facing way at every corner."""
+    p = uv[quads]  # (q, 4, 2)
+    e = np.roll(p, -1, axis=1) - p
+    turn = e[:, :, 0] * np.roll(e, -1, axis=1)[:, :, 1] - e[:, :, 1] * np.roll(e, -1, axis=1)[:, :, 0]
+    return (turn > 1e-4).all(1)
+
+
+def _on_image(uv: np.ndarray, tri: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    u, v = uv[:, 0][tri], uv[:, 1][tri]
+    u_lo = np.minimum(np.minimum(u[:, 0], u[:, 1]), u[:, 2])
+    u_hi = np.maximum(np.maximum(u[:, 0], u[:, 1]), u[:, 2])
+    v_lo = np.minimum(np.minimum(v[:, 0], v[:, 1]), v[:, 2])
+    v_hi = np.maximum(np.maximum(v[:, 0], v[:, 1]), v[:, 2])
+    return (u_hi > -1) & (v_hi > -1) & (u_lo < size[0]) & (v_lo < size[1])
+
+
+_SKIN, _LIPS, _MOUTH, _BACKGROUND = 0, 1, 2, 3  # patch materials
+_NOISE_TABLE = None
+
+
+def add_sensor_noise(image: np.ndarray, sigma: float, rng: np.random.Generator) -> None:
+    """Gaussian noise per pixel and channel, in place, then clip to [0, 1]. Sampled by inverse
+    transform from 16-bit uniforms (twice as fast as rng.standard_normal; tails cut at 4.3 sigma)."""
+    global _NOISE_TABLE
+    if sigma > 0:
+        if _NOISE_TABLE is None:
+            from scipy.special import ndtri
+
+            _NOISE_TABLE = ndtri((np.arange(65536) + 0.5) / 65536).astype(np.float32)
+        uniform = rng.integers(0, 65536, image.shape, dtype=np.uint16)
+        image += np.take(_NOISE_TABLE * np.float32(sigma), uniform)
+    np.clip(image, 0.0, 1.0, out=image)
 
 
 def _lights_in(camera: Camera, appearance: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
@@ -333,6 +430,18 @@ def _lights_in(camera: Camera, appearance: dict[str, Any]) -> tuple[np.ndarray, 
     directions /= np.linalg.norm(directions, axis=1, keepdims=True)
     intensity = np.array([light["intensity"] for light in appearance["lights"]], float)
     return directions @ camera.R.T, intensity
+
+
+def _tint(shade: np.ndarray, colour: np.ndarray) -> np.ndarray:
+    """(m,) shade x (3,) colour -> (m, 3), channel by channel (much faster than broadcasting)."""
+    out = np.empty((len(shade), 3), np.float32)
+    for channel in range(3):
+        out[:, channel] = shade * colour[channel]
+    return out
+
+
+def _colour(appearance: dict[str, Any], key: str) -> np.ndarray:
+    return np.array(appearance[key], np.float32) / 255.0
 
 
 class FaceScene:
@@ -364,28 +473,56 @@ class FaceScene:
         regular = offsets[:, None] + line * np.clip(1.0 - np.abs(offsets[:, None]) / 20.0, 0, 1)
         y = np.where(band[:, None], line + lens * (1.0 - 2.0 * band_t), np.nan_to_num(regular))
         lower_share = np.where(band[:, None], band_t, (offsets[:, None] < 0).astype(float))
-        lower_share = np.broadcast_to(lower_share, (rows, cols))
+        lower_share = self._cheek_share(x, y, line, lower_share)
         self.grid_shape = (rows, cols)
         self.p0 = np.stack([x, y, self.shape.height(x, y)], -1).reshape(-1, 3)
-        self.neutral_xy = self.p0[:, :2].astype(np.float32)
         self.weights = self.deformer.weights(self.p0, lower_share.ravel())
-        self.triangles = _grid_triangles(rows, cols)
-        self._build_mouth(band, lens, lower_share)
+        self.quads = _grid_quads(rows, cols)
+        self.triangles = _quad_triangles(self.quads)
         self.neutral_normals = self._surface_normals(self.p0)
+        self._build_mouth(band, lens, lower_share)
+        self._build_lip_lookup()
+
+    def _cheek_share(
+        self, x: np.ndarray, y: np.ndarray, line: np.ndarray, inside: np.ndarray
+    ) -> np.ndarray:
+        """Share of the lower field in each vertex's motion. Between the commissures the lips
+        part sharply along the mouth band; beyond them the cheek blends the two fields over a
+        band widening with the distance from the corner, so the skin stretches, never tears."""
+        beyond = np.maximum(self.shape.corner_left[0] - x, x - self.shape.corner_right[0])
+        width = np.maximum(0.6 * beyond, 0.3)
+        blend = _smoothstep(0.5 - (y - line) / (2.0 * width))
+        return np.where(beyond > 0, blend, np.broadcast_to(inside, x.shape))
+
+    def _build_lip_lookup(self) -> None:
+        x_lo, x_hi, y_lo, y_hi = self.shape.lip_box()
+        x, y = self.p0[:, 0], self.p0[:, 1]
+        near = (x > x_lo) & (x < x_hi) & (y > y_lo) & (y < y_hi)
+        tri = self.triangles
+        # a triangle is near the lips if it holds any near vertex or straddles the lip box
+        spans = (x[tri].min(1) < x_hi) & (x[tri].max(1) > x_lo)
+        spans &= (y[tri].min(1) < y_hi) & (y[tri].max(1) > y_lo)
+        near_tri = near[tri].any(1) | spans
+        n_quads = len(self.quads)
+        near_quad = near_tri[:n_quads] | near_tri[n_quads:]
+        material = np.where(np.r_[near_tri, near_quad], _LIPS, _SKIN)
+        material[np.r_[self.interior_tri, self.interior_quad]] = _MOUTH
+        self.patch_material = np.r_[material, _BACKGROUND].astype(np.uint8)
+        self.lip_table = self.shape.lipness_table()
 
     def _build_mouth(self, band: np.ndarray, lens: np.ndarray, lower_share: np.ndarray) -> None:
         rows, cols = self.grid_shape
         in_band = np.broadcast_to(band[:, None], (rows, cols)).ravel()
         in_lens = (lens > 0).ravel()
         self.interior_tri = (in_band[self.triangles].all(1)) & (in_lens[self.triangles].any(1))
+        self.interior_quad = (in_band[self.quads].all(1)) & (in_lens[self.quads].any(1))
         cavity = np.flatnonzero(in_band & in_lens)
-        self.cavity_vertices = cavity
         points = self.p0[cavity]
-        self.cavity_gap_weights = self.deformer.group_weights(
-            points, "upper"
-        ) - self.deformer.group_weights(points, "lower")
+        upper = self.deformer.group_weights(points, "upper")
+        self.cavity_vertices = cavity
+        self.cavity_gap_weights = upper - self.deformer.group_weights(points, "lower")
         t = lower_share.ravel()[cavity]
-        self.cavity_profile = _CAVITY_DEPTH * np.sin(np.pi * t) * (lens.ravel()[cavity] > 0)
+        self.cavity_profile = np.sin(np.pi * t)
 
     def _build_marker_frames(self) -> None:
         """Weights of 4 neutral surface points around each marker, for the deformed normal."""
@@ -398,35 +535,34 @@ class FaceScene:
         upper = self.deformer.group_weights(flat, "upper")
         lower = self.deformer.group_weights(flat, "lower")
         share = np.repeat(np.select([roles == "upper", roles == "commissure"], [0.0, 0.5], 1.0), 4)
+        weights = (1 - share[:, None]) * upper + share[:, None] * lower
         self.frame_points = points
-        self.frame_weights = ((1 - share[:, None]) * upper + share[:, None] * lower).reshape(
-            self.layout.n, 4, self.layout.n
-        )
+        self.frame_weights = weights.reshape(self.layout.n, 4, self.layout.n)
 
     def _surface_normals(self, vertices: np.ndarray) -> np.ndarray:
         grid = vertices.reshape(*self.grid_shape, 3)
         along_x = np.gradient(grid, axis=1)
-        along_down = np.gradient(grid, axis=0)
-        normal = np.cross(along_x, -along_down).reshape(-1, 3)
+        along_up = -np.gradient(grid, axis=0)  # rows run from the top down
+        normal = np.cross(along_x, along_up).reshape(-1, 3)
         norm = np.linalg.norm(normal, axis=1, keepdims=True)
-        fallback = self.neutral_normals if hasattr(self, "neutral_normals") else None
         degenerate = norm[:, 0] < 1e-9
         normal = normal / np.maximum(norm, 1e-12)
-        if fallback is not None:
-            normal[degenerate] = fallback[degenerate]
-        else:
-            normal[degenerate] = (0.0, 0.0, 1.0)
+        fallback = getattr(self, "neutral_normals", None)
+        normal[degenerate] = (0.0, 0.0, 1.0) if fallback is None else fallback[degenerate]
         return normal
 
     # -- deformation
 
     def deformed_vertices(self, displacement: np.ndarray) -> np.ndarray:
+        """Mesh vertices (world) for marker displacements (n, 3) from neutral."""
         vertices = self.p0 + self.weights @ displacement
         gap = (self.cavity_gap_weights @ displacement)[:, 1]
-        vertices[self.cavity_vertices, 2] -= self.cavity_profile * np.maximum(gap, 0.0)
+        recess = np.minimum(_CAVITY_DEPTH * np.maximum(gap, 0.0), _CAVITY_MAX_MM)
+        vertices[self.cavity_vertices, 2] -= self.cavity_profile * recess
         return vertices
 
     def marker_normals(self, displacement: np.ndarray) -> np.ndarray:
+        """Unit skin normals (world) under each marker for displacements (n, 3)."""
         moved = self.frame_points + self.frame_weights @ displacement  # (n, 4, 3)
         normal = np.cross(moved[:, 1] - moved[:, 0], moved[:, 3] - moved[:, 2])
         return normal / np.linalg.norm(normal, axis=1, keepdims=True)
@@ -441,45 +577,51 @@ class FaceScene:
         noise_sigma: float = 2.0 / 255,
         supersample: int = 4,
     ) -> Rendered:
+        """One frame; markers_mm (n, 3), or (s, n, 3) sub-frame poses for motion blur."""
         poses = np.asarray(markers_mm, dtype=float)
         poses = poses[None] if poses.ndim == 2 else poses
         displacement = poses - self.neutral
         raster = self._rasterise(camera, self.deformed_vertices(displacement.mean(0)))
-        face = self._shade_face(camera, raster)
+        image = self._shade_face(camera, raster)
         caster = _MarkerCaster(self, camera, raster, poses, displacement, supersample)
-        image = face * (1.0 - caster.coverage[..., None]) + caster.colour
-        if noise_sigma > 0:
-            image += rng.standard_normal(image.shape, dtype=np.float32) * np.float32(noise_sigma)
-        projected = np.mean([camera.project(p) for p in poses], axis=0)
+        caster.composite(image)
+        add_sensor_noise(image, noise_sigma, rng)
         visible = caster.area >= MIN_VISIBLE_AREA_PX
-        centroid = np.where(visible[:, None], caster.centroid, np.nan)
         return Rendered(
-            image=np.clip(image, 0.0, 1.0).astype(np.float32),
-            projected_uv=projected,
-            centroid_uv=centroid,
+            image=image,
+            projected_uv=np.mean([camera.project(p) for p in poses], axis=0),
+            centroid_uv=np.where(visible[:, None], caster.centroid, np.nan),
             visible=visible,
             area_px=caster.area,
             touching=caster.touching(visible),
         )
 
     def _rasterise(self, camera: Camera, vertices: np.ndarray) -> _Raster:
+        """Patch-id buffer, front faces drawn far to near (painter's algorithm). A grid cell is
+        drawn as one quad (patch 2 * n_quads + q) when its image is convex, else as its two
+        triangles (patches q and n_quads + q); this halves the fill calls."""
         cam = camera.to_camera(vertices)
         uv = camera.project(vertices)
         ok_vertex = (cam[:, 2] > 1.0) & (np.abs(cam[:, :2]).max(1) < 0.8 * cam[:, 2])
-        tri = self.triangles
-        corners = uv[tri]  # (t, 3, 2)
-        edge1, edge2 = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
-        area2 = edge1[:, 0] * edge2[:, 1] - edge1[:, 1] * edge2[:, 0]
-        lo, hi = corners.min(1), corners.max(1)
-        on_image = (hi[:, 0] > -1) & (hi[:, 1] > -1)
-        on_image &= (lo[:, 0] < camera.width) & (lo[:, 1] < camera.height)
-        keep = np.flatnonzero(ok_vertex[tri].all(1) & (area2 > 1e-4) & on_image)
-        keep = keep[np.argsort(-cam[tri[keep], 2].mean(1), kind="stable")]
-        fixed = np.round(corners[keep] * 16.0).astype(np.int32)
+        n_quads = len(self.quads)
+        area2 = _signed_area2(uv, self.triangles)
+        usable = ok_vertex[self.triangles].all(1) & _on_image(uv, self.triangles, camera.size)
+        front = usable & (area2 > 1e-4)
+        # the mouth interior is two-sided, so that an open mouth is not a window to the far side
+        drawn = front | (usable & self.interior_tri & (area2 < -1e-4))
+        whole = front[:n_quads] & front[n_quads:] & _convex(uv, self.quads)
+        single = np.flatnonzero(drawn & ~np.r_[whole, whole])
+        quads = np.flatnonzero(whole)
+        polygons = [self.triangles[single], self.quads[quads]]
+        codes = np.r_[single, quads + 2 * n_quads]
+        depth = np.r_[cam[polygons[0], 2].mean(1), cam[polygons[1], 2].mean(1)]
+        order = np.argsort(-depth, kind="stable")
+        fixed = [np.round(uv[p] * 16.0).astype(np.int32) for p in polygons]
+        shapes = list(fixed[0]) + list(fixed[1])
         ids = np.full((camera.height, camera.width), -1, np.int32)
-        for index, polygon in zip(keep.tolist(), fixed, strict=True):
-            cv2.fillConvexPoly(ids, polygon, index, cv2.LINE_8, 4)
-        return _Raster(ids=ids, vertices=vertices, uv=uv)
+        for k in order.tolist():
+            cv2.fillConvexPoly(ids, shapes[k], int(codes[k]), cv2.LINE_8, 4)
+        return _Raster(ids=ids, vertices=vertices, cam_vertices=cam, uv=uv)
 
     def _vertex_shading(self, camera: Camera, vertices: np.ndarray) -> np.ndarray:
         normals = self._surface_normals(vertices) @ camera.R.T
@@ -488,57 +630,68 @@ class FaceScene:
         return self.appearance["ambient"] + lambert
 
     def _shade_face(self, camera: Camera, raster: _Raster) -> np.ndarray:
+        """Per pixel: interpolated shading and neutral coordinates -> skin / lip / mouth colour."""
         app = self.appearance
-        background = np.array(app["background_bgr"], np.float32) / 255.0
-        image = np.empty((camera.height, camera.width, 3), np.float32)
-        image[:] = background
-        ids = raster.ids
-        pixels = np.flatnonzero(ids.ravel() >= 0)
-        if len(pixels) == 0:
-            return image
-        tri = ids.ravel()[pixels]
-        shade = self._vertex_shading(camera, raster.vertices).astype(np.float32)
-        attributes = np.column_stack([self.neutral_xy, shade])  # (nv, 3)
-        coefficients = self._attribute_planes(raster.uv, attributes)
-        v, u = np.divmod(pixels, camera.width)
-        c = coefficients[tri]  # (N, 3, 3): rows u, v, 1
-        values = u[:, None] * c[:, 0] + v[:, None] * c[:, 1] + c[:, 2]
-        colour = self._surface_colour(values[:, 0], values[:, 1], self.interior_tri[tri])
-        image.reshape(-1, 3)[pixels] = colour * values[:, 2:3]
-        return image
+        ids = raster.ids.ravel()
+        u, v = _pixel_coords(camera.width, camera.height)
+        shade = self._vertex_shading(camera, raster.vertices)
+        planes = self._patch_planes(raster.uv, np.column_stack([shade, self.p0[:, :2]]))
+        # patch -1 (background) takes the last row: a zero plane, and material "background"
+        g = np.take(planes[:, :, 0], ids, axis=0)
+        shade = u * g[:, 0] + v * g[:, 1] + g[:, 2]
+        image = _tint(shade, _colour(app, "skin_bgr"))
+        material = np.take(self.patch_material, ids)
+        lips = np.flatnonzero(material == _LIPS)
+        if len(lips):
+            colour = self._lip_colour(planes[:, :, 1:], ids[lips], u[lips], v[lips])
+            image[lips] = colour * shade[lips, None]
+        mouth = np.flatnonzero(material == _MOUTH)
+        image[mouth] = _tint(shade[mouth], _colour(app, "mouth_bgr"))
+        image[material == _BACKGROUND] = _colour(app, "background_bgr")
+        return image.reshape(camera.height, camera.width, 3)
 
-    def _attribute_planes(self, uv: np.ndarray, attributes: np.ndarray) -> np.ndarray:
-        """Per triangle, (3, k) coefficients so that attribute = u*c[0] + v*c[1] + c[2]."""
-        tri = self.triangles
-        m = np.concatenate([uv[tri], np.ones((len(tri), 3, 1))], -1)  # (t, 3, 3)
-        det = np.linalg.det(m)
-        safe = np.abs(det) > 1e-9
-        m[~safe] = np.eye(3)
-        inverse = np.linalg.inv(m)
-        coefficients = inverse @ attributes[tri]
-        coefficients[~safe] = 0.0
-        coefficients[~safe, 2] = attributes[tri[~safe]].mean(1)
-        return coefficients.astype(np.float32)
+    def _patch_planes(self, uv: np.ndarray, values: np.ndarray) -> np.ndarray:
+        """(patches + 1, 3, k) image-affine coefficients per patch, a zero row last."""
+        triangles = _plane_coefficients(uv, self.triangles, values)
+        n_quads = len(self.quads)
+        quads = 0.5 * (triangles[:n_quads] + triangles[n_quads:])  # exact up to the cell's twist
+        return np.concatenate([triangles, quads, np.zeros((1, *quads.shape[1:]), np.float32)])
 
-    def _surface_colour(self, x0: np.ndarray, y0: np.ndarray, interior: np.ndarray) -> np.ndarray:
-        app = self.appearance
-        skin = np.array(app["skin_bgr"], np.float32) / 255.0
-        lip = np.array(app["lip_bgr"], np.float32) / 255.0
-        mouth = np.array(app["mouth_bgr"], np.float32) / 255.0
-        colour = np.empty((len(x0), 3), np.float32)
-        colour[:] = skin
-        near = np.flatnonzero((np.abs(y0) < 25.0) & (np.abs(x0) < 40.0))
-        lipness = self.shape.lipness(x0[near], y0[near]).astype(np.float32)[:, None]
-        colour[near] = skin * (1.0 - lipness) + lip * lipness
-        colour[interior] = mouth
-        return colour
+    def _lip_colour(
+        self, planes: np.ndarray, patch: np.ndarray, u: np.ndarray, v: np.ndarray
+    ) -> np.ndarray:
+        g = np.take(planes.reshape(len(planes), 6), patch, axis=0)
+        x0 = u * g[:, 0] + v * g[:, 2] + g[:, 4]
+        y0 = u * g[:, 1] + v * g[:, 3] + g[:, 5]
+        xs, line, upper, lower = self.lip_table
+        y_line = np.interp(x0, xs, line)
+        edge = np.where(y0 >= y_line, np.interp(x0, xs, upper) - y0, y0 - np.interp(x0, xs, lower))
+        inside_x = np.minimum(x0 - xs[0], xs[-1] - x0)
+        lipness = _smoothstep(0.5 + edge / 0.5) * _smoothstep(0.5 + inside_x / 0.5)
+        lipness = lipness.astype(np.float32)[:, None]
+        skin, lip = _colour(self.appearance, "skin_bgr"), _colour(self.appearance, "lip_bgr")
+        return skin * (1.0 - lipness) + lip * lipness
 
 
 # ----------------------------------------------------------------------------- markers
 
 
+@dataclass
+class _Samples:
+    """Every sub-pixel sample of every marker's window, concatenated marker by marker."""
+
+    x: np.ndarray  # ideal normalised ray coordinates (ray = (x, y, 1) in the camera frame)
+    y: np.ndarray
+    a: np.ndarray  # x^2 + y^2 + 1
+    u: np.ndarray  # distorted pixel position of the sample
+    v: np.ndarray
+    owner: np.ndarray  # marker whose window holds the sample
+    cell: np.ndarray  # index into the concatenated window pixels
+    blocks: dict[int, tuple[int, int]]  # marker -> its range of samples
+
+
 class _MarkerCaster:
-    """Ray casts every dome in its bounding box, resolving face and marker-marker occlusion."""
+    """Ray casts every dome in its window, resolving face and marker-marker occlusion."""
 
     def __init__(
         self,
@@ -549,133 +702,282 @@ class _MarkerCaster:
         displacement: np.ndarray,
         supersample: int,
     ) -> None:
-        self.scene, self.camera, self.raster, self.ss = scene, camera, raster, supersample
+        self.scene, self.camera, self.ss = scene, camera, supersample
         n = scene.layout.n
+        self.subframes = len(poses)
         self.centres = np.stack([camera.to_camera(p) for p in poses])  # (s, n, 3)
         self.normals = np.stack([scene.marker_normals(d) for d in displacement]) @ camera.R.T
-        self.planes = [self._face_planes(scene, camera, d) for d in displacement]
-        self.windows = self._windows(poses)
-        self.coverage = np.zeros(camera.size[::-1], np.float32)
-        self.colour = np.zeros((*camera.size[::-1], 3), np.float32)
+        self.lights, self.intensity = _lights_in(camera, scene.appearance)
+        self.base_colour = np.array(scene.layout.colour_bgr, float) / 255.0
+        self.windows, self.reach, self.centre_px = self._windows(poses)
+        self.region = self._union(self.windows)
+        self.cell_start: dict[int, int] = {}
+        self.pixel_coverage: dict[int, np.ndarray] = {}
         self.area = np.zeros(n)
         self.centroid = np.full((n, 2), np.nan)
-        self.pixel_coverage: dict[int, np.ndarray] = {}
-        self.lights, self.intensity = _lights_in(camera, scene.appearance)
-        base = np.array(scene.layout.colour_bgr, float) / 255.0
-        self.base_colour = base
-        for i in range(n):
-            if self.windows[i] is not None:
-                self._cast(i)
+        self.pairs = self._neighbours()
+        if any(w is not None for w in self.windows):
+            self._cast_all(raster, displacement)
 
-    @staticmethod
-    def _face_planes(scene: FaceScene, camera: Camera, displacement: np.ndarray) -> tuple:
-        cam = camera.to_camera(scene.deformed_vertices(displacement))
-        corners = cam[scene.triangles]  # (t, 3, 3)
-        normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-        offset = (normal * corners[:, 0]).sum(1)
-        tol = 0.5
-        return normal, offset, corners.min(1) - tol, corners.max(1) + tol
+    # -- set-up
 
-    def _windows(self, poses: np.ndarray) -> list[tuple[int, int, int, int] | None]:
-        cam = self.camera
-        fx = cam.K[0, 0]
-        windows: list[tuple[int, int, int, int] | None] = []
+    def _windows(self, poses: np.ndarray) -> tuple[list, np.ndarray, np.ndarray]:
+        """Pixel window [u0, u1) x [v0, v1) of each dome over all sub-frames (None if off)."""
+        cam, r = self.camera, self.scene.radius
         uv = np.stack([cam.project(p) for p in poses])  # (s, n, 2)
-        depth = self.centres[..., 2]
-        for i in range(poses.shape[1]):
-            if (depth[:, i] <= self.scene.radius * 2).any():
+        n = poses.shape[1]
+        reach = np.zeros((len(poses), n))
+        windows: list[tuple[int, int, int, int] | None] = []
+        for i in range(n):
+            if (self.centres[:, i, 2] <= 4.0 * r).any():
                 windows.append(None)
                 continue
-            reach = fx * self.scene.radius / (depth[:, i] - self.scene.radius) * 1.2 + 2.0
-            lo = np.floor((uv[:, i] - reach[:, None]).min(0)).astype(int)
-            hi = np.ceil((uv[:, i] + reach[:, None]).max(0)).astype(int) + 1
+            reach[:, i] = self._reach_px(i, uv[:, i])
+            lo = np.floor((uv[:, i] - reach[:, i, None]).min(0)).astype(int)
+            hi = np.ceil((uv[:, i] + reach[:, i, None]).max(0)).astype(int) + 1
             u0, v0 = np.maximum(lo, 0)
             u1, v1 = min(hi[0], cam.width), min(hi[1], cam.height)
-            windows.append((u0, u1, v0, v1) if u1 > u0 and v1 > v0 else None)
-        return windows
+            windows.append((int(u0), int(u1), int(v0), int(v1)) if u1 > u0 and v1 > v0 else None)
+        return windows, reach, uv
 
-    def _overlapping(self, i: int) -> list[int]:
-        u0, u1, v0, v1 = self.windows[i]
-        out = []
-        for j, w in enumerate(self.windows):
-            if j != i and w is not None and w[0] < u1 and u0 < w[1] and w[2] < v1 and v0 < w[3]:
-                out.append(j)
+    def _reach_px(self, i: int, uv: np.ndarray) -> np.ndarray:
+        """Pixel radius that surely holds dome i's image (local lens scale included)."""
+        cam, r = self.camera, self.scene.radius
+        sideways = np.array([[r, 0, 0], [-r, 0, 0], [0, r, 0], [0, -r, 0]])
+        points = (self.centres[:, i, None, :] + sideways).reshape(-1, 3)
+        pixels = cv2.projectPoints(points, np.zeros(3), np.zeros(3), cam.K, cam.dist)[0]
+        spread = np.abs(pixels.reshape(len(uv), 4, 2) - uv[:, None, :]).max((1, 2))
+        depth = self.centres[:, i, 2]
+        return spread * depth / (depth - r) * 1.06 + 1.0
+
+    @staticmethod
+    def _union(windows: list[tuple[int, int, int, int] | None]) -> tuple[int, int, int, int]:
+        present = [w for w in windows if w is not None]
+        if not present:
+            return (0, 0, 0, 0)
+        return (
+            min(w[0] for w in present),
+            max(w[1] for w in present),
+            min(w[2] for w in present),
+            max(w[3] for w in present),
+        )
+
+    def _neighbours(self) -> list[tuple[int, int]]:
+        """Ordered pairs (i, j) whose dome images may overlap in some sub-frame."""
+        present = [i for i, w in enumerate(self.windows) if w is not None]
+        if not present:
+            return []
+        px, reach = self.centre_px[:, present], self.reach[:, present]  # (s, m, 2), (s, m)
+        gap = np.sqrt(((px[:, :, None] - px[:, None, :]) ** 2).sum(-1))
+        close = (gap < reach[:, :, None] + reach[:, None, :]).any(0)
+        return [(present[a], present[b]) for a, b in zip(*np.nonzero(close), strict=True) if a != b]
+
+    def _samples(self) -> _Samples:
+        ss = self.ss
+        present = [i for i, w in enumerate(self.windows) if w is not None]
+        sizes = [(w[1] - w[0]) * (w[3] - w[2]) for w in (self.windows[i] for i in present)]
+        total = sum(sizes) * ss * ss
+        smp = _Samples(
+            *(np.empty(total) for _ in range(5)),
+            owner=np.empty(total, np.int64),
+            cell=np.empty(total, np.int64),
+            blocks={},
+        )
+        start = cells = 0
+        for i, size in zip(present, sizes, strict=True):
+            u0, u1, v0, v1 = self.windows[i]
+            us, vs, ideal = sample_rays(self.camera, self.windows[i], ss)
+            shape = ideal.shape[:2]
+            end = start + shape[0] * shape[1]
+            local = ((np.arange(shape[0]) // ss) * (u1 - u0))[:, None] + np.arange(shape[1]) // ss
+            smp.x[start:end] = ideal[..., 0].ravel()
+            smp.y[start:end] = ideal[..., 1].ravel()
+            smp.u[start:end].reshape(shape)[:] = us
+            smp.v[start:end].reshape(shape)[:] = vs[:, None]
+            smp.owner[start:end] = i
+            smp.cell[start:end] = local.ravel() + cells
+            smp.blocks[i] = (start, end)
+            self.cell_start[i] = cells
+            start, cells = end, cells + size
+        smp.a[:] = smp.x * smp.x + smp.y * smp.y + 1.0
+        self.n_cells = cells
+        return smp
+
+    def _cell_patches(self, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Distinct face patches under the windows, and each cell's index into them (-1)."""
+        parts = []
+        for i in self.cell_start:
+            u0, u1, v0, v1 = self.windows[i]
+            parts.append(ids[v0:v1, u0:u1].ravel())
+        patch = np.concatenate(parts)
+        used, compact = np.unique(patch, return_inverse=True)
+        if len(used) and used[0] < 0:
+            return used[1:], compact - 1
+        return used, compact
+
+    def _face_planes(self, cam_vertices: np.ndarray, patches: np.ndarray) -> np.ndarray:
+        """(10, len(patches)): plane normal (3), offset (1), bounding box widened by 0.5 mm
+        (6). Patches below 2 * n_quads are triangles, the rest quads (normal: the cross
+        product of the diagonals)."""
+        n_tri = len(self.scene.triangles)
+        out = np.empty((10, len(patches)))
+        is_tri = patches < n_tri
+        for mask, index in ((is_tri, self.scene.triangles), (~is_tri, self.scene.quads)):
+            chosen = patches[mask] - (0 if index.shape[1] == 3 else n_tri)
+            x, y, z = (cam_vertices[:, k][index[chosen]] for k in range(3))  # (p, corners)
+            if index.shape[1] == 3:
+                e = [(c[:, 1] - c[:, 0], c[:, 2] - c[:, 0]) for c in (x, y, z)]
+            else:
+                e = [(c[:, 2] - c[:, 0], c[:, 3] - c[:, 1]) for c in (x, y, z)]
+            (ax, bx), (ay, by), (az, bz) = e
+            normal = (ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx)
+            offset = normal[0][:, None] * x + normal[1][:, None] * y + normal[2][:, None] * z
+            lows = [c.min(1) - 0.5 for c in (x, y, z)]
+            highs = [c.max(1) + 0.5 for c in (x, y, z)]
+            out[:, mask] = np.stack([*normal, offset.mean(1), *lows, *highs])
         return out
 
-    def _sphere_hit(self, ideal: np.ndarray, s: int, j: int) -> np.ndarray:
-        """Ray parameter (= camera z) of the first hit on dome j, inf when the dome is missed."""
-        c, n, r = self.centres[s, j], self.normals[s, j], self.scene.radius
-        x, y = ideal[..., 0], ideal[..., 1]
-        a = x * x + y * y + 1.0
-        b = x * c[0] + y * c[1] + c[2]
-        disc = b * b - a * (c @ c - r * r)
-        with np.errstate(invalid="ignore"):
-            t = (b - np.sqrt(disc)) / a
-        above = (x * t - c[0]) * n[0] + (y * t - c[1]) * n[1] + (t - c[2]) * n[2] >= 0.0
-        return np.where((disc > 0) & above & (t > 0), t, np.inf)
+    # -- ray casting
 
-    def _face_depth(self, ideal: np.ndarray, tri: np.ndarray, s: int) -> np.ndarray:
-        normal, offset, lo, hi = self.planes[s]
-        has_face = tri >= 0
-        t_index = np.where(has_face, tri, 0)
-        nrm = normal[t_index]
-        denom = nrm[..., 0] * ideal[..., 0] + nrm[..., 1] * ideal[..., 1] + nrm[..., 2]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = offset[t_index] / denom
-        point = np.stack([ideal[..., 0] * t, ideal[..., 1] * t, t], -1)
-        inside = ((point >= lo[t_index]) & (point <= hi[t_index])).all(-1)
-        return np.where(has_face & inside & (t > 0), t, np.inf)
+    def _domes(self, s: int) -> np.ndarray:
+        """(7, n) per marker: centre (camera), skin normal, |centre|^2 - r^2."""
+        c, n = self.centres[s], self.normals[s]
+        return np.vstack([c.T, n.T, (c * c).sum(1) - self.scene.radius**2])
 
-    def _shade(self, ideal: np.ndarray, t: np.ndarray, s: int, i: int) -> np.ndarray:
-        point = np.column_stack([ideal * t[:, None], t])
-        normal = (point - self.centres[s, i]) / self.scene.radius
+    @staticmethod
+    def _hits(x: np.ndarray, y: np.ndarray, a: np.ndarray, dome: np.ndarray) -> tuple:
+        """(indices, ray parameter = camera z) of rays (x, y, 1) whose first hit on the sphere
+        lies on the dome's outer half (above the skin's tangent plane)."""
+        c0, c1, c2, n0, n1, n2, cc = dome
+        b = x * c0 + y * c1 + c2
+        disc = b * b - a * cc
+        idx = np.flatnonzero(disc > 0)
+        xs, ys = x[idx], y[idx]
+        t = (b[idx] - np.sqrt(disc[idx])) / a[idx]
+        above = (xs * t - c0) * n0 + (ys * t - c1) * n1 + (t - c2) * n2 >= 0.0
+        return idx[above], t[above]
+
+    def _hit_depth(self, x: np.ndarray, y: np.ndarray, a: np.ndarray, dome: np.ndarray) -> np.ndarray:
+        idx, t = self._hits(x, y, a, dome)
+        depth = np.full(len(x), np.inf)
+        depth[idx] = t
+        return depth
+
+    def _face_depth(self, x: np.ndarray, y: np.ndarray, plane: np.ndarray) -> np.ndarray:
+        """Camera z where each ray meets its face patch plane (inside the patch box), or inf."""
+        p = plane
+        denom = p[0] * x + p[1] * y + p[2]
+        safe = np.abs(denom) > 1e-12
+        t = p[3] / np.where(safe, denom, 1.0)
+        px, py = x * t, y * t
+        inside = (px >= p[4]) & (py >= p[5]) & (t >= p[6]) & (px <= p[7]) & (py <= p[8])
+        inside &= (t <= p[9]) & safe & (t > 0)
+        return np.where(inside, t, np.inf)
+
+    def _visible_samples(self, smp: _Samples, s: int, planes: np.ndarray) -> tuple:
+        """Indices of samples showing their owner's dome in sub-frame s, and their ray depth."""
+        domes = self._domes(s)
+        hits, depths, ranges, pos = [], [], {}, 0
+        for i, (lo, hi) in smp.blocks.items():
+            idx, t = self._hits(smp.x[lo:hi], smp.y[lo:hi], smp.a[lo:hi], domes[:, i])
+            hits.append(idx + lo)
+            depths.append(t)
+            ranges[i] = (pos, pos + len(idx))
+            pos += len(idx)
+        hit, th = np.concatenate(hits), np.concatenate(depths)
+        compact = self.cell_compact[smp.cell[hit]]
+        face = self._face_depth(smp.x[hit], smp.y[hit], np.take(planes, compact, axis=1))
+        keep = th <= np.where(compact >= 0, face, np.inf) + DEPTH_MARGIN_MM
+        for i, j in self.pairs:
+            p0, p1 = ranges[i]
+            if p1 > p0:
+                k = hit[p0:p1]
+                keep[p0:p1] &= th[p0:p1] <= self._hit_depth(smp.x[k], smp.y[k], smp.a[k], domes[:, j])
+        return hit[keep], th[keep]
+
+    def _shade(self, point: np.ndarray, owner: np.ndarray, s: int) -> np.ndarray:
+        """Lambert + ambient + a mild Blinn specular highlight of the key light."""
+        normal = point - self.centres[s, owner]
+        normal /= np.linalg.norm(normal, axis=1, keepdims=True)
         lambert = np.maximum(normal @ self.lights.T, 0.0) @ self.intensity
         view = -point / np.linalg.norm(point, axis=1, keepdims=True)
         half = self.lights[0] + view
         half /= np.linalg.norm(half, axis=1, keepdims=True)
         specular = np.maximum((normal * half).sum(1), 0.0) ** 30
-        diffuse = self.scene.appearance["ambient"] + lambert
-        spec = self.scene.appearance["marker_specular"] * specular
-        return self.base_colour * diffuse[:, None] + spec[:, None]
+        app = self.scene.appearance
+        colour = self.base_colour * (app["ambient"] + lambert)[:, None]
+        return colour + (app["marker_specular"] * specular)[:, None]
 
-    def _cast(self, i: int) -> None:
-        window = self.windows[i]
-        u0, u1, v0, v1 = window
-        us, vs, ideal = sample_rays(self.camera, window, self.ss)
-        tri = np.repeat(np.repeat(self.raster.ids[v0:v1, u0:u1], self.ss, 0), self.ss, 1)
-        others = self._overlapping(i)
-        shape = ideal.shape[:2]
-        count = np.zeros(shape)
-        colour = np.zeros((*shape, 3))
-        for s in range(self.centres.shape[0]):
-            t = self._sphere_hit(ideal, s, i)
-            shown = np.isfinite(t) & (t <= self._face_depth(ideal, tri, s) + DEPTH_MARGIN_MM)
-            for j in others:
-                shown &= t <= self._sphere_hit(ideal, s, j)
-            count += shown
-            colour[shown] += self._shade(ideal[shown], t[shown], s, i)
-        subframes = self.centres.shape[0]
-        total = count.sum()
-        self.area[i] = total / (self.ss**2 * subframes)
-        if total > 0:
-            self.centroid[i] = ((count.sum(0) * us).sum() / total, (count.sum(1) * vs).sum() / total)
-        scale = 1.0 / (self.ss**2 * subframes)
-        pixel = _block_sum(count, self.ss) * scale
-        self.pixel_coverage[i] = pixel
-        self.coverage[v0:v1, u0:u1] += pixel.astype(np.float32)
-        self.colour[v0:v1, u0:u1] += (_block_sum(colour, self.ss) * scale).astype(np.float32)
+    def _cast_all(self, raster: _Raster, displacement: np.ndarray) -> None:
+        smp = self._samples()
+        patches, self.cell_compact = self._cell_patches(raster.ids)
+        n = self.scene.layout.n
+        count = np.zeros(self.n_cells)
+        colour = np.zeros((self.n_cells, 3))
+        sums = np.zeros((3, n))
+        cell_owner = np.zeros(self.n_cells, np.int64)
+        for i, start in self.cell_start.items():
+            u0, u1, v0, v1 = self.windows[i]
+            cell_owner[start : start + (u1 - u0) * (v1 - v0)] = i
+        for s in range(self.subframes):
+            if self.subframes == 1:
+                cam_vertices = raster.cam_vertices
+            else:
+                cam_vertices = self.camera.to_camera(self.scene.deformed_vertices(displacement[s]))
+            shown, depth = self._visible_samples(smp, s, self._face_planes(cam_vertices, patches))
+            cell, owner = smp.cell[shown], smp.owner[shown]
+            here = np.bincount(cell, minlength=self.n_cells).astype(float)
+            count += here
+            # shade each pixel once, at the mean hit point of its visible samples
+            lit = np.flatnonzero(here)
+            weights = (smp.x[shown] * depth, smp.y[shown] * depth, depth)
+            point = [np.bincount(cell, weights=w, minlength=self.n_cells)[lit] for w in weights]
+            mean_point = np.column_stack(point) / here[lit, None]
+            colour[lit] += self._shade(mean_point, cell_owner[lit], s) * here[lit, None]
+            for k, w in enumerate((None, smp.u[shown], smp.v[shown])):
+                sums[k] += np.bincount(owner, weights=w, minlength=n)
+        self._finish(count, colour, sums)
+
+    def _finish(self, count: np.ndarray, colour: np.ndarray, sums: np.ndarray) -> None:
+        scale = 1.0 / (self.ss**2 * self.subframes)
+        self.cell_coverage = count * scale
+        self.cell_colour = colour * scale
+        self.area = sums[0] * scale
+        seen = sums[0] > 0
+        self.centroid[seen] = np.column_stack([sums[1][seen], sums[2][seen]]) / sums[0][seen, None]
+        for i, start in self.cell_start.items():
+            u0, u1, v0, v1 = self.windows[i]
+            size = (u1 - u0) * (v1 - v0)
+            self.pixel_coverage[i] = self.cell_coverage[start : start + size].reshape(
+                v1 - v0, u1 - u0
+            )
+
+    # -- results
+
+    def composite(self, image: np.ndarray) -> None:
+        """Mix the domes into the face image in place (coverage-weighted)."""
+        ru0, ru1, rv0, rv1 = self.region
+        coverage = np.zeros((rv1 - rv0, ru1 - ru0), np.float32)
+        colour = np.zeros((rv1 - rv0, ru1 - ru0, 3), np.float32)
+        for i, start in self.cell_start.items():
+            u0, u1, v0, v1 = self.windows[i]
+            size = (u1 - u0) * (v1 - v0)
+            target = (slice(v0 - rv0, v1 - rv0), slice(u0 - ru0, u1 - ru0))
+            coverage[target] += self.pixel_coverage[i]
+            colour[target] += self.cell_colour[start : start + size].reshape(v1 - v0, u1 - u0, 3)
+        part = image[rv0:rv1, ru0:ru1]
+        part *= 1.0 - coverage[..., None]
+        part += colour
 
     def touching(self, visible: np.ndarray) -> tuple[tuple[int, int], ...]:
         """Visible marker pairs whose well-covered pixels are 8-connected (one blob to a detector)."""
-        pairs = []
         kernel = np.ones((3, 3), np.uint8)
-        for i in np.flatnonzero(visible):
-            for j in self._overlapping(int(i)):
-                if j <= i or not visible[j]:
-                    continue
-                if self._pair_touches(int(i), j, kernel):
-                    pairs.append((int(i), int(j)))
-        return tuple(pairs)
+        pairs = {
+            (min(i, j), max(i, j))
+            for i, j in self.pairs
+            if visible[i] and visible[j]
+        }
+        return tuple(sorted(p for p in pairs if self._pair_touches(*p, kernel)))
 
     def _pair_touches(self, i: int, j: int, kernel: np.ndarray) -> bool:
         wi, wj = self.windows[i], self.windows[j]
@@ -729,33 +1031,91 @@ def render_chessboard(
     if pose is None or rng is None:
         raise ValueError("render_chessboard needs a pose and a random generator")
     rotation, translation = _board_to_camera(camera, pose)
+    # ideal camera coordinates -> homogeneous board coordinates in squares
     to_board = np.linalg.inv(np.column_stack([rotation[:, 0], rotation[:, 1], translation]))
-    _, _, ideal = sample_rays(camera, (0, camera.width, 0, camera.height), supersample)
-    h = ideal[..., 0, None] * to_board[:, 0] + ideal[..., 1, None] * to_board[:, 1] + to_board[:, 2]
-    in_front = h[..., 2] > 0  # h = (X, Y, 1) / depth
-    bx, by = h[..., 0] / h[..., 2], h[..., 1] / h[..., 2]
-    values = _board_value(bx, by, cols, rows, square_mm)
-    values = np.where(in_front, values, _BOARD_BACKGROUND)
-    image = _block_sum(values, supersample) / supersample**2
-    if blur_sigma > 0:
-        image = cv2.GaussianBlur(image, (0, 0), blur_sigma)
-    image = np.repeat(image[..., None], 3, axis=2).astype(np.float32)
-    image *= np.array([0.97, 1.0, 1.02], np.float32)  # a faint colour cast
-    if noise_sigma > 0:
-        image += rng.standard_normal(image.shape, dtype=np.float32) * np.float32(noise_sigma)
-    return np.clip(image, 0.0, 1.0)
+    to_board[:2] /= square_mm
+    x, y = _full_image_rays(camera, supersample)
+    image = _board_value(x, y, to_board.astype(np.float32), cols, rows).mean(0)
+    image = cv2.GaussianBlur(image, (0, 0), float(np.hypot(LENS_PSF_SIGMA_PX, blur_sigma)))
+    image = cv2.merge([image * 0.97, image, image * 1.02])  # a faint colour cast
+    add_sensor_noise(image, noise_sigma, rng)
+    return image
 
 
 _BOARD_BLACK, _BOARD_WHITE, _BOARD_BACKGROUND = 0.08, 0.86, 0.42
+_FULL_RAYS: OrderedDict[tuple, tuple[np.ndarray, np.ndarray]] = OrderedDict()
 
 
-def _board_value(bx: np.ndarray, by: np.ndarray, cols: int, rows: int, square: float) -> np.ndarray:
-    ix, iy = np.floor(bx / square), np.floor(by / square)
-    squares = (ix >= -1) & (ix <= cols - 1) & (iy >= -1) & (iy <= rows - 1)
-    paper = (bx >= -2 * square) & (bx < (cols + 1) * square)
-    paper &= (by >= -2 * square) & (by < (rows + 1) * square)
-    dark = ((ix + iy) % 2 == 0) & squares
-    return np.where(dark, _BOARD_BLACK, np.where(paper, _BOARD_WHITE, _BOARD_BACKGROUND))
+_PATTERN_SEED = 20150  # the sensor's fixed sub-sample pattern; not scene randomness
+
+
+def _full_image_rays(camera: Camera, supersample: int) -> tuple[np.ndarray, np.ndarray]:
+    """Ideal x and y, float32 (n, H, W), of n = supersample^2 stratified-jittered samples per
+    pixel (one at a random spot of each sub-cell). A fixed regular pattern would locate edges
+    of some slopes to only 1/supersample px; jitter turns that into noise that averages out.
+    The pattern is fixed per sensor, and the last two cameras' rays are cached."""
+    key = (camera.K.tobytes(), camera.dist.tobytes(), camera.size, supersample)
+    if key not in _FULL_RAYS:
+        grid = _normalised_grid(camera)
+        jitter = np.random.default_rng(_PATTERN_SEED)
+        h, w = camera.height, camera.width
+        v, u = np.mgrid[0:h, 0:w].astype(float)
+        x = np.empty((supersample**2, h, w), np.float32)
+        y = np.empty_like(x)
+        for k in range(supersample**2):
+            row, col = divmod(k, supersample)
+            du = (col + jitter.random((h, w))) / supersample - 0.5
+            dv = (row + jitter.random((h, w))) / supersample - 0.5
+            x[k], y[k] = _bilinear(grid, u + du + 1.0, v + dv + 1.0)
+        _FULL_RAYS[key] = (x, y)
+        while len(_FULL_RAYS) > 2:
+            _FULL_RAYS.popitem(last=False)
+    _FULL_RAYS.move_to_end(key)
+    return _FULL_RAYS[key]
+
+
+def _bilinear(grid: np.ndarray, gu: np.ndarray, gv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Both channels of grid (rows, cols, 2) at fractional indices (gu = column, gv = row)."""
+    c0 = np.clip(np.floor(gu).astype(np.int64), 0, grid.shape[1] - 2)
+    r0 = np.clip(np.floor(gv).astype(np.int64), 0, grid.shape[0] - 2)
+    fu, fv = gu - c0, gv - r0
+    out = []
+    for channel in (0, 1):
+        g = grid[..., channel]
+        top = g[r0, c0] * (1 - fu) + g[r0, c0 + 1] * fu
+        bottom = g[r0 + 1, c0] * (1 - fu) + g[r0 + 1, c0 + 1] * fu
+        out.append(top * (1 - fv) + bottom * fv)
+    return out[0], out[1]
+
+
+def _board_lookup(cols: int, rows: int) -> np.ndarray:
+    """Value of each square cell (i, j) for i in [-3, cols + 2), j in [-3, rows + 2): the
+    checkerboard proper covers i in [-1, cols - 1], j in [-1, rows - 1], paper one cell more."""
+    i = np.arange(-3, cols + 2)[:, None]
+    j = np.arange(-3, rows + 2)[None, :]
+    squares = (i >= -1) & (i <= cols - 1) & (j >= -1) & (j <= rows - 1)
+    paper = (i >= -2) & (i <= cols) & (j >= -2) & (j <= rows)
+    dark = squares & ((i + j) % 2 == 0)
+    table = np.where(dark, _BOARD_BLACK, np.where(paper, _BOARD_WHITE, _BOARD_BACKGROUND))
+    return table.astype(np.float32)
+
+
+def _board_value(
+    x: np.ndarray, y: np.ndarray, to_board: np.ndarray, cols: int, rows: int
+) -> np.ndarray:
+    """Board value seen along each ideal ray (x, y, 1); background where the board is behind."""
+    m = to_board
+    w = m[2, 0] * x + m[2, 1] * y + m[2, 2]  # 1 / depth of the board along the ray
+    inv = 1.0 / np.where(w > 0, w, 1.0)
+    table = _board_lookup(cols, rows)
+    cells = []
+    for k, n in ((0, table.shape[0]), (1, table.shape[1])):
+        q = (m[k, 0] * x + m[k, 1] * y + m[k, 2]) * inv
+        cell = np.floor(np.clip(q, -3.0, n - 3.5)).astype(np.int32) + 3
+        cells.append(cell)
+    index = cells[0] * table.shape[1] + cells[1]
+    index[w <= 0] = 0  # cell (-3, -3) is background
+    return np.take(table.ravel(), index)
 
 
 def _board_extent(cols: int, rows: int, square: float, margin: float) -> np.ndarray:

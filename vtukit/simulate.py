@@ -130,8 +130,8 @@ def _shared_board_pose(cam_a: Camera, cam_b: Camera, rng, cols, rows, square):
     centre_mm = np.array([0.0, -12.0, 0.0])
     for _ in range(200):
         centre = centre_mm + rng.normal(0.0, [8.0, 6.0, 8.0])
-        to_a = _unit(cam_a.position_mm - centre)
-        to_b = _unit(cam_b.position_mm - centre)
+        to_a = _unit(cam_a.centre_mm - centre)
+        to_b = _unit(cam_b.centre_mm - centre)
         normal = _unit(to_a + to_b + rng.normal(0.0, 0.08, 3))
         z_axis = -normal  # OpenCV board z points away from the cameras that see it
         x_axis = _unit(np.cross([0.0, -1.0, 0.0], z_axis))

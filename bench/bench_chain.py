@@ -1,0 +1,117 @@
+"""Per-frame chain vs bare decode, side by side over the same frames (issue 3, "Speed").
+
+    .venv/bin/python bench/bench_chain.py TAKE_DIR [--cameras front,left,right] [--repeats 3]
+        [--calibration DIR_OR_CAMERAS_YAML] [--config config/config.yaml --participant P01]
+
+TAKE_DIR holds <camera>/ frame folders (or <camera>.mp4|avi|mkv). Prints ms/frame of bare
+cv2.imread and of the chain (read + threshold + blobs + undistorted centroids, + the tracker's
+identify step when vtukit.track provides one), their ratio, and the peak RSS of iterating the take.
+Each repeat times decode and chain back to back, frame by frame, so both see the same cache state.
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import sys
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from vtukit.blobs import BlobParams, FrameChain  # noqa: E402
+from vtukit.config import load_config  # noqa: E402
+from vtukit.frames import camera_source, iter_frames, list_frames  # noqa: E402
+from vtukit.threshold import Undistorter, hsv_range  # noqa: E402
+
+try:  # the identification step, when the tracker exists
+    from vtukit import track as _track
+except ImportError:  # pragma: no cover - depends on the tree
+    _track = None
+
+
+def undistorter_for(camera: str, calibration: Path | None, config: dict, participant: str):
+    if calibration is not None:
+        path = calibration / f"{camera}.yaml" if calibration.is_dir() else calibration
+        data = yaml.safe_load(path.read_text())
+        return Undistorter.from_dict(data.get(camera, data))
+    from vtukit.simulate import session
+
+    c = session(config, participant).cameras[camera]
+    return Undistorter(c.K, c.dist, c.size)
+
+
+def identify_step(camera: str):
+    """A per-frame identify callable from vtukit.track, if it offers one; else None."""
+    if _track is None:
+        return None
+    factory = getattr(_track, "bench_identifier", None)
+    return factory(camera) if callable(factory) else None
+
+
+def time_camera(
+    source: Path, chain: FrameChain, identify, repeats: int
+) -> tuple[float, float, int]:
+    files = list_frames(source) if source.is_dir() else []
+    decode = chain_t = 0.0
+    for _ in range(repeats):
+        chain.lost()
+        t0 = time.perf_counter()
+        for path in files:
+            cv2.imread(str(path))
+        t1 = time.perf_counter()
+        for _index, _name, bgr, _error in iter_frames(source):
+            if bgr is None:
+                chain.lost()
+                continue
+            blobs = chain(bgr)
+            if identify is not None:
+                identify(blobs)
+        t2 = time.perf_counter()
+        decode += t1 - t0
+        chain_t += t2 - t1
+    n = max(len(files), 1) * repeats
+    return decode / n * 1e3, chain_t / n * 1e3, len(files)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("take_dir", type=Path)
+    parser.add_argument("--cameras", default="front,left,right")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--calibration", type=Path)
+    parser.add_argument("--config", default="config/config.yaml")
+    parser.add_argument("--participant", default="P01")
+    args = parser.parse_args(argv)
+    config = load_config(args.config)
+    hsv = hsv_range(config, args.participant)
+    params = BlobParams.from_config(config)
+    cv2.setNumThreads(1)
+    print(f"take {args.take_dir}  (cv2 {cv2.__version__}, 1 cv2 thread, {args.repeats} repeats)")
+    print(
+        f"{'camera':8} {'frames':>6} {'decode ms':>10} {'chain ms':>9} {'ratio':>6} {'full-frame':>10}"
+    )
+    ratios = []
+    for camera in args.cameras.split(","):
+        source = camera_source(args.take_dir, camera)
+        und = undistorter_for(camera, args.calibration, config, args.participant)
+        chain = FrameChain(hsv, und, params)
+        decode, full, frames = time_camera(source, chain, identify_step(camera), args.repeats)
+        ratios.append(full / decode)
+        print(
+            f"{camera:8} {frames:6d} {decode:10.3f} {full:9.3f} {full / decode:6.3f} "
+            f"{chain.full_frames:10d}"
+        )
+    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"chain / decode (mean over cameras): {np.mean(ratios):.3f}  (target <= 1.3)")
+    print(f"identify step: {'vtukit.track.bench_identifier' if identify_step('front') else 'none'}")
+    print(f"peak RSS after iterating the take: {peak_mb:.1f} MB")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,166 @@
+"""Blob detection and the per-frame chain, against the simulator's pixel truth."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+from vtukit.blobs import BlobParams, FrameChain, detect_blobs, process_frame
+from vtukit.frames import iter_frames
+from vtukit.threshold import HsvRange, Undistorter, hsv_range
+
+HSV = HsvRange((89, 90, 40), (160, 255, 255))
+
+
+def _disc_mask(centres, radii, shape=(60, 80)) -> np.ndarray:
+    mask = np.zeros(shape, np.uint8)
+    for (x, y), r in zip(centres, radii, strict=True):
+        cv2.circle(mask, (x, y), r, 255, -1)
+    return mask
+
+
+def test_area_limits_and_double_detection_rule():
+    mask = _disc_mask([(10, 10), (40, 10), (46, 10), (70, 50)], [4, 5, 2, 12])
+    mask[50, 5] = 255  # one pixel: below min_area
+    mask[:, 43:45] = 0  # keep the close pair apart
+    blobs = detect_blobs(mask, min_area=6, max_area=300, min_distance=8.0)
+    assert len(blobs) == 2  # the 12 px disc is too large, the small near neighbour is dropped
+    assert np.allclose(blobs.centroids[np.argsort(blobs.centroids[:, 0])][:, 1], 10, atol=0.5)
+    assert blobs.areas.max() > 60 and blobs.bboxes.shape == (2, 4)
+    x, y, w, h = blobs.bboxes[np.argmin(blobs.centroids[:, 0])]
+    assert (x, y, w, h) == (6, 6, 9, 9)
+
+
+def test_weighted_centroid_counts_the_weights():
+    mask = _disc_mask([(20, 20)], [5])
+    weights = mask.copy()
+    weights[15:26, 21:27] = 0  # take weight off the right-hand half
+    plain = detect_blobs(mask, 1, 1000, 0)
+    weighted = detect_blobs(mask, 1, 1000, 0, gray_or_weights=weights, origin=(100, 200))
+    assert np.allclose(plain.centroids, [[20, 20]])
+    assert weighted.centroids[0, 0] < 120 - 1.5 and abs(weighted.centroids[0, 1] - 220) < 0.01
+
+
+def test_empty_mask_has_no_blobs():
+    blobs = detect_blobs(np.zeros((10, 10), np.uint8), 1, 100, 2)
+    assert len(blobs) == 0 and blobs.centroids.shape == (0, 2)
+
+
+def _truth(path: Path) -> dict[int, np.ndarray]:
+    by_frame: dict[int, list] = {}
+    with path.open() as handle:
+        for row in csv.DictReader(handle):
+            if row["visible"] == "1":
+                by_frame.setdefault(int(row["frame"]), []).append(
+                    (float(row["u"]), float(row["v"]), float(row["area"]))
+                )
+    return {k: np.array(v) for k, v in by_frame.items()}
+
+
+def _isolated(truth: np.ndarray) -> np.ndarray:
+    """Markers whose nearest other visible marker is more than 2 dome diameters away."""
+    diameter = 2.0 * np.sqrt(truth[:, 2] / np.pi)
+    gaps = np.linalg.norm(truth[:, None, :2] - truth[None, :, :2], axis=2)
+    np.fill_diagonal(gaps, np.inf)
+    return gaps.min(axis=1) > 2.0 * np.maximum(diameter, diameter[gaps.argmin(axis=1)])
+
+
+def _score(frames_dir: Path, truth_csv: Path, und: Undistorter, hsv: HsvRange):
+    """(errors (n, 2) of the isolated markers found, how many isolated markers there were)."""
+    truth = _truth(truth_csv)
+    chain = FrameChain(hsv, und, BlobParams())
+    errors, total = [], 0
+    for index, _name, bgr, error in iter_frames(frames_dir):
+        assert error is None
+        blobs = chain(bgr)
+        t = truth[index]
+        expected = und.points(t[:, :2])
+        for j in np.flatnonzero(_isolated(t)):
+            total += 1
+            if len(blobs):
+                gaps = np.linalg.norm(blobs.undistorted - expected[j], axis=1)
+                if gaps.min() < np.sqrt(t[j, 2] / np.pi):
+                    errors.append(expected[j] - blobs.undistorted[gaps.argmin()])
+    return np.array(errors), total
+
+
+def _check(errors: np.ndarray, total: int) -> None:
+    assert total > 20
+    assert len(errors) >= 0.995 * total
+    rmse = float(np.sqrt((errors**2).sum(axis=1).mean()))
+    assert rmse <= 0.25, (rmse, len(errors), total)
+
+
+@pytest.fixture(scope="module")
+def tiny_take(tmp_path_factory):
+    """The tiny study's (320x240) take of "map", all cameras; the take alone, no calibration."""
+    from vtukit.simulate import session, simulate_take
+    from vtukit.study import take_spec
+
+    from .conftest import tiny_config
+
+    root = tmp_path_factory.mktemp("tiny_blobs")
+    config = tiny_config()
+    simulate_take(config, "T01", take_spec(config, "w_map_1"), root / "raw", root / "truth")
+    return config, root, session(config, "T01").cameras
+
+
+def test_tiny_study_centroids_match_truth(tiny_take):
+    config, root, cameras = tiny_take
+    for camera in config["cameras"]:
+        c = cameras[camera]
+        und = Undistorter(c.K, c.dist, c.size)
+        truth = root / f"truth/pixels_{camera}.csv"
+        _check(*_score(root / "raw" / camera, truth, und, hsv_range(config, "T01")))
+
+
+@pytest.fixture(scope="module")
+def demo_take(tmp_path_factory):
+    """A short take at the demo resolution (640x480), front and left cameras."""
+    from vtukit.config import load_config
+    from vtukit.simulate import session, simulate_take
+    from vtukit.study import take_spec
+
+    root = tmp_path_factory.mktemp("demo640")
+    config = load_config("config/config.yaml")
+    config["cameras"] = ["front", "left"]
+    config["simulate"]["neutral_frames"] = 3
+    spec = take_spec(config, "w_map_1")
+    simulate_take(config, "P01", spec, root / "raw", root / "truth")
+    return config, root, session(config, "P01").cameras
+
+
+def test_demo_resolution_centroids_match_truth(demo_take):
+    config, root, cameras = demo_take
+    for camera in config["cameras"]:
+        c = cameras[camera]
+        und = Undistorter(c.K, c.dist, c.size)
+        assert c.size == (640, 480)
+        _check(*_score(root / "raw" / camera, root / f"truth/pixels_{camera}.csv", und, HSV))
+
+
+def test_region_of_interest_changes_no_centroid(demo_take):
+    config, root, cameras = demo_take
+    c = cameras["front"]
+    und = Undistorter(c.K, c.dist, c.size)
+    chain = FrameChain(HSV, und, BlobParams())
+    for _index, _name, bgr, _error in iter_frames(root / "raw/front"):
+        tracked = chain(bgr)
+        whole = process_frame(bgr, HSV, und, BlobParams())
+        assert np.allclose(tracked.centroids, whole.centroids, atol=1e-9)
+        assert np.array_equal(tracked.mask, whole.mask)
+    assert chain.full_frames < 5  # the region of interest was used
+
+
+def test_chain_recovers_after_an_unreadable_frame(tiny_take):
+    _config, root, _cameras = tiny_take
+    frames = list(iter_frames(root / "raw/front"))[:3]
+    chain = FrameChain(HSV, None, BlobParams())
+    first = chain(frames[0][2])
+    chain.lost()
+    again = chain(frames[0][2])
+    assert chain.full_frames == 2 and np.allclose(first.centroids, again.centroids)
+    assert np.array_equal(first.undistorted, first.centroids)  # no undistorter given

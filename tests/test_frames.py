@@ -1,0 +1,136 @@
+"""Frame input: folders of PNG/JPEG/TIFF/EXR, videos, truncated files, camera sources."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from vtukit.frames import (
+    FrameError,
+    camera_source,
+    iter_frames,
+    list_frames,
+    read_frame,
+    write_frame,
+)
+
+
+def _image(rng: np.random.Generator, h: int = 24, w: int = 32) -> np.ndarray:
+    return rng.random((h, w, 3)).astype(np.float32)
+
+
+def test_png_folder_streams_in_name_order(tmp_path):
+    rng = np.random.default_rng(0)
+    images = [_image(rng) for _ in range(3)]
+    for k, image in enumerate(images):
+        write_frame(tmp_path / f"{k:06d}", image, "png")
+    frames = list(iter_frames(tmp_path))
+    assert [(i, n, e) for i, n, _, e in frames] == [
+        (0, "000000", None),
+        (1, "000001", None),
+        (2, "000002", None),
+    ]
+    for (_, _, bgr, _), image in zip(frames, images, strict=True):
+        assert bgr.dtype == np.uint8 and bgr.shape == (24, 32, 3)
+        assert np.array_equal(bgr, np.round(image * 255).astype(np.uint8))
+
+
+def test_truncated_png_is_an_error_entry_not_an_exception(tmp_path):
+    rng = np.random.default_rng(1)
+    for k in range(3):
+        write_frame(tmp_path / f"{k:06d}", _image(rng, 64, 64), "png")
+    broken = tmp_path / "000001.png"
+    broken.write_bytes(broken.read_bytes()[: broken.stat().st_size // 2])
+    frames = list(iter_frames(tmp_path))
+    assert len(frames) == 3
+    index, name, bgr, error = frames[1]
+    assert (index, name, bgr) == (1, "000001", None)
+    assert "000001.png" in error and "frame 1" in error
+    assert frames[0][2] is not None and frames[2][2] is not None
+    with pytest.raises(FrameError, match="000001.png"):
+        read_frame(broken)
+
+
+def test_truncated_jpeg_is_caught(tmp_path):
+    path = write_frame(tmp_path / "a", _image(np.random.default_rng(2), 64, 64), "jpg")
+    path.write_bytes(path.read_bytes()[:-200])
+    with pytest.raises(FrameError, match="truncated JPEG"):
+        read_frame(path)
+
+
+def test_garbage_file_is_an_error_entry(tmp_path):
+    (tmp_path / "000000.png").write_bytes(b"not a png at all" + b"IEND\xaeB`\x82")
+    [(_, _, bgr, error)] = list(iter_frames(tmp_path))
+    assert bgr is None and "000000.png" in error
+
+
+def test_tiff16_is_scaled_to_8_bit(tmp_path):
+    image = _image(np.random.default_rng(3))
+    path = write_frame(tmp_path / "000000", image, "tiff16")
+    bgr = read_frame(path)
+    sixteen = np.round(image * 65535.0)
+    expected = np.round(sixteen / 65535.0 * 255.0)
+    assert bgr.dtype == np.uint8 and bgr.shape == image.shape
+    assert np.abs(bgr.astype(int) - expected).max() <= 1
+
+
+def test_float_exr_is_clipped_then_scaled(tmp_path):
+    import OpenImageIO as oiio
+
+    rgb = np.zeros((4, 6, 3), np.float32)
+    rgb[0] = 2.5  # above 1: saturates
+    rgb[1] = -0.5  # below 0: black
+    rgb[2] = [0.5, 0.25, 1.0]
+    path = tmp_path / "000000.exr"
+    out = oiio.ImageOutput.create(str(path))
+    assert out.open(str(path), oiio.ImageSpec(6, 4, 3, oiio.FLOAT))
+    assert out.write_image(rgb)
+    out.close()
+    [(_, _, bgr, error)] = list(iter_frames(tmp_path))
+    assert error is None
+    assert np.all(bgr[0] == 255) and np.all(bgr[1] == 0)
+    assert tuple(bgr[2, 0]) == (255, 64, 128)  # BGR of RGB (0.5, 0.25, 1.0)
+
+
+def _write_video(path: Path, frames: list[np.ndarray]) -> None:
+    h, w = frames[0].shape[:2]
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), 30.0, (w, h))
+    assert writer.isOpened()
+    for frame in frames:
+        writer.write(frame)
+    writer.release()
+
+
+def test_video_source_is_read_frame_by_frame(tmp_path):
+    frames = []
+    for k in range(5):
+        frame = np.full((48, 64, 3), 40, np.uint8)
+        cv2.circle(frame, (10 + 8 * k, 24), 5, (200, 60, 20), -1)
+        frames.append(frame)
+    _write_video(tmp_path / "front.avi", frames)
+    source = camera_source(tmp_path, "front")
+    assert source == tmp_path / "front.avi"
+    read = list(iter_frames(source))
+    assert [i for i, *_ in read] == list(range(5))
+    for (_, _, bgr, error), frame in zip(read, frames, strict=True):
+        assert error is None and bgr.shape == frame.shape and bgr.dtype == np.uint8
+        assert np.abs(bgr.astype(int) - frame).mean() < 4  # MJPG is lossy
+
+
+def test_camera_source_prefers_the_folder_and_names_a_missing_path(tmp_path):
+    (tmp_path / "left").mkdir()
+    assert camera_source(tmp_path, "left") == tmp_path / "left"
+    with pytest.raises(FileNotFoundError, match=str(tmp_path / "right")):
+        camera_source(tmp_path, "right")
+    with pytest.raises(FileNotFoundError, match="nowhere"):
+        list(iter_frames(tmp_path / "nowhere"))
+
+
+def test_list_frames_ignores_other_files(tmp_path):
+    write_frame(tmp_path / "000001", _image(np.random.default_rng(4)), "jpg")
+    write_frame(tmp_path / "000000", _image(np.random.default_rng(5)), "png")
+    (tmp_path / "notes.txt").write_text("x")
+    assert [p.name for p in list_frames(tmp_path)] == ["000000.png", "000001.jpg"]

@@ -1,0 +1,220 @@
+"""Blobs (thesis 4.2.4): connected components of the threshold mask, filtered and centred.
+
+`detect_blobs` labels 8-connected components (cv2.connectedComponentsWithStats, the algorithm the
+thesis wrote by hand), drops those outside [min_area, max_area], applies the thesis's
+double-detection rule (of two blobs closer than min_distance only the larger is kept) and gives
+sub-pixel centroids. With `gray_or_weights` the centroid is weighted by it over the component
+grown by one pixel, so edge pixels the morphological open removed still count. `process_frame`
+weights with the HSV mask before the open: measured on the demo study that is closer to the
+simulator's visible-region centroids than the opened mask's own centroid (front 0.11 vs 0.13 px,
+side views 0.17 vs 0.20 px RMSE) and closer than a soft saturation membership (0.15 / 0.21 px).
+
+`FrameChain` runs the whole per-frame chain over a take and keeps the region of interest: the
+box around the previous frame's blobs plus a margin; the full frame on the first frame, whenever
+fewer blobs are found than in the frame before, or when a blob touches the box's edge.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from .threshold import OPEN_KERNEL, HsvRange, Roi, Undistorter, clip_roi, hsv_patch_mask
+
+
+@dataclass(frozen=True)
+class BlobParams:
+    min_area: float = 6.0  # px; the simulator calls a marker visible from 6 px on
+    max_area: float = 5000.0
+    min_distance: float = 4.0  # px between centroids (double-detection rule)
+    open_px: int = 1  # 3x3 morphological open iterations
+    roi_margin: int = 32  # px around the previous frame's blobs
+
+    @classmethod
+    def from_config(cls, config: dict) -> BlobParams:
+        """From config["blobs"] (keys as the fields), defaults for what is not given."""
+        given = config.get("blobs") or {}
+        unknown = set(given) - set(cls.__dataclass_fields__)
+        if unknown:
+            raise ValueError(f"config blobs: unknown keys {sorted(unknown)}")
+        return cls(**given)
+
+
+@dataclass
+class Blobs:
+    centroids: np.ndarray  # (m, 2) float64, raw (distorted) image pixels
+    areas: np.ndarray  # (m,) pixels of the component
+    bboxes: np.ndarray  # (m, 4) int x, y, width, height
+    undistorted: np.ndarray  # (m, 2) centroids in the undistorted image (new matrix K)
+    mask: np.ndarray | None = field(default=None, repr=False)  # the frame's threshold mask
+    roi: Roi | None = None  # where the chain looked
+
+    def __len__(self) -> int:
+        return len(self.centroids)
+
+    @classmethod
+    def empty(cls) -> Blobs:
+        return cls(np.empty((0, 2)), np.empty(0), np.empty((0, 4), np.int64), np.empty((0, 2)))
+
+
+def detect_blobs(
+    mask: np.ndarray,
+    min_area: float,
+    max_area: float,
+    min_distance: float,
+    gray_or_weights: np.ndarray | None = None,
+    origin: tuple[int, int] = (0, 0),
+) -> Blobs:
+    """Blobs of a 0/255 mask, ordered by centroid row then column; `origin` (x, y) is added to
+    the coordinates (a cropped mask). `undistorted` is left equal to `centroids`."""
+    # connectedComponents without stats, then stats from the foreground pixels only: in this
+    # OpenCV build that is several times faster than connectedComponentsWithStats.
+    ltype = cv2.CV_16U if mask.size < 9 * 65535 else cv2.CV_32S
+    count, labels = cv2.connectedComponents(mask, connectivity=8, ltype=ltype)
+    if count <= 1:
+        return Blobs.empty()
+    xy, owner = _foreground(mask, labels)
+    areas = np.bincount(owner, minlength=count).astype(np.float64)
+    centres = _centroids(xy, owner, None, count)
+    if gray_or_weights is not None:
+        grown = cv2.dilate(labels, OPEN_KERNEL)
+        wxy, wowner = _foreground(gray_or_weights, grown)
+        values = gray_or_weights[wxy[:, 1], wxy[:, 0]].astype(np.float64)
+        weighted = _centroids(wxy, wowner, values, count)
+        centres = np.where(np.isfinite(weighted), weighted, centres)
+    keep = np.flatnonzero((areas >= min_area) & (areas <= max_area))
+    keep = keep[keep > 0]
+    keep = _drop_doubles(centres[keep], areas[keep], min_distance, keep)
+    # label numbers depend on the crop (block-based labelling), so order the blobs by position
+    keep = keep[np.lexsort((centres[keep, 0], centres[keep, 1]))]
+    bboxes = _bboxes(xy, owner, count)[keep]
+    bboxes[:, :2] += np.array(origin, dtype=np.int64)
+    points = centres[keep] + np.array(origin, dtype=np.float64)
+    return Blobs(points, areas[keep], bboxes, points.copy())
+
+
+def _foreground(image: np.ndarray, labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 2) x, y of the non-zero pixels of `image` that carry a label, and their labels."""
+    nonzero = image if image.dtype == np.uint8 else cv2.compare(image, 0.0, cv2.CMP_GT)
+    found = cv2.findNonZero(nonzero)
+    if found is None:
+        return np.empty((0, 2), np.int64), np.empty(0, np.int64)
+    xy = found.reshape(-1, 2).astype(np.int64)
+    owner = labels[xy[:, 1], xy[:, 0]].astype(np.int64)
+    inside = owner > 0
+    return xy[inside], owner[inside]
+
+
+def _centroids(xy: np.ndarray, owner: np.ndarray, weights: np.ndarray | None, count: int):
+    total = np.bincount(owner, weights, minlength=count)
+    sx = np.bincount(owner, xy[:, 0] if weights is None else xy[:, 0] * weights, minlength=count)
+    sy = np.bincount(owner, xy[:, 1] if weights is None else xy[:, 1] * weights, minlength=count)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.column_stack([sx / total, sy / total])
+
+
+def _bboxes(xy: np.ndarray, owner: np.ndarray, count: int) -> np.ndarray:
+    """(count, 4) x, y, width, height per label (zeros for labels without pixels)."""
+    boxes = np.zeros((count, 4), np.int64)
+    order = np.argsort(owner, kind="stable")
+    labels, starts = np.unique(owner[order], return_index=True)
+    x, y = xy[order, 0], xy[order, 1]
+    x0, x1 = np.minimum.reduceat(x, starts), np.maximum.reduceat(x, starts)
+    y0, y1 = np.minimum.reduceat(y, starts), np.maximum.reduceat(y, starts)
+    boxes[labels] = np.column_stack([x0, y0, x1 - x0 + 1, y1 - y0 + 1])
+    return boxes
+
+
+def _drop_doubles(
+    points: np.ndarray, areas: np.ndarray, min_distance: float, labels: np.ndarray
+) -> np.ndarray:
+    """Labels kept by the double-detection rule, in label order: larger blobs first."""
+    if len(points) < 2 or min_distance <= 0:
+        return labels
+    close = np.linalg.norm(points[:, None] - points[None], axis=2) < min_distance
+    np.fill_diagonal(close, False)
+    if not close.any():
+        return labels
+    alive = np.ones(len(points), bool)
+    for i in np.argsort(-areas, kind="stable"):
+        if alive[i]:
+            alive[close[i]] = False  # the smaller neighbours of a kept blob go
+    return labels[alive]
+
+
+def process_frame(
+    bgr: np.ndarray,
+    hsv: HsvRange,
+    undistorter: Undistorter | None,
+    params: BlobParams,
+    roi: Roi | None = None,
+) -> Blobs:
+    """The per-frame chain on the raw image: threshold (inside `roi`), blobs, undistorted
+    centroids. The returned Blobs carries the full-size mask (zeros outside the roi)."""
+    h, w = bgr.shape[:2]
+    x0, y0, x1, y1 = clip_roi(roi, w, h)
+    raw = hsv_patch_mask(bgr[y0:y1, x0:x1], hsv)
+    opened, weights = raw, None
+    if params.open_px > 0:
+        opened = cv2.morphologyEx(raw, cv2.MORPH_OPEN, OPEN_KERNEL, iterations=params.open_px)
+        weights = raw
+    blobs = detect_blobs(
+        opened, params.min_area, params.max_area, params.min_distance, weights, origin=(x0, y0)
+    )
+    if undistorter is not None:
+        blobs.undistorted = undistorter.points(blobs.centroids)
+    mask = np.zeros((h, w), np.uint8)
+    mask[y0:y1, x0:x1] = opened
+    blobs.mask, blobs.roi = mask, (x0, y0, x1, y1)
+    return blobs
+
+
+def roi_around(blobs: Blobs, margin: int, width: int, height: int) -> Roi | None:
+    """The blobs' bounding box plus `margin`; None (the full frame) when there are none."""
+    if len(blobs) == 0:
+        return None
+    x0 = int(blobs.bboxes[:, 0].min()) - margin
+    y0 = int(blobs.bboxes[:, 1].min()) - margin
+    x1 = int((blobs.bboxes[:, 0] + blobs.bboxes[:, 2]).max()) + margin
+    y1 = int((blobs.bboxes[:, 1] + blobs.bboxes[:, 3]).max()) + margin
+    return clip_roi((x0, y0, x1, y1), width, height)
+
+
+def _touches_edge(blobs: Blobs, roi: Roi, width: int, height: int) -> bool:
+    x0, y0, x1, y1 = roi
+    b = blobs.bboxes
+    left = (b[:, 0] <= x0) & (x0 > 0)
+    top = (b[:, 1] <= y0) & (y0 > 0)
+    right = (b[:, 0] + b[:, 2] >= x1) & (x1 < width)
+    bottom = (b[:, 1] + b[:, 3] >= y1) & (y1 < height)
+    return bool(np.any(left | top | right | bottom))
+
+
+class FrameChain:
+    """process_frame over a take's frames, with the region of interest carried along."""
+
+    def __init__(self, hsv: HsvRange, undistorter: Undistorter | None, params: BlobParams):
+        self.hsv, self.undistorter, self.params = hsv, undistorter, params
+        self._roi: Roi | None = None
+        self._last_count = 0
+        self.full_frames = 0  # how often the chain looked at the whole frame
+
+    def __call__(self, bgr: np.ndarray) -> Blobs:
+        h, w = bgr.shape[:2]
+        blobs = None
+        if self._roi is not None:
+            blobs = process_frame(bgr, self.hsv, self.undistorter, self.params, self._roi)
+            if len(blobs) < self._last_count or _touches_edge(blobs, self._roi, w, h):
+                blobs = None
+        if blobs is None:
+            blobs = process_frame(bgr, self.hsv, self.undistorter, self.params)
+            self.full_frames += 1
+        self._last_count = len(blobs)
+        self._roi = roi_around(blobs, self.params.roi_margin, w, h)
+        return blobs
+
+    def lost(self) -> None:
+        """Forget the region of interest (after an unreadable frame): next frame is searched whole."""
+        self._roi, self._last_count = None, 0

@@ -1,0 +1,856 @@
+"""Marker identification and tracking (thesis 4.2.3, done with assignment instead of sorting).
+
+The first frame of a take is the neutral template. Seeding fits the layout's expected
+arrangement for the camera (config/markers.yaml, `cameras.<camera>.sees`) to the blobs: a
+similarity alignment, then a Hungarian assignment, iterated; the thesis's sorting rule (chin =
+lowest blob, then left to right, upper before lower in each column) verifies it and is the
+fallback when the fit is poor.
+
+Later frames: each marker is predicted (previous position + damped velocity), blobs are
+assigned to markers by a Hungarian assignment on squared distance with a gate, then the
+predictions are corrected by the motion of their neighbours (a smoothed displacement field) and
+the assignment is repeated with a tighter gate. Squared distances make the assignment invariant
+to a common translation of a group of markers, so a jaw opening does not shift ids along a lip.
+A blob that two markers share (its area near the sum of theirs, the other marker's prediction
+inside it) marks both missing: ids are never swapped and positions never invented. Short gaps
+may be filled by linear interpolation after the pass (config `track.fill_gaps`), flagged
+"filled".
+
+Coordinates are pixels of the undistorted image with K as the new camera matrix. Frames are
+streamed: the tracker keeps one frame of state and the gap filler `fill_gaps` + 1 frames.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field
+from itertools import combinations
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from .fsutil import atomic_file
+from .layout import MarkerLayout
+
+log = logging.getLogger("vtukit.track")
+
+SEEN, MISSING, FILLED = "seen", "missing", "filled"
+CSV_HEADER = "frame,marker,u,v,area,status"
+_FAR = 1e12
+
+
+class TrackError(RuntimeError):
+    """A take that cannot be tracked (bad frame with on_bad_frame: fail, no neutral frame)."""
+
+
+class BlobSet(Protocol):
+    """What the tracker needs of vtukit.blobs.Blobs (undistorted centroids, areas, raw bboxes)."""
+
+    undistorted: np.ndarray  # (m, 2)
+    areas: np.ndarray  # (m,)
+    bboxes: np.ndarray  # (m, 4) x, y, w, h
+
+
+@dataclass(frozen=True)
+class TrackParams:
+    gate_px: float = 40.0
+    damping: float = 0.5
+    merge_margin_px: float = 2.0
+    fill_gaps: int = 0
+    on_bad_frame: str = "missing"
+
+    @classmethod
+    def from_config(cls, config: dict) -> TrackParams:
+        track = config.get("track") or {}
+        params = cls(
+            gate_px=float(track.get("gate_px", cls.gate_px)),
+            damping=float(track.get("damping", cls.damping)),
+            merge_margin_px=float(track.get("merge_margin_px", cls.merge_margin_px)),
+            fill_gaps=int(track.get("fill_gaps", cls.fill_gaps)),
+            on_bad_frame=str(track.get("on_bad_frame", cls.on_bad_frame)),
+        )
+        if params.on_bad_frame not in ("missing", "fail"):
+            raise ValueError(
+                f"track.on_bad_frame must be 'missing' or 'fail', got {params.on_bad_frame!r}"
+            )
+        return params
+
+
+# ----------------------------------------------------------------------------- template
+
+
+@dataclass(frozen=True)
+class Template:
+    """A camera's expected neutral arrangement: image-oriented layout coordinates (mm, v down)."""
+
+    camera: str
+    ids: tuple[int, ...]
+    points: np.ndarray  # (k, 2)
+    columns: tuple[tuple[int, ...], ...]  # sort-rule columns, left to right, upper first
+    chin: int | None
+
+    @property
+    def k(self) -> int:
+        return len(self.ids)
+
+
+def view_side(layout: MarkerLayout, camera: str) -> str:
+    """'front', 'left' or 'right': from where the markers the camera sees lie at rest."""
+    lips = [layout.index_of(m) for m in layout.camera_sees[camera] if _role(layout, m) != "chin"]
+    width = float(np.ptp(layout.neutral_mm[layout.indices("commissure"), 0])) or 1.0
+    mean_x = float(layout.neutral_mm[lips, 0].mean()) if lips else 0.0
+    if abs(mean_x) < 0.1 * width:
+        return "front"
+    return "left" if mean_x < 0 else "right"
+
+
+def _role(layout: MarkerLayout, marker: int) -> str:
+    return layout.roles[layout.index_of(marker)]
+
+
+def camera_template(layout: MarkerLayout, camera: str) -> Template:
+    """Front: image u = +x; left camera: the face points to image right, u = +z; right: u = -z.
+    Image v = -y for all (image y down)."""
+    if camera not in layout.camera_sees:
+        raise ValueError(f"marker layout has no `cameras.{camera}.sees` list")
+    ids = tuple(layout.camera_sees[camera])
+    xyz = layout.neutral_mm[[layout.index_of(m) for m in ids]]
+    side = view_side(layout, camera)
+    u = {"front": xyz[:, 0], "left": xyz[:, 2], "right": -xyz[:, 2]}[side]
+    points = np.column_stack([u, -xyz[:, 1]])
+    chins = [m for m in ids if _role(layout, m) == "chin"]
+    return Template(camera, ids, points, _columns(layout, ids, points), chins[0] if chins else None)
+
+
+def _columns(
+    layout: MarkerLayout, ids: tuple[int, ...], points: np.ndarray
+) -> tuple[tuple[int, ...], ...]:
+    """The sort rule's columns: commissures alone, the i-th upper with the i-th lower marker
+    (both taken left to right), ordered by their mean image u."""
+    u = dict(zip(ids, points[:, 0], strict=False))
+    by_role: dict[str, list[int]] = {}
+    for m in ids:
+        by_role.setdefault(_role(layout, m), []).append(m)
+    columns = [[m] for m in by_role.get("commissure", [])]
+    upper = sorted(by_role.get("upper", []), key=u.get)
+    lower = sorted(by_role.get("lower", []), key=u.get)
+    for a, b in zip(upper, lower, strict=False):
+        columns.append([a, b])
+    extra = upper[len(lower) :] + lower[len(upper) :]
+    columns += [[m] for m in extra]
+    columns.sort(key=lambda col: float(np.mean([u[m] for m in col])))
+    return tuple(tuple(col) for col in columns)
+
+
+# ----------------------------------------------------------------------------- seeding
+
+
+@dataclass
+class Seed:
+    """Blob index per template marker (-1 = none), the aligned template (pixels), how it went."""
+
+    assignment: np.ndarray
+    aligned: np.ndarray
+    method: str
+    rms_px: float
+    sort_rule_agrees: bool | None
+    n_blobs: int
+    notes: list[str] = field(default_factory=list)
+
+
+def sort_rule(template: Template, uv: np.ndarray) -> np.ndarray | None:
+    """The thesis's rule; None unless there is exactly one blob per template marker."""
+    if len(uv) != template.k or template.k == 0:
+        return None
+    assignment = np.full(template.k, -1)
+    order = list(range(len(uv)))
+    if template.chin is not None:
+        chin_blob = int(np.argmax(uv[:, 1]))
+        assignment[template.ids.index(template.chin)] = chin_blob
+        order.remove(chin_blob)
+    order.sort(key=lambda j: uv[j, 0])
+    start = 0
+    for column in template.columns:
+        chunk = sorted(order[start : start + len(column)], key=lambda j: uv[j, 1])
+        for marker, blob in zip(column, chunk, strict=False):
+            assignment[template.ids.index(marker)] = blob
+        start += len(column)
+    return assignment
+
+
+def similarity(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
+    """Umeyama: scale s, rotation R, translation t minimising |s R src + t - dst|."""
+    mu_s, mu_d = src.mean(0), dst.mean(0)
+    a, b = src - mu_s, dst - mu_d
+    u, sing, vt = np.linalg.svd(b.T @ a / len(src))
+    d = np.diag([1.0, np.sign(np.linalg.det(u @ vt))])
+    rot = u @ d @ vt
+    var = (a**2).sum() / len(src)
+    scale = float(np.trace(np.diag(sing) @ d) / var) if var > 0 else 1.0
+    return scale, rot, mu_d - scale * rot @ mu_s
+
+
+def _apply(points: np.ndarray, transform: tuple[float, np.ndarray, np.ndarray]) -> np.ndarray:
+    scale, rot, shift = transform
+    return scale * points @ rot.T + shift
+
+
+def _initial_alignment(template: Template, uv: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
+    """Template lips' box onto the blobs' box (chin excluded when the template has one)."""
+    lips_t = [i for i, m in enumerate(template.ids) if m != template.chin]
+    lips_b = list(range(len(uv)))
+    if template.chin is not None and len(uv) > 1:
+        lips_b.remove(int(np.argmax(uv[:, 1])))
+    tp, bp = template.points[lips_t], uv[lips_b]
+    span_t = max(float(np.ptp(tp[:, 0])), float(np.ptp(tp[:, 1])), 1e-9)
+    span_b = max(float(np.ptp(bp[:, 0])), float(np.ptp(bp[:, 1])), 1e-9)
+    scale = span_b / span_t
+    shift = (bp.min(0) + bp.max(0)) / 2 - scale * (tp.min(0) + tp.max(0)) / 2
+    return scale, np.eye(2), shift
+
+
+def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
+    """Blob index per predicted marker (-1 = none within `gate`), minimising squared distance."""
+    result = np.full(len(pred), -1)
+    if len(pred) == 0 or len(uv) == 0:
+        return result
+    d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
+    cost = np.where(d2 <= gate * gate, d2, _FAR)
+    rows, cols = linear_sum_assignment(cost)
+    keep = cost[rows, cols] < _FAR
+    result[rows[keep]] = cols[keep]
+    return result
+
+
+def fit_template(
+    template: Template, uv: np.ndarray, iterations: int = 10
+) -> tuple[np.ndarray, np.ndarray, float]:
+    """Assignment, aligned template (pixels) and RMS residual (pixels) of the template fit."""
+    transform = _initial_alignment(template, uv)
+    assignment = np.full(template.k, -1)
+    for _ in range(iterations):
+        aligned = _apply(template.points, transform)
+        new = assign(aligned, uv, gate=np.inf)
+        matched = new >= 0
+        if matched.sum() >= 3:
+            transform = similarity(template.points[matched], uv[new[matched]])
+        if np.array_equal(new, assignment):
+            break
+        assignment = new
+    aligned = _apply(template.points, transform)
+    matched = assignment >= 0
+    residual = aligned[matched] - uv[assignment[matched]]
+    rms = float(np.sqrt((residual**2).sum(1).mean())) if matched.any() else np.inf
+    return assignment, aligned, rms
+
+
+def _axis(points: np.ndarray) -> np.ndarray:
+    """Unit direction of the largest spread of `points` (sign: towards image right/down)."""
+    centred = points - points.mean(0)
+    direction = np.linalg.svd(centred, full_matrices=False)[2][0]
+    return direction if direction.sum() >= 0 else -direction
+
+
+def blobs_by_axis(blobs: list[int], uv: np.ndarray) -> list[int]:
+    if len(blobs) < 2:
+        return list(blobs)
+    axis = _axis(uv[blobs])
+    return sorted(blobs, key=lambda j: float(uv[j] @ axis))
+
+
+def _spacing(points: np.ndarray) -> float:
+    """Median nearest-neighbour distance."""
+    if len(points) < 2:
+        return np.inf
+    d = np.linalg.norm(points[:, None] - points[None], axis=-1)
+    d[np.diag_indices(len(points))] = np.inf
+    return float(np.median(d.min(1)))
+
+
+def seed(template: Template, uv: np.ndarray) -> Seed:
+    """Identify the neutral frame's blobs."""
+    notes = []
+    if len(uv) != template.k:
+        notes.append(f"neutral frame has {len(uv)} blobs, the layout expects {template.k}")
+    if len(uv) == 0:
+        return Seed(
+            np.full(template.k, -1),
+            np.full((template.k, 2), np.nan),
+            "none",
+            np.inf,
+            None,
+            0,
+            notes,
+        )
+    assignment, aligned, rms = fit_template(template, uv)
+    by_rule = sort_rule(template, uv)
+    agrees = None if by_rule is None else bool(np.array_equal(by_rule, assignment))
+    method = "template"
+    if rms > 0.5 * _spacing(aligned) and by_rule is not None:
+        notes.append(f"template fit is poor (RMS {rms:.1f} px); using the sorting rule")
+        assignment, method = by_rule, "sort_rule"
+        matched = assignment >= 0
+        aligned = _apply(
+            template.points, similarity(template.points[matched], uv[assignment[matched]])
+        )
+    elif agrees is False:
+        notes.append("the sorting rule disagrees with the template fit; kept the template fit")
+    return Seed(assignment, aligned, method, rms, agrees, len(uv), notes)
+
+
+# ----------------------------------------------------------------------------- tracking
+
+
+@dataclass
+class FrameResult:
+    """One frame's identification: uv NaN where missing; `estimate` is where each marker is
+    believed to be (for QC drawings only, never written as a measurement)."""
+
+    frame: int
+    uv: np.ndarray
+    area: np.ndarray
+    status: list[str]
+    estimate: np.ndarray
+    n_blobs: int
+    merged: list[tuple[int, ...]] = field(default_factory=list)
+    error: str | None = None
+
+
+class Tracker:
+    """Identity of a camera's markers across a take, one frame at a time."""
+
+    def __init__(self, template: Template, params: TrackParams) -> None:
+        self.template = template
+        self.params = params
+        self.pos = np.full((template.k, 2), np.nan)
+        self.vel = np.zeros((template.k, 2))
+        self.area_ref = np.full(template.k, np.nan)
+        self.groups: list[list[int]] = []  # markers sharing a blob in the previous frame
+        self.seed_info: Seed | None = None
+
+    @property
+    def seeded(self) -> bool:
+        return self.seed_info is not None
+
+    def step(self, frame: int, blobs: BlobSet | None, error: str | None = None) -> FrameResult:
+        """Identify one frame's blobs (None = an unreadable frame: every marker missing)."""
+        if blobs is None:
+            return self._blind(frame, error)
+        uv = np.asarray(blobs.undistorted, float).reshape(-1, 2)
+        areas = np.asarray(blobs.areas, float).ravel()
+        extent = np.asarray(blobs.bboxes, float).reshape(-1, 4)[:, 2:] / 2
+        if not self.seeded:
+            return self._seed(frame, uv, areas, extent)
+        return self._track(frame, uv, areas, extent)
+
+    def _seed(self, frame, uv, areas, extent) -> FrameResult:
+        info = seed(self.template, uv)
+        self.seed_info = info
+        for note in info.notes:
+            log.warning("%s frame %d: %s", self.template.camera, frame, note)
+        assignment = info.assignment.copy()
+        margin = max(
+            self.params.merge_margin_px,
+            0.5 * _spacing(info.aligned[np.isfinite(info.aligned[:, 0])]),
+        )
+        groups = self._merges(assignment, info.aligned, uv, areas, extent, margin, neutral=True)
+        seen = assignment >= 0
+        self.area_ref[seen] = areas[assignment[seen]]
+        single = np.median(areas[assignment[seen]]) if seen.any() else np.median(areas)
+        for j, members in groups:
+            self.area_ref[members] = min(areas[j] / len(members), single)
+        self.area_ref[np.isnan(self.area_ref)] = single
+        estimate = self._lock_to_blobs(info.aligned, groups, uv)
+        self.pos = estimate.copy()
+        return self._commit(frame, assignment, uv, areas, groups, estimate, first=True)
+
+    def _track(self, frame, uv, areas, extent) -> FrameResult:
+        gate = self.params.gate_px
+        pred = self.pos + self.params.damping * self.vel
+        first = assign(pred, uv, gate)
+        refined = pred + self._smoothed_displacement(pred, first, uv)
+        assignment = assign(refined, uv, gate / 2)
+        split_groups = self._resolve_splits(assignment, refined, uv, areas)
+        locked = {m for _, members in split_groups for m in members}
+        groups = split_groups + self._merges(
+            assignment,
+            refined,
+            uv,
+            areas,
+            extent,
+            self.params.merge_margin_px,
+            skip=locked,
+            taken={j for j, _ in split_groups},
+        )
+        estimate = self._lock_to_blobs(refined, groups, uv)
+        return self._commit(frame, assignment, uv, areas, groups, estimate)
+
+    def _smoothed_displacement(
+        self, pred: np.ndarray, assignment: np.ndarray, uv: np.ndarray
+    ) -> np.ndarray:
+        """Gaussian-weighted mean of the assigned markers' displacements, for every marker."""
+        matched = assignment >= 0
+        if not matched.any():
+            return np.zeros_like(pred)
+        disp = uv[assignment[matched]] - pred[matched]
+        d2 = ((pred[:, None] - pred[None, matched]) ** 2).sum(-1)
+        sigma = self.params.gate_px / 2
+        weights = np.exp(-d2 / (2 * sigma * sigma)) + 1e-12
+        return weights @ disp / weights.sum(1, keepdims=True)
+
+    def _merges(
+        self,
+        assignment,
+        pred,
+        uv,
+        areas,
+        extent,
+        margin,
+        neutral=False,
+        skip=frozenset(),
+        taken=frozenset(),
+    ) -> list[tuple[int, list[int]]]:
+        """Blobs that several markers share: unassigned markers whose prediction lies inside a
+        blob join it; a blob with an owner is shared only when its area is well above what the
+        owner alone gives (else the other marker is hidden, not merged). Members lose the blob."""
+        joined: dict[int, list[int]] = {}
+        for k in np.flatnonzero(assignment < 0):
+            if k in skip or not np.isfinite(pred[k]).all() or len(uv) == 0:
+                continue
+            gap = np.maximum(np.abs(uv - pred[k]) - extent, 0.0).max(1)
+            j = int(np.argmin(gap))
+            if gap[j] <= margin:
+                joined.setdefault(j, []).append(int(k))
+        groups = []
+        for j, others in sorted(joined.items()):
+            if j in taken:
+                continue
+            owners = [int(i) for i in np.flatnonzero(assignment == j)]
+            if owners and not neutral:
+                expected = self.area_ref[owners[0]] + 0.5 * min(self.area_ref[k] for k in others)
+                if not areas[j] > expected:
+                    continue
+            members = owners + others
+            if len(members) < 2:
+                continue
+            assignment[owners] = -1
+            groups.append((j, members))
+        return groups
+
+    def _resolve_splits(self, assignment, pred, uv, areas) -> list[tuple[int, list[int]]]:
+        """Markers that shared a blob last frame and now take several blobs: share the blobs out
+        as runs of neighbours (in order along the blobs' axis) whose summed expected area and
+        weighted centre fit each blob best. A run of one is seen; a longer run stays merged."""
+        groups = []
+        for members in self.groups:
+            blobs = sorted({int(assignment[m]) for m in members if assignment[m] >= 0})
+            if len(blobs) < 1 or (len(blobs) == 1 and all(assignment[m] >= 0 for m in members)):
+                continue
+            runs = self._best_partition(members, blobs, pred, uv, areas)
+            if runs is None:
+                continue
+            assignment[members] = -1
+            for j, run in zip(blobs_by_axis(blobs, uv), runs, strict=False):
+                if len(run) == 1:
+                    assignment[run[0]] = j
+                else:
+                    groups.append((j, run))
+        return groups
+
+    def _best_partition(self, members, blobs, pred, uv, areas) -> list[list[int]] | None:
+        if len(blobs) > len(members):
+            return None
+        ordered_blobs = blobs_by_axis(blobs, uv)
+        axis = _axis(uv[ordered_blobs]) if len(blobs) > 1 else np.array([1.0, 0.0])
+        order = sorted(members, key=lambda m: float(pred[m] @ axis))
+        best, best_cost = None, np.inf
+        for cuts in combinations(range(1, len(order)), len(blobs) - 1):
+            runs = [order[a:b] for a, b in zip((0, *cuts), (*cuts, len(order)), strict=False)]
+            cost = sum(
+                self._run_cost(run, j, pred, uv, areas)
+                for run, j in zip(runs, ordered_blobs, strict=False)
+            )
+            if cost < best_cost:
+                best, best_cost = runs, cost
+        return best
+
+    def _run_cost(self, run, j, pred, uv, areas) -> float:
+        w = np.nan_to_num(self.area_ref[run], nan=1.0)
+        centre = (pred[run] * w[:, None]).sum(0) / w.sum()
+        area_term = ((areas[j] - w.sum()) / max(float(w.mean()), 1.0)) ** 2
+        return float(area_term + ((centre - uv[j]) ** 2).sum() / self.params.merge_margin_px**2)
+
+    def _lock_to_blobs(self, pred: np.ndarray, groups, uv: np.ndarray) -> np.ndarray:
+        """Shift each merged group's predictions so their area-weighted mean is the blob's
+        centroid: the members follow their blob until they separate again."""
+        estimate = pred.copy()
+        for j, members in groups:
+            w = np.nan_to_num(self.area_ref[members], nan=1.0)[:, None]
+            centre = (pred[members] * w).sum(0) / w.sum()
+            estimate[members] = pred[members] + (uv[j] - centre)
+        return estimate
+
+    def _commit(self, frame, assignment, uv, areas, groups, estimate, first=False) -> FrameResult:
+        seen = assignment >= 0
+        out_uv = np.full((self.template.k, 2), np.nan)
+        out_area = np.full(self.template.k, np.nan)
+        out_uv[seen] = uv[assignment[seen]]
+        out_area[seen] = areas[assignment[seen]]
+        new_pos = np.where(seen[:, None], out_uv, estimate)
+        if first:
+            self.vel[:] = 0.0
+        else:
+            self.vel = np.where(seen[:, None], new_pos - self.pos, self.vel * self.params.damping)
+        self.pos = new_pos
+        if not first:
+            self.area_ref = np.where(
+                seen, 0.7 * self.area_ref + 0.3 * np.nan_to_num(out_area), self.area_ref
+            )
+        self.groups = [list(members) for _, members in groups]
+        status = [SEEN if s else MISSING for s in seen]
+        merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
+        return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
+
+    def _blind(self, frame: int, error: str | None) -> FrameResult:
+        k = self.template.k
+        if self.seeded:
+            self.pos = self.pos + self.params.damping * self.vel
+            self.vel *= self.params.damping
+        nan2 = np.full((k, 2), np.nan)
+        return FrameResult(
+            frame, nan2, np.full(k, np.nan), [MISSING] * k, self.pos.copy(), 0, error=error
+        )
+
+
+# ----------------------------------------------------------------------------- gap filling
+
+
+class GapFiller:
+    """Streams frame results and fills a marker's gaps of at most `max_gap` frames between two
+    seen frames by linear interpolation (status "filled"). Holds `max_gap` + 1 frames."""
+
+    def __init__(self, k: int, max_gap: int) -> None:
+        self.max_gap = max(int(max_gap), 0)
+        self.buffer: deque[FrameResult] = deque()
+        self.last_seen: list[tuple[int, np.ndarray] | None] = [None] * k
+        self.run = np.zeros(k, int)
+
+    def push(self, result: FrameResult) -> list[FrameResult]:
+        for m, status in enumerate(result.status):
+            if status == SEEN:
+                if 0 < self.run[m] <= self.max_gap and self.last_seen[m] is not None:
+                    self._fill(m, result.frame, result.uv[m])
+                self.last_seen[m] = (result.frame, result.uv[m].copy())
+                self.run[m] = 0
+            else:
+                self.run[m] += 1
+        self.buffer.append(result)
+        done = []
+        while len(self.buffer) > self.max_gap:
+            done.append(self.buffer.popleft())
+        return done
+
+    def _fill(self, m: int, frame: int, uv: np.ndarray) -> None:
+        start, uv0 = self.last_seen[m]  # type: ignore[misc]
+        for held in self.buffer:
+            if start < held.frame < frame and held.status[m] == MISSING:
+                w = (held.frame - start) / (frame - start)
+                held.uv[m] = (1 - w) * uv0 + w * uv
+                held.status[m] = FILLED
+
+    def flush(self) -> list[FrameResult]:
+        done = list(self.buffer)
+        self.buffer.clear()
+        return done
+
+
+# ----------------------------------------------------------------------------- output
+
+
+def csv_rows(result: FrameResult, ids: tuple[int, ...]) -> Iterator[str]:
+    for m, marker in enumerate(ids):
+        status = result.status[m]
+        if status == MISSING:
+            yield f"{result.frame},{marker},,,,{status}"
+            continue
+        u, v = result.uv[m]
+        area = "" if status == FILLED else f"{result.area[m]:g}"
+        yield f"{result.frame},{marker},{u:.4f},{v:.4f},{area},{status}"
+
+
+Frame = tuple[int, str, "np.ndarray | None", "str | None"]
+FrameHook = Callable[[FrameResult, "np.ndarray | None"], None]
+
+
+@dataclass
+class TrackSummary:
+    """Per camera and take: what the QC summary needs (small; lists only problem frames)."""
+
+    camera: str
+    markers: tuple[int, ...]
+    frames: int = 0
+    seen: dict[int, int] = field(default_factory=dict)
+    missing: dict[int, int] = field(default_factory=dict)
+    filled: dict[int, int] = field(default_factory=dict)
+    wrong_blob_count: list[dict] = field(default_factory=list)
+    unreadable: list[dict] = field(default_factory=list)
+    merges: int = 0
+    seed: dict = field(default_factory=dict)
+
+    def count(self, result: FrameResult) -> None:
+        self.frames += 1
+        for marker, status in zip(self.markers, result.status, strict=False):
+            table = {SEEN: self.seen, MISSING: self.missing, FILLED: self.filled}[status]
+            table[marker] = table.get(marker, 0) + 1
+
+    def to_dict(self) -> dict:
+        return {
+            "camera": self.camera,
+            "markers": list(self.markers),
+            "frames": self.frames,
+            "seen": self.seen,
+            "missing": self.missing,
+            "filled": self.filled,
+            "merged_blobs": self.merges,
+            "wrong_blob_count": self.wrong_blob_count,
+            "unreadable": self.unreadable,
+            "seed": self.seed,
+        }
+
+
+def track_stream(
+    frames: Iterable[Frame],
+    detect: Callable[[np.ndarray], BlobSet],
+    template: Template,
+    params: TrackParams,
+    write_row: Callable[[str], None],
+    on_frame: FrameHook | None = None,
+    on_final: Callable[[FrameResult], None] | None = None,
+) -> TrackSummary:
+    """Run the tracker over a stream of frames; rows go to `write_row` in frame order.
+    `on_frame(result, bgr)` sees each frame as it is tracked (QC overlays), `on_final(result)`
+    each frame once gap filling has decided its statuses."""
+    tracker = Tracker(template, params)
+    filler = GapFiller(template.k, params.fill_gaps)
+    summary = TrackSummary(template.camera, template.ids)
+
+    def emit(done: list[FrameResult]) -> None:
+        for result in done:
+            summary.count(result)
+            for row in csv_rows(result, template.ids):
+                write_row(row)
+            if on_final is not None:
+                on_final(result)
+
+    for index, name, bgr, error in frames:
+        result = _track_frame(tracker, detect, index, name, bgr, error, params, summary)
+        if on_frame is not None:
+            on_frame(result, bgr)
+        emit(filler.push(result))
+    emit(filler.flush())
+    if tracker.seed_info is None:
+        raise TrackError(f"camera {template.camera}: no readable frame to seed the markers on")
+    summary.seed = _seed_report(tracker.seed_info, template)
+    return summary
+
+
+def _track_frame(tracker, detect, index, name, bgr, error, params, summary) -> FrameResult:
+    if bgr is None:
+        message = error or f"frame {index} ({name}): unreadable"
+        if params.on_bad_frame == "fail":
+            raise TrackError(f"camera {tracker.template.camera}: {message}")
+        log.warning("camera %s: %s - all markers missing", tracker.template.camera, message)
+        summary.unreadable.append({"frame": int(index), "name": str(name), "error": message})
+        return tracker.step(index, None, message)
+    result = tracker.step(index, detect(bgr))
+    if result.n_blobs != tracker.template.k:
+        summary.wrong_blob_count.append(
+            {"frame": int(index), "blobs": int(result.n_blobs), "expected": tracker.template.k}
+        )
+    summary.merges += len(result.merged)
+    return result
+
+
+def _seed_report(info: Seed, template: Template) -> dict:
+    return {
+        "method": info.method,
+        "blobs": info.n_blobs,
+        "expected": template.k,
+        "fit_rms_px": round(float(info.rms_px), 3) if np.isfinite(info.rms_px) else None,
+        "sort_rule_agrees": info.sort_rule_agrees,
+        "unidentified": [m for m, a in zip(template.ids, info.assignment, strict=False) if a < 0],
+        "notes": info.notes,
+    }
+
+
+def write_summary_json(path: Path, summary: TrackSummary) -> None:
+    with atomic_file(path) as handle:
+        json.dump(summary.to_dict(), handle, indent=1, sort_keys=False)
+        handle.write("\n")
+
+
+# ----------------------------------------------------------------------------- reading tracks
+
+
+def read_tracks(path: Path) -> dict[str, np.ndarray]:
+    """A tracks CSV as arrays: frame, marker (int), u, v, area (NaN when empty), status (str)."""
+    lines = Path(path).read_text().splitlines()
+    if not lines or lines[0] != CSV_HEADER:
+        raise ValueError(f"{path}: not a tracks file (header must be {CSV_HEADER!r})")
+    cols = list(zip(*(line.split(",") for line in lines[1:]), strict=False)) or [()] * 6
+    number = lambda c: np.array([float(x) if x else np.nan for x in c])  # noqa: E731
+    return {
+        "frame": np.array(cols[0], int),
+        "marker": np.array(cols[1], int),
+        "u": number(cols[2]),
+        "v": number(cols[3]),
+        "area": number(cols[4]),
+        "status": np.array(cols[5], str),
+    }
+
+
+# ----------------------------------------------------------------------------- the job
+
+
+@dataclass(frozen=True)
+class QcParams:
+    every: int = 10  # an overlay every Nth frame (0 = none)
+    masks: str = "every:10"  # threshold masks kept: all, every:N, none
+
+    @classmethod
+    def from_config(cls, config: dict) -> QcParams:
+        track = config.get("track") or {}
+        return cls(
+            every=int(track.get("qc_every", cls.every)), masks=str(track.get("masks", cls.masks))
+        )
+
+
+def load_calibration(path: Path) -> dict:
+    """K (3x3), dist (5) and image_size (width, height) of a calibration YAML."""
+    import yaml
+
+    data = yaml.safe_load(Path(path).read_text()) or {}
+    try:
+        size = data.get("image_size") or data["size"]
+        return {
+            "K": np.array(data["K"], float).reshape(3, 3),
+            "dist": np.array(data["dist"], float).ravel(),
+            "size": (int(size[0]), int(size[1])),
+        }
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ValueError(
+            f"{path}: calibration needs K (3x3), dist and image_size ({exc!r})"
+        ) from None
+
+
+def track_camera(
+    config: dict,
+    participant: str,
+    take_dir: Path,
+    camera: str,
+    calibration: Path,
+    tracks_csv: Path,
+    masks_dir: Path,
+    qc_dir: Path,
+    participant_yaml: Path | None = None,
+) -> TrackSummary:
+    """The per-frame chain of one take and camera: frames -> blobs -> identities; writes the
+    tracks CSV, the compact masks (masks_dir/masks.npz), the QC overlays, contact sheet,
+    frames.csv and track.json (qc_dir)."""
+    from . import frames as frames_mod
+    from .blobs import BlobParams, FrameChain
+    from .config import resolve
+    from .layout import load_layout
+    from .qc import ContactSheet, FrameLog, draw_overlay, write_png
+    from .threshold import MaskWriter, Undistorter, hsv_range
+
+    cal = load_calibration(calibration)
+    undistorter = Undistorter(cal["K"], cal["dist"], cal["size"])
+    chain = FrameChain(
+        hsv_range(config, participant, participant_yaml),
+        undistorter,
+        BlobParams.from_config(config),
+    )
+    layout = load_layout(resolve(config["layout"]))
+    template = camera_template(layout, camera)
+    params, qc = TrackParams.from_config(config), QcParams.from_config(config)
+    source = frames_mod.camera_source(Path(take_dir), camera)
+    masks_dir, qc_dir = Path(masks_dir), Path(qc_dir)
+    masks_dir.mkdir(parents=True, exist_ok=True)
+    (qc_dir / "overlays").mkdir(parents=True, exist_ok=True)
+    sheet = ContactSheet()
+
+    def detect(bgr: np.ndarray) -> BlobSet:
+        blobs = chain(bgr)
+        writer.add(frame_index[0], blobs.mask)
+        return blobs
+
+    def on_frame(result: FrameResult, bgr: np.ndarray | None) -> None:
+        if bgr is None:
+            chain.lost()
+        if bgr is None or qc.every <= 0 or result.frame % qc.every:
+            return
+        overlay = draw_overlay(undistorter.image(bgr), result, template.ids, layout.ids)
+        write_png(qc_dir / "overlays" / f"{result.frame:06d}.png", overlay)
+        sheet.offer(overlay)
+
+    def numbered(stream):
+        for item in stream:
+            frame_index[0] = item[0]
+            yield item
+
+    frame_index = [0]
+    with (
+        MaskWriter(masks_dir / "masks.npz", qc.masks) as writer,
+        atomic_file(tracks_csv) as out,
+        atomic_file(qc_dir / "frames.csv") as frame_csv,
+    ):
+        out.write(CSV_HEADER + "\n")
+        frame_log = FrameLog(frame_csv, template.ids)
+        summary = track_stream(
+            numbered(frames_mod.iter_frames(source)),
+            detect,
+            template,
+            params,
+            lambda row: out.write(row + "\n"),
+            on_frame,
+            frame_log.add,
+        )
+    contact = sheet.image()
+    if contact is not None:
+        write_png(qc_dir / "contact_sheet.png", contact)
+    write_summary_json(qc_dir / "track.json", summary)
+    log.info(
+        "%s %s: %d frames, %d unreadable, %d with a wrong blob count",
+        take_dir,
+        camera,
+        summary.frames,
+        len(summary.unreadable),
+        len(summary.wrong_blob_count),
+    )
+    return summary
+
+
+def missing_inputs(
+    data_dir: str | Path, participant: str, takes: Iterable[str], cameras: Iterable[str]
+) -> list[str]:
+    """Paths a real study lacks: each take folder, and each camera's frame folder or video."""
+    from .frames import VIDEO_SUFFIXES
+
+    missing = []
+    cameras = list(cameras)
+    for take in takes:
+        take_dir = Path(data_dir) / participant / "takes" / take
+        if not take_dir.is_dir():
+            missing.append(f"{take_dir} (take folder)")
+            continue
+        for camera in cameras:
+            videos = [take_dir / f"{camera}{s}" for s in VIDEO_SUFFIXES]
+            if not (take_dir / camera).is_dir() and not any(v.is_file() for v in videos):
+                missing.append(f"{take_dir / camera} (camera folder, or {camera}.mp4|avi|mkv)")
+    return missing
