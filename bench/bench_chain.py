@@ -93,7 +93,8 @@ def main(argv: list[str] | None = None) -> int:
     cv2.setNumThreads(1)
     print(f"take {args.take_dir}  (cv2 {cv2.__version__}, 1 cv2 thread, {args.repeats} repeats)")
     print(
-        f"{'camera':8} {'frames':>6} {'decode ms':>10} {'chain ms':>9} {'ratio':>6} {'full-frame':>10}"
+        f"{'camera':8} {'frames':>6} {'decode ms':>10} {'chain ms':>9} {'ratio':>6}"
+        f" {'full-frame':>10}"
     )
     ratios = []
     for camera in args.cameras.split(","):

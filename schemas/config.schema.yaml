@@ -188,6 +188,30 @@ properties:
         exclusiveMinimum: 1
         default: 3.0
       outlier_floor_px: {type: number, exclusiveMinimum: 0, default: 0.5}
+  blobs:
+    description: marker blob detection (pixels of the raw image)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      min_area: {type: number, minimum: 0, default: 6}
+      max_area: {type: number, exclusiveMinimum: 0, default: 5000}
+      min_distance:
+        description: of two blobs closer than this (px), only the larger is kept
+        type: number
+        minimum: 0
+        default: 4
+      open_px: {type: integer, minimum: 0, default: 1}
+      roi_margin:
+        description: margin (px) of the search window around the previous frame's blobs
+        type: integer
+        minimum: 0
+        default: 32
+  masks:
+    description: which thresholded masks to keep (all, none, every:N)
+    type: string
+    pattern: "^(all|none|every:[1-9][0-9]*)$"
+    default: "every:10"
   hsv:
     $ref: "#/$defs/hsv_range"
     default: {low: [89, 90, 40], high: [160, 255, 255]}

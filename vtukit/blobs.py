@@ -216,5 +216,5 @@ class FrameChain:
         return blobs
 
     def lost(self) -> None:
-        """Forget the region of interest (after an unreadable frame): next frame is searched whole."""
+        """Forget the region of interest (after an unreadable frame): search the next one whole."""
         self._roi, self._last_count = None, 0

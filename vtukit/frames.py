@@ -170,7 +170,7 @@ def _read_oiio(path: Path) -> np.ndarray:
 
 
 def _float_to_bgr8(pixels: np.ndarray) -> np.ndarray:
-    """Float pixels (H, W[, C]) in 0..1 (RGB order) -> 8-bit BGR; values outside 0..1 are clipped."""
+    """Float pixels (H, W[, C]), RGB order, in 0..1 -> 8-bit BGR; values outside are clipped."""
     if pixels.ndim == 2:
         pixels = pixels[..., None]
     scaled = np.clip(pixels, 0.0, 1.0) * 255.0 + 0.5

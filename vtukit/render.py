@@ -1046,6 +1046,7 @@ _BOARD_BLACK, _BOARD_WHITE, _BOARD_BACKGROUND = 0.08, 0.86, 0.42
 _FULL_RAYS: OrderedDict[tuple, tuple[np.ndarray, np.ndarray]] = OrderedDict()
 
 
+_JITTER = True
 _PATTERN_SEED = 20150  # the sensor's fixed sub-sample pattern; not scene randomness
 
 
@@ -1064,8 +1065,8 @@ def _full_image_rays(camera: Camera, supersample: int) -> tuple[np.ndarray, np.n
         y = np.empty_like(x)
         for k in range(supersample**2):
             row, col = divmod(k, supersample)
-            du = (col + jitter.random((h, w))) / supersample - 0.5
-            dv = (row + jitter.random((h, w))) / supersample - 0.5
+            du = (col + (jitter.random((h, w)) if _JITTER else 0.5)) / supersample - 0.5
+            dv = (row + (jitter.random((h, w)) if _JITTER else 0.5)) / supersample - 0.5
             x[k], y[k] = _bilinear(grid, u + du + 1.0, v + dv + 1.0)
         _FULL_RAYS[key] = (x, y)
         while len(_FULL_RAYS) > 2:

@@ -1,0 +1,260 @@
+"""Marker identification and tracking: seeding, merges, drops, gaps, bad frames, accuracy."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from types import SimpleNamespace
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+
+from vtukit.config import PROJECT_DIR
+from vtukit.layout import load_layout
+from vtukit.track import (
+    FILLED,
+    MISSING,
+    SEEN,
+    GapFiller,
+    Tracker,
+    TrackError,
+    TrackParams,
+    camera_template,
+    csv_rows,
+    missing_inputs,
+    seed,
+    sort_rule,
+    track_stream,
+)
+
+LAYOUT = load_layout(PROJECT_DIR / "config" / "markers.yaml")
+
+
+def blobs(points, areas=None, half=4.0):
+    points = np.asarray(points, float).reshape(-1, 2)
+    areas = np.full(len(points), 50.0) if areas is None else np.asarray(areas, float)
+    boxes = np.column_stack([points - half, np.full((len(points), 2), 2 * half)])
+    return SimpleNamespace(undistorted=points, areas=areas, bboxes=boxes)
+
+
+def front_points(scale=4.0, shift=(320.0, 240.0)):
+    tpl = camera_template(LAYOUT, "front")
+    return tpl, tpl.points * scale + np.array(shift)
+
+
+def test_front_template_orders_markers_like_the_thesis():
+    tpl = camera_template(LAYOUT, "front")
+    assert tpl.columns[0] == (1,) and tpl.columns[1] == (2, 3) and tpl.columns[-1] == (16,)
+    assert tpl.chin == 17
+
+
+def test_left_camera_sees_commissure_leftmost_and_right_camera_mirrored():
+    left, right = camera_template(LAYOUT, "left"), camera_template(LAYOUT, "right")
+    assert left.ids[int(np.argmin(left.points[:, 0]))] == 1
+    assert right.ids[int(np.argmax(right.points[:, 0]))] == 16
+    assert left.columns[0] == (1,) and right.columns[-1] == (16,)
+
+
+def test_seed_fit_and_sort_rule_agree_on_a_shuffled_neutral_frame():
+    rng = np.random.default_rng(1)
+    tpl, uv = front_points()
+    order = rng.permutation(tpl.k)
+    shuffled = uv[order] + rng.normal(0, 0.5, uv.shape)
+    info = seed(tpl, shuffled)
+    assert info.sort_rule_agrees is True
+    np.testing.assert_array_equal(order[info.assignment], np.arange(tpl.k))
+    np.testing.assert_array_equal(sort_rule(tpl, shuffled), info.assignment)
+
+
+def test_seed_reports_a_wrong_blob_count():
+    tpl, uv = front_points()
+    info = seed(tpl, uv[:-3])
+    assert sort_rule(tpl, uv[:-3]) is None
+    assert any("14 blobs" in note and "17" in note for note in info.notes)
+    assert (info.assignment >= 0).sum() == 14
+
+
+def run(tpl, frames):
+    tracker = Tracker(tpl, TrackParams())
+    return [tracker.step(n, b) for n, b in enumerate(frames)]
+
+
+def test_two_markers_merging_and_parting_never_swap():
+    """Markers 2 and 3 (one column) close in, share one blob for 5 frames, then part."""
+    tpl, uv = front_points()
+    i2, i3 = tpl.ids.index(2), tpl.ids.index(3)
+    frames = [blobs(uv)]
+    gap = uv[i3, 1] - uv[i2, 1]
+    for f in range(1, 20):
+        cur = uv.copy()
+        closing = min(f, 19 - f, 6) / 6  # 0 -> 1 (touching) -> 0
+        cur[i2, 1] += closing * gap * 0.5 - 0.5 * closing
+        cur[i3, 1] -= closing * gap * 0.5 - 0.5 * closing
+        if closing >= 1:
+            keep = [m for m in range(tpl.k) if m != i3]
+            pts = cur[keep]
+            area = np.full(len(keep), 50.0)
+            area[keep.index(i2)] = 100.0
+            pts[keep.index(i2)] = (cur[i2] + cur[i3]) / 2
+            frames.append(blobs(pts, area, half=6))
+        else:
+            frames.append(blobs(cur))
+    results = run(tpl, frames)
+    merged_frames = [r.frame for r in results if r.merged]
+    assert merged_frames == [6, 7, 8, 9, 10, 11, 12, 13]
+    for r in results:
+        if r.frame in merged_frames:
+            assert r.status[i2] == r.status[i3] == MISSING
+        else:
+            assert r.status[i2] == r.status[i3] == SEEN
+            assert r.uv[i2, 1] < r.uv[i3, 1]  # upper stays upper: no swap
+
+
+def test_crossing_markers_keep_their_ids():
+    """Two markers pass each other (moving in opposite directions): constant velocity."""
+    tpl, uv = front_points(scale=6.0)
+    i, j = tpl.ids.index(2), tpl.ids.index(4)
+    start_i, start_j = uv[i].copy(), uv[j].copy()
+    frames = []
+    for f in range(30):
+        cur = uv.copy()
+        t = f / 29
+        cur[i] = start_i + t * (start_j - start_i) + [0, 12 * np.sin(np.pi * t)]
+        cur[j] = start_j + t * (start_i - start_j) - [0, 12 * np.sin(np.pi * t)]
+        frames.append(blobs(cur))
+    results = run(tpl, frames)
+    for r, b in zip(results, frames, strict=True):
+        if r.status[i] == SEEN:
+            np.testing.assert_allclose(r.uv[i], b.undistorted[i])
+        if r.status[j] == SEEN:
+            np.testing.assert_allclose(r.uv[j], b.undistorted[j])
+    assert sum(r.status[i] == SEEN for r in results) >= 26
+
+
+def test_dropped_blob_is_missing_then_reacquired_and_filled():
+    tpl, uv = front_points()
+    i5 = tpl.ids.index(5)
+    drift = np.array([0.8, 0.3])
+    frames = []
+    for f in range(12):
+        cur = uv + f * drift
+        frames.append(blobs(np.delete(cur, i5, axis=0)) if f in (4, 5, 6) else blobs(cur))
+    results = run(tpl, frames)
+    assert [r.status[i5] for r in results[3:8]] == [SEEN, MISSING, MISSING, MISSING, SEEN]
+    np.testing.assert_allclose(results[7].uv[i5], uv[i5] + 7 * drift)
+    filler = GapFiller(tpl.k, 3)
+    done = [d for r in results for d in filler.push(r)] + filler.flush()
+    assert [d.frame for d in done] == list(range(12))
+    assert [d.status[i5] for d in done[4:7]] == [FILLED] * 3
+    np.testing.assert_allclose(done[5].uv[i5], uv[i5] + 5 * drift, atol=1e-9)
+    rows = list(csv_rows(done[5], tpl.ids))
+    u, v = uv[i5] + 5 * drift
+    assert rows[i5] == f"5,5,{u:.4f},{v:.4f},,filled"  # interpolated: no area
+
+
+def test_gap_longer_than_allowed_stays_missing():
+    filler = GapFiller(1, 2)
+    results = [
+        SimpleNamespace(frame=f, status=[SEEN if f in (0, 4) else MISSING], uv=np.zeros((1, 2)))
+        for f in range(5)
+    ]
+    done = [d for r in results for d in filler.push(r)] + filler.flush()
+    assert [d.status[0] for d in done] == [SEEN, MISSING, MISSING, MISSING, SEEN]
+
+
+def test_unreadable_frame_is_reported_or_fails_by_config():
+    tpl, uv = front_points()
+    frames = [
+        (0, "000000", uv, None),
+        (1, "000001", None, "000001.png: truncated PNG"),
+        (2, "000002", uv, None),
+    ]
+    rows: list[str] = []
+    summary = track_stream(frames, blobs, tpl, TrackParams(), rows.append)
+    frame1 = [r for r in rows if r.startswith("1,")]
+    assert len(frame1) == tpl.k and all(r.endswith(",,,,missing") for r in frame1)
+    assert summary.unreadable[0]["frame"] == 1 and "truncated" in summary.unreadable[0]["error"]
+    with pytest.raises(TrackError, match="truncated"):
+        track_stream(frames, blobs, tpl, TrackParams(on_bad_frame="fail"), rows.append)
+
+
+def test_missing_inputs_name_the_paths(tmp_path):
+    (tmp_path / "P1" / "takes" / "t1" / "front").mkdir(parents=True)
+    (tmp_path / "P1" / "takes" / "t1" / "left.mp4").write_bytes(b"")
+    missing = missing_inputs(tmp_path, "P1", ["t1", "t2"], ["front", "left", "right"])
+    assert missing == [
+        f"{tmp_path}/P1/takes/t1/right (camera folder, or right.mp4|avi|mkv)",
+        f"{tmp_path}/P1/takes/t2 (take folder)",
+    ]
+
+
+# ----------------------------------------------------------------------------- accuracy
+
+
+def truth_pixels(root: Path, take: str, camera: str):
+    cams = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
+    rows = list(csv.DictReader((root / f"truth/T01/takes/{take}/pixels_{camera}.csv").open()))
+    n = max(int(r["frame"]) for r in rows) + 1
+    uv, area = np.full((n, 17, 2), np.nan), np.zeros((n, 17))
+    for r in rows:
+        f, m = int(r["frame"]), int(r["marker"]) - 1
+        area[f, m] = float(r["area"])
+        if r["u"]:
+            uv[f, m] = float(r["u"]), float(r["v"])
+    K, dist = np.array(cams[camera]["K"]), np.array(cams[camera]["dist"])
+    flat = uv.reshape(-1, 1, 2)
+    ok = ~np.isnan(flat[:, 0, 0])
+    out = np.full_like(flat, np.nan)
+    out[ok] = cv2.undistortPoints(flat[ok], K, dist, P=K)
+    return out.reshape(n, 17, 2), area, cams[camera]
+
+
+def separated(uv: np.ndarray, area: np.ndarray) -> np.ndarray:
+    """Visible markers whose discs (radius from the visible area) touch no other visible one."""
+    radius = np.sqrt(area / np.pi)
+    d = np.linalg.norm(uv[:, None] - uv[None], axis=-1)
+    touching = d < (radius[:, None] + radius[None]) + 1.0
+    np.fill_diagonal(touching, False)
+    return ~np.isnan(uv[:, 0]) & ~np.nan_to_num(touching).any(1)
+
+
+@pytest.mark.parametrize("camera", ["front", "left", "right"])
+def test_tiny_study_accuracy(tiny_study, tmp_path, camera):
+    config, root = tiny_study
+    from vtukit.track import read_tracks, track_camera
+
+    truth, area, cam = truth_pixels(root, "w_map_1", camera)
+    calibration = tmp_path / "cal.yaml"
+    calibration.write_text(
+        yaml.safe_dump({"K": cam["K"], "dist": cam["dist"], "image_size": cam["size"]})
+    )
+    out = tmp_path / "tracks.csv"
+    track_camera(
+        config,
+        "T01",
+        root / "raw/T01/takes/w_map_1",
+        camera,
+        calibration,
+        out,
+        tmp_path / "masks",
+        tmp_path / "qc",
+    )
+    tracks = read_tracks(out)
+    ids = camera_template(LAYOUT, camera).ids
+    swaps = found = wanted = 0
+    for f in range(len(truth)):
+        sep = separated(truth[f], area[f])
+        for m in ids:
+            row = (tracks["frame"] == f) & (tracks["marker"] == m)
+            status, u, v = tracks["status"][row][0], tracks["u"][row][0], tracks["v"][row][0]
+            if sep[m - 1]:
+                wanted += 1
+                found += status == SEEN
+            if status == SEEN and sep[m - 1]:
+                d = np.linalg.norm(truth[f] - [u, v], axis=1)
+                swaps += int(np.nanargmin(d) != m - 1)
+    assert swaps == 0
+    assert found >= 0.995 * wanted
+    assert wanted >= (17 * len(truth) if camera == "front" else len(truth) * 3)
