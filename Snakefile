@@ -17,10 +17,12 @@ validate(config, "schemas/config.schema.yaml")
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/calibrate.smk"
+include: "workflow/rules/track.smk"
 
 
 rule all:
+    default_target: True
     input:
         simulated_outputs(),
         calibration_outputs(),
-    default_target: True
+        track_outputs(),

@@ -207,11 +207,47 @@ properties:
         type: integer
         minimum: 0
         default: 32
-  masks:
-    description: which thresholded masks to keep (all, none, every:N)
-    type: string
-    pattern: "^(all|none|every:[1-9][0-9]*)$"
-    default: "every:10"
+  track:
+    description: marker identification, tracking and QC
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      gate_px:
+        description: largest move (undistorted px) between frames the assignment accepts
+        type: number
+        exclusiveMinimum: 0
+        default: 40
+      damping:
+        description: share of the last velocity used to predict the next position
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.5
+      merge_margin_px:
+        description: how far outside a blob's box another marker's prediction may lie and still share it
+        type: number
+        minimum: 0
+        default: 2.0
+      fill_gaps:
+        description: fill gaps of at most this many frames by interpolation (status filled); 0 = never
+        type: integer
+        minimum: 0
+        default: 0
+      on_bad_frame:
+        description: an unreadable frame -> all markers missing and reported in QC, or the job fails
+        enum: [missing, fail]
+        default: missing
+      qc_every:
+        description: a colour-labelled QC overlay every Nth frame (0 = none)
+        type: integer
+        minimum: 0
+        default: 10
+      masks:
+        description: thresholded masks kept per take and camera (all, none, every:N)
+        type: string
+        pattern: "^(all|none|every:[1-9][0-9]*)$"
+        default: "every:10"
   hsv:
     $ref: "#/$defs/hsv_range"
     default: {low: [89, 90, 40], high: [160, 255, 255]}

@@ -6,6 +6,7 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 
 from vtukit.config import ID_PATTERN
 from vtukit.study import participant_takes, take_spec
+from vtukit.track import missing_inputs
 
 DATA = config["data_dir"]
 TRUTH = config["truth_dir"]
@@ -21,9 +22,66 @@ wildcard_constraints:
     camera=ID_PATTERN,
 
 
+ENV = "../envs/vtu.yaml"
+
+
 def log_path(rule_name, *parts):
-    return f"{RESULTS}/logs/{rule_name}/" + "/".join(parts) + ".log"
+    return str(Path(RESULTS, "logs", rule_name, *parts)) + ".log"
 
 
 def bench_path(rule_name, *parts):
-    return f"{RESULTS}/benchmarks/{rule_name}/" + "/".join(parts) + ".tsv"
+    return str(Path(RESULTS, "benchmarks", rule_name, *parts)) + ".tsv"
+
+
+def simulated_outputs():
+    if not config["simulate"]["enabled"]:
+        return []
+    outputs = []
+    for p in PARTICIPANTS:
+        outputs += [f"{DATA}/{p}/calibration", f"{DATA}/{p}/participant.yaml"]
+        outputs += [f"{DATA}/{p}/takes/{t}" for t in TAKES[p]]
+    return outputs
+
+
+def calibration_outputs():
+    return [
+        f"{RESULTS}/{p}/calibration/{c}.yaml" for p in PARTICIPANTS for c in CAMERAS
+    ]
+
+
+def calibration_input(wildcards):
+    """The participant's calibration folder (the script picks the camera inside it): with the
+    simulator on, a directory output of simulate_calibration; else it must exist already.
+    """
+    folder = Path(DATA) / wildcards.participant / "calibration"
+    if not config["simulate"]["enabled"] and not (folder / wildcards.camera).is_dir():
+        raise ValueError(
+            f"{folder / wildcards.camera}: calibration folder does not exist"
+        )
+    return str(folder)
+
+
+def track_outputs():
+    """Every tracks CSV and every take's QC summary (for rule all)."""
+    outputs = []
+    for p in PARTICIPANTS:
+        check_track_inputs(p)
+        for t in TAKES[p]:
+            outputs += [f"{RESULTS}/{p}/tracks/{t}/{c}.csv" for c in CAMERAS]
+            outputs.append(f"{RESULTS}/{p}/qc/{t}/summary.yaml")
+    return outputs
+
+
+def check_track_inputs(participant):
+    """A real study (simulate off) must bring every take and camera folder: fail at DAG
+    construction naming the paths. With the simulator on, the DAG produces them."""
+    if config["simulate"]["enabled"]:
+        return
+    missing = missing_inputs(DATA, participant, TAKES[participant], CAMERAS)
+    if missing:
+        raise ValueError("missing raw input:\n  " + "\n  ".join(missing))
+
+
+def participant_yaml(wildcards):
+    path = f"{DATA}/{wildcards.participant}/participant.yaml"
+    return [path] if config["simulate"]["enabled"] or Path(path).is_file() else []

@@ -2,16 +2,6 @@
 # simulate.enabled is true. A real study leaves it off and brings its own data_dir.
 
 
-def simulated_outputs():
-    if not config["simulate"]["enabled"]:
-        return []
-    outputs = []
-    for p in PARTICIPANTS:
-        outputs += [f"{DATA}/{p}/calibration", f"{DATA}/{p}/participant.yaml"]
-        outputs += [f"{DATA}/{p}/takes/{t}" for t in TAKES[p]]
-    return outputs
-
-
 if config["simulate"]["enabled"]:
 
     rule simulate_calibration:
@@ -21,16 +11,18 @@ if config["simulate"]["enabled"]:
             cameras=f"{TRUTH}/{{participant}}/cameras.yaml",
             views=f"{TRUTH}/{{participant}}/calibration.yaml",
             speaker=f"{TRUTH}/{{participant}}/speaker.yaml",
-        params:
-            truth_dir=lambda w: f"{TRUTH}/{w.participant}",
         log:
             log_path("simulate_calibration", "{participant}"),
         benchmark:
             bench_path("simulate_calibration", "{participant}")
+        conda:
+            ENV
         threads: 1
         resources:
             mem_mb=1000,
             runtime=30,
+        params:
+            truth_dir=lambda w: f"{TRUTH}/{w.participant}",
         script:
             "../../scripts/simulate_calibration.py"
 
@@ -38,16 +30,18 @@ if config["simulate"]["enabled"]:
         output:
             raw=directory(f"{DATA}/{{participant}}/takes/{{take}}"),
             truth=directory(f"{TRUTH}/{{participant}}/takes/{{take}}"),
-        params:
-            spec=lambda w: take_spec(config, w.take),
         log:
             log_path("simulate_take", "{participant}", "{take}"),
         benchmark:
             bench_path("simulate_take", "{participant}", "{take}")
+        conda:
+            ENV
         threads: 1
         resources:
             mem_mb=1000,
             runtime=30,
+        params:
+            spec=lambda w: take_spec(config, w.take),
         script:
             "../../scripts/simulate_take.py"
 
