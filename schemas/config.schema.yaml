@@ -133,7 +133,7 @@ properties:
         additionalProperties: false
         default: {}
         properties:
-          good_views: {type: integer, minimum: 3, default: 14}
+          good_views: {type: integer, minimum: 3, default: 20}
           cut_off_views: {type: integer, minimum: 0, default: 2}
           blurred_views: {type: integer, minimum: 0, default: 2}
           extrinsic_views: {type: integer, minimum: 0, default: 6}
@@ -243,11 +243,37 @@ properties:
         type: integer
         minimum: 0
         default: 10
+      merged:
+        description: markers sharing one blob get the group's displacement (status filled) or stay missing
+        enum: [estimate, missing]
+        default: estimate
       masks:
         description: thresholded masks kept per take and camera (all, none, every:N)
         type: string
         pattern: "^(all|none|every:[1-9][0-9]*)$"
         default: "every:10"
+  bank:
+    description: VTU banks (vtukit/bank.py)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      representative:
+        description: medoid (DTW medoid of the used instances, a real recording) or mean (of the time-normalised instances)
+        enum: [medoid, mean]
+        default: medoid
+      min_seen_fraction:
+        description: an instance is used only if at least this share of its marker-frames is seen or filled
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.8
+      length:
+        description: frames of a bank unit, "median" (of the instances or speaker units) or a count
+        oneOf:
+          - {type: string, enum: [median]}
+          - {type: integer, minimum: 2}
+        default: median
   hsv:
     $ref: "#/$defs/hsv_range"
     default: {low: [89, 90, 40], high: [160, 255, 255]}

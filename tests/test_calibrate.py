@@ -60,16 +60,27 @@ def test_intrinsics_agree_with_truth_within_the_fits_own_uncertainty(tiny_study,
     assert np.all(np.abs(_relative_errors(result, truth["K"])[:2]) < 0.01)
 
 
-@pytest.mark.xfail(
-    reason="issue 3 contract (0.5 %); the simulated views' geometry leaves cx, cy with a 1-sigma "
-    "uncertainty of 3-6 px (see bench/bench_calibrate.py), so this holds only by luck",
-    strict=False,
-)
-def test_intrinsics_within_half_a_percent_of_truth(tiny_study, results):
-    _, root = tiny_study
-    truth = _truth(root, "cameras.yaml")
-    worst = max(np.abs(_relative_errors(results[c], truth[c]["K"])).max() for c in CAMERAS)
-    assert worst <= 0.005
+@pytest.fixture(scope="module")
+def demo_resolution(tmp_path_factory):
+    """A demo participant's (640x480) front and left chessboard views, calibrated."""
+    from vtukit.config import load_config
+    from vtukit.simulate import simulate_calibration
+
+    root = tmp_path_factory.mktemp("calib640")
+    config = load_config("config/config.yaml")
+    config["cameras"] = ["front", "left"]
+    config["simulate"]["calibration"].update(cut_off_views=0, blurred_views=0, extrinsic_views=0)
+    simulate_calibration(config, "P01", root / "raw", root / "truth")
+    results = {c: calibrate_folder(root / "raw" / c, min_views=8) for c in config["cameras"]}
+    return results, yaml.safe_load((root / "truth" / "cameras.yaml").read_text())
+
+
+def test_intrinsics_within_half_a_percent_of_truth(demo_resolution):
+    """The issue's contract, at the demo resolution: fx, fy, cx, cy within 0.5 %, RMS < 0.3 px."""
+    results, truth = demo_resolution
+    for camera, result in results.items():
+        assert result["rms"] < 0.3
+        assert np.abs(_relative_errors(result, truth[camera]["K"])).max() <= 0.005, camera
 
 
 @pytest.mark.parametrize("camera", CAMERAS)

@@ -65,3 +65,44 @@ def test_bad_config_key_stops_the_run_and_names_the_key(tmp_path):
     result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
     assert result.returncode != 0
     assert "resolutoin" in result.stdout + result.stderr
+
+
+def test_tracks_agree_with_the_simulator_truth(workdir):
+    """End to end through snakemake: calibration, threshold, blobs, identities -> tracks CSV."""
+    import csv
+
+    import cv2
+    import numpy as np
+
+    cameras = yaml.safe_load((workdir / "truth/T01/cameras.yaml").read_text())
+    for name, cam in cameras.items():
+        calib = yaml.safe_load((workdir / f"results/T01/calibration/{name}.yaml").read_text())
+        fx_true, fx = cam["K"][0][0], calib["K"][0][0]
+        assert abs(fx - fx_true) / fx_true < 0.01
+        with (workdir / f"truth/T01/takes/w_map_1/pixels_{name}.csv").open() as handle:
+            truth = {(r["frame"], r["marker"]): r for r in csv.DictReader(handle)}
+        with (workdir / f"results/T01/tracks/w_map_1/{name}.csv").open() as handle:
+            rows = [r for r in csv.DictReader(handle) if r["status"] == "seen"]
+        assert rows
+        K, dist = np.array(cam["K"]), np.array(cam["dist"])
+        truth_uv = np.array([[float(truth[r["frame"], r["marker"]]["u"] or "nan"),
+                              float(truth[r["frame"], r["marker"]]["v"] or "nan")] for r in rows])
+        assert not np.isnan(truth_uv).any(), "a marker reported seen that the truth says is hidden"
+        expected = cv2.undistortPoints(truth_uv.reshape(-1, 1, 2), K, dist, P=K).reshape(-1, 2)
+        tracked = np.array([[float(r["u"]), float(r["v"])] for r in rows])
+        error = np.linalg.norm(tracked - expected, axis=1)
+        # a swapped identity would put a seen marker several pixels from its own truth
+        assert np.median(error) < 0.3 and np.percentile(error, 99) < 1.5, name
+    summary = yaml.safe_load((workdir / "results/T01/qc/w_map_1/summary.yaml").read_text())
+    assert summary
+
+
+def test_missing_take_folder_is_an_error_at_dag_construction(workdir, tmp_path):
+    config = yaml.safe_load(TINY.read_text())
+    config["simulate"]["enabled"] = False
+    config["data_dir"] = str(workdir / "raw")
+    config["takes"] = ["w_map_1", "no_such_take"]
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
+    assert result.returncode != 0
+    assert "no_such_take" in result.stdout + result.stderr

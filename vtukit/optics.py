@@ -3,6 +3,13 @@
 World = the head frame of config/markers.yaml (mm, y up, z towards the front camera). A camera's
 (rvec, tvec) map world points into OpenCV camera coordinates (x right, y down, z forward), and
 pixels follow OpenCV's convention (the centre of the top-left pixel is (0, 0)).
+
+Rig config (build_rig): `resolution: [640, 480]`, `jitter: true` (default for every camera) and
+`cameras: {name: {azimuth_deg, distance_mm, focal_px, dist, jitter}}` (default: front 0, left
+-90, right 90). A camera sits `distance_mm` from AIM_POINT_MM at its azimuth (0 = on +z looking
+along -z; -90 = at x < 0, the front camera's image-left side, looking along +x; +90 = at x > 0),
+aims at AIM_POINT_MM with image up = world +y. `dist` (k1 k2 p1 p2 k3) defaults to a random lens
+(random_distortion); `jitter` moves position, aim, roll and principal point a little.
 """
 
 from __future__ import annotations
@@ -14,20 +21,27 @@ import cv2
 import numpy as np
 
 DEFAULT_RESOLUTION = (640, 480)
-DEFAULT_CAMERAS = {"front": {"azimuth_deg": 0.0}, "left": {"azimuth_deg": -90.0}, "right": {"azimuth_deg": 90.0}}
+DEFAULT_CAMERAS = {
+    "front": {"azimuth_deg": 0.0},
+    "left": {"azimuth_deg": -90.0},
+    "right": {"azimuth_deg": 90.0},
+}
 DEFAULT_DISTANCE_MM = 300.0
-DEFAULT_FOCAL_PX = 1400.0  # a 50 mm mouth spans ~233 px at 300 mm; the lips+chin region fits every view
+# A 50 mm mouth spans ~217 px at 300 mm. Not more: a side camera sees the near cheek of the
+# lips + chin region (x in [-45, 45], y in [-55, 30] mm) from ~255 mm, where its 85 mm height
+# fills the 480 px frame with 5 px to spare under the worst-case jitter below.
+DEFAULT_FOCAL_PX = 1300.0
 AIM_POINT_MM = np.array([0.0, -12.0, 0.0])  # centre of the lips + chin region
 UNDISTORT_CRITERIA = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 40, 1e-12)
 
 # Per-participant set-up variation (standard deviations, clipped at 2 sigma).
 JITTER_POSITION_MM = 1.5
-JITTER_AIM_MM = 1.0  # ~0.2 deg at 300 mm
+JITTER_AIM_MM = 2.0  # moves the aim point: ~0.4 deg at 300 mm, at most ~0.8 deg
 JITTER_ROLL_DEG = 0.3
 JITTER_PRINCIPAL_PX = 2.5
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Camera:
     name: str
     K: np.ndarray  # (3, 3)
@@ -38,8 +52,8 @@ class Camera:
     R: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        for name in ("K", "dist", "rvec", "tvec"):
-            value = np.array(getattr(self, name), dtype=float)
+        for name, shape in (("K", (3, 3)), ("dist", (5,)), ("rvec", (3,)), ("tvec", (3,))):
+            value = np.array(getattr(self, name), dtype=float).reshape(shape)
             value.setflags(write=False)
             object.__setattr__(self, name, value)
         object.__setattr__(self, "size", (int(self.size[0]), int(self.size[1])))
@@ -129,7 +143,7 @@ class Camera:
 
 
 def look_at_rotation(position: np.ndarray, target: np.ndarray, roll_deg: float = 0.0) -> np.ndarray:
-    """World->camera rotation for a camera at `position` looking at `target`, image up = world +y."""
+    """World->camera rotation of a camera at `position` aimed at `target`, image up = world +y."""
     forward = np.asarray(target, float) - np.asarray(position, float)
     forward /= np.linalg.norm(forward)
     down = np.array([0.0, -1.0, 0.0])
@@ -145,7 +159,7 @@ def look_at_rotation(position: np.ndarray, target: np.ndarray, roll_deg: float =
 
 
 def azimuth_direction(azimuth_deg: float) -> np.ndarray:
-    """Unit vector from the aim point towards a camera at this azimuth (0 = +z, -90 = -x, +90 = +x)."""
+    """Unit vector from the aim point to a camera at this azimuth (0: +z, -90: -x, +90: +x)."""
     a = np.deg2rad(azimuth_deg)
     return np.array([np.sin(a), 0.0, np.cos(a)])
 

@@ -4,14 +4,17 @@ Face: a height field z(x, y) over the head frame (mm) with lips, chin and a nose
 passes exactly through the markers' neutral positions; it deforms with the markers through an
 interpolating, normalised Gaussian RBF (upper-lip skin follows the upper markers, lower lip and
 jaw the lower markers and the chin; the band between the lips stretches into a dark opening).
-It is drawn as a triangle mesh (painter's order, one cv2.fillConvexPoly per triangle into a
-triangle-id buffer, then per-pixel interpolation of neutral coordinates and shading).
+It is drawn as a grid mesh: front-facing cells far to near (painter's algorithm), one
+cv2.fillConvexPoly per cell (or per triangle where a cell's image is not convex) into a
+patch-id buffer, then per-pixel interpolation of shading and of neutral coordinates, which
+decide skin, vermilion or mouth colour.
 
 Markers: hemispherical domes (radius layout.radius_mm) centred on the skin, oriented along the
 deformed skin normal, ray cast exactly on a supersample x supersample grid per pixel. A sample
 shows marker i when its ray's first hit on sphere i lies on the outer half (above the tangent
 plane) and is nearer than the face (within DEPTH_MARGIN_MM) and than every other marker.
-Pixel colour = coverage-weighted mix of the marker's shaded samples and the face.
+Pixel colour = coverage-weighted mix of the marker colour (shaded at the mean hit point of the
+pixel's samples: Lambert + ambient + a mild specular) and the face.
 
 Truth: `centroid_uv` is the mean position of the marker's visible samples (distorted pixels,
 OpenCV convention: pixel centres at integers); `projected_uv` is cv2.projectPoints of the dome
@@ -35,6 +38,7 @@ from .layout import MarkerLayout
 from .optics import Camera
 
 MIN_VISIBLE_AREA_PX = 6.0
+MAX_BOARD_TILT_DEG = 50.0
 DEPTH_MARGIN_MM = 0.35  # skin this close behind a dome sample does not hide it
 TOUCH_COVERAGE = 0.25  # pixels at least this covered count when deciding if two blobs touch
 LENS_PSF_SIGMA_PX = 0.6  # chessboard views: the lens's blur, so printed edges are never aliased
@@ -51,6 +55,8 @@ DEFAULT_APPEARANCE: dict[str, Any] = {
         {"direction": [-1.0, 0.3, 0.4], "intensity": 0.25},
         {"direction": [1.0, 0.3, 0.4], "intensity": 0.25},
     ],
+    "marker_ambient": 0.6,
+    "marker_diffuse": 0.5,
     "marker_specular": 0.22,
 }
 
@@ -80,19 +86,24 @@ _LIP_COLOUR_MARGIN_MM = 2.6  # vermilion colour extends this far beyond the mark
 _MOUTH_BAND_HALF_MM = 0.3  # half height of the dark line between the closed lips
 _BAND_ROWS = 5
 _RBF_SIGMA_MM = 7.0
-_FALLOFF = {"upper": (3.0, 9.0), "lower": (4.0, 16.0)}  # (flat radius, Gaussian sigma) mm
+# Beyond the hull of its markers a field fades: (flat margin, Gaussian sigma) in mm.
+_FALLOFF = {"upper": (1.0, 7.0), "lower": (2.0, 14.0)}
 _CAVITY_DEPTH = 0.6  # the stretched band recedes by this fraction of the lip gap ...
 _CAVITY_MAX_MM = 4.0  # ... but no deeper than the teeth, so side views cannot see across it
 
 
 @dataclass
 class Rendered:
+    """One rendered frame and its pixel truth (marker index order of the layout)."""
+
     image: np.ndarray  # float32 (H, W, 3) BGR in [0, 1], sensor noise included
     projected_uv: np.ndarray  # (n, 2) projection of the dome centres
     centroid_uv: np.ndarray  # (n, 2) centroid of the visible region, NaN when not visible
     visible: np.ndarray  # (n,) bool, visible area >= MIN_VISIBLE_AREA_PX
     area_px: np.ndarray  # (n,) visible area in pixels
-    touching: tuple[tuple[int, int], ...] = field(default=())  # index pairs whose blobs touch
+    # visible index pairs (i < j) whose >= TOUCH_COVERAGE pixels are 8-connected: a threshold
+    # detector sees them as one blob
+    touching: tuple[tuple[int, int], ...] = field(default=())
 
 
 # ----------------------------------------------------------------------------- face shape
@@ -188,8 +199,9 @@ class _FaceShape:
         self.fix_weights = np.linalg.solve(kernel, residual)
 
     def _fix_kernel(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        d2 = (x[..., None] - self.fix_points[:, 0]) ** 2 + (y[..., None] - self.fix_points[:, 1]) ** 2
-        return np.exp(-0.5 * d2 / self.fix_sigma**2)
+        dx = x[..., None] - self.fix_points[:, 0]
+        dy = y[..., None] - self.fix_points[:, 1]
+        return np.exp(-0.5 * (dx**2 + dy**2) / self.fix_sigma**2)
 
     def _uncorrected(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         return self.base(x, y) + self.lips(x, y)
@@ -266,6 +278,38 @@ def _normalised_rbf(points: np.ndarray, centres: np.ndarray, sigma: float) -> np
     return w / w.sum(-1, keepdims=True)
 
 
+def _turn(o: tuple, a: tuple, b: tuple) -> float:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def _convex_hull(points: np.ndarray) -> np.ndarray:
+    """Counter-clockwise hull vertices (k, 2) of 2-D points (monotone chain)."""
+    pts = sorted(map(tuple, np.asarray(points, float)))
+
+    def chain(seq: list) -> list:
+        out: list = []
+        for p in seq:
+            while len(out) >= 2 and _turn(out[-2], out[-1], p) <= 0:
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = chain(pts), chain(pts[::-1])
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def _distance_outside(hull: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Distance from each point to a convex polygon, 0 inside it."""
+    a, b = hull, np.roll(hull, -1, axis=0)
+    edge = b - a  # (k, 2)
+    rel = points[:, None, :] - a  # (m, k, 2)
+    cross = edge[:, 0] * rel[..., 1] - edge[:, 1] * rel[..., 0]
+    inside = (cross >= 0).all(1)
+    t = np.clip((rel * edge).sum(-1) / (edge**2).sum(-1), 0.0, 1.0)
+    nearest = np.linalg.norm(rel - t[..., None] * edge, axis=-1).min(1)
+    return np.where(inside, 0.0, nearest)
+
+
 class _Deformer:
     """Linear map from marker displacements (n, 3) to the displacement of any neutral point."""
 
@@ -280,14 +324,17 @@ class _Deformer:
         self.inverse = {
             g: np.linalg.inv(_normalised_rbf(c, c, _RBF_SIGMA_MM)) for g, c in self.centres.items()
         }
+        self.hulls = {g: _convex_hull(c[:, :2]) for g, c in self.centres.items()}
 
     def group_weights(self, points: np.ndarray, group: str) -> np.ndarray:
-        """(m, n) rows: displacement of each point = rows @ marker displacements, one group."""
+        """(m, n) rows: displacement of each point = rows @ marker displacements, one group.
+        The normalised RBF reproduces a common motion exactly inside the markers' hull (x, y)
+        and fades to nothing outside it."""
         centres = self.centres[group]
         rows = _normalised_rbf(points, centres, _RBF_SIGMA_MM) @ self.inverse[group]
-        nearest = np.sqrt(((points[:, None, :] - centres) ** 2).sum(-1)).min(1)
+        outside = _distance_outside(self.hulls[group], points[:, :2])
         flat, sigma = _FALLOFF[group]
-        falloff = np.exp(-0.5 * (np.maximum(nearest - flat, 0.0) / sigma) ** 2)
+        falloff = np.exp(-0.5 * (np.maximum(outside - flat, 0.0) / sigma) ** 2)
         out = np.zeros((len(points), self.n))
         out[:, self.groups[group]] = rows * falloff[:, None]
         return out
@@ -325,7 +372,7 @@ def _subsample_offsets(supersample: int) -> np.ndarray:
     return (np.arange(supersample) + 0.5) / supersample - 0.5
 
 
-def sample_rays(
+def _sample_rays(
     camera: Camera, window: tuple[int, int, int, int], supersample: int
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Sub-pixel samples of pixels [u0, u1) x [v0, v1): sample u (columns), sample v (rows) and
@@ -340,11 +387,6 @@ def sample_rays(
     us = (np.arange(u0, u1)[:, None] + offsets).ravel()
     vs = (np.arange(v0, v1)[:, None] + offsets).ravel()
     return us, vs, ideal
-
-
-def _block_sum(values: np.ndarray, supersample: int) -> np.ndarray:
-    h, w = values.shape[0] // supersample, values.shape[1] // supersample
-    return values.reshape(h, supersample, w, supersample, *values.shape[2:]).sum((1, 3))
 
 
 # ----------------------------------------------------------------------------- the scene
@@ -394,7 +436,9 @@ def _convex(uv: np.ndarray, quads: np.ndarray) -> np.ndarray:
     """Quads whose image is a convex polygon turning the front-facing way at every corner."""
     p = uv[quads]  # (q, 4, 2)
     e = np.roll(p, -1, axis=1) - p
-    turn = e[:, :, 0] * np.roll(e, -1, axis=1)[:, :, 1] - e[:, :, 1] * np.roll(e, -1, axis=1)[:, :, 0]
+    turn = (
+        e[:, :, 0] * np.roll(e, -1, axis=1)[:, :, 1] - e[:, :, 1] * np.roll(e, -1, axis=1)[:, :, 0]
+    )
     return (turn > 1e-4).all(1)
 
 
@@ -413,7 +457,7 @@ _NOISE_TABLE = None
 
 def add_sensor_noise(image: np.ndarray, sigma: float, rng: np.random.Generator) -> None:
     """Gaussian noise per pixel and channel, in place, then clip to [0, 1]. Sampled by inverse
-    transform from 16-bit uniforms (twice as fast as rng.standard_normal; tails cut at 4.3 sigma)."""
+    transform of 16-bit uniforms (twice as fast as rng.standard_normal; tails cut at 4.3 sd)."""
     global _NOISE_TABLE
     if sigma > 0:
         if _NOISE_TABLE is None:
@@ -479,7 +523,7 @@ class FaceScene:
         self.weights = self.deformer.weights(self.p0, lower_share.ravel())
         self.quads = _grid_quads(rows, cols)
         self.triangles = _quad_triangles(self.quads)
-        self.neutral_normals = self._surface_normals(self.p0)
+        self.neutral_normals = self._surface_normals(self.p0, np.array([0.0, 0.0, 1.0]))
         self._build_mouth(band, lens, lower_share)
         self._build_lip_lookup()
 
@@ -490,7 +534,7 @@ class FaceScene:
         part sharply along the mouth band; beyond them the cheek blends the two fields over a
         band widening with the distance from the corner, so the skin stretches, never tears."""
         beyond = np.maximum(self.shape.corner_left[0] - x, x - self.shape.corner_right[0])
-        width = np.maximum(0.6 * beyond, 0.3)
+        width = 0.5 + 1.5 * beyond
         blend = _smoothstep(0.5 - (y - line) / (2.0 * width))
         return np.where(beyond > 0, blend, np.broadcast_to(inside, x.shape))
 
@@ -539,7 +583,9 @@ class FaceScene:
         self.frame_points = points
         self.frame_weights = weights.reshape(self.layout.n, 4, self.layout.n)
 
-    def _surface_normals(self, vertices: np.ndarray) -> np.ndarray:
+    def _surface_normals(self, vertices: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+        """Unit vertex normals of the grid; `fallback` where the grid is degenerate (the
+        coincident rows of the closed mouth band)."""
         grid = vertices.reshape(*self.grid_shape, 3)
         along_x = np.gradient(grid, axis=1)
         along_up = -np.gradient(grid, axis=0)  # rows run from the top down
@@ -547,8 +593,7 @@ class FaceScene:
         norm = np.linalg.norm(normal, axis=1, keepdims=True)
         degenerate = norm[:, 0] < 1e-9
         normal = normal / np.maximum(norm, 1e-12)
-        fallback = getattr(self, "neutral_normals", None)
-        normal[degenerate] = (0.0, 0.0, 1.0) if fallback is None else fallback[degenerate]
+        normal[degenerate] = np.broadcast_to(fallback, normal.shape)[degenerate]
         return normal
 
     # -- deformation
@@ -624,7 +669,7 @@ class FaceScene:
         return _Raster(ids=ids, vertices=vertices, cam_vertices=cam, uv=uv)
 
     def _vertex_shading(self, camera: Camera, vertices: np.ndarray) -> np.ndarray:
-        normals = self._surface_normals(vertices) @ camera.R.T
+        normals = self._surface_normals(vertices, self.neutral_normals) @ camera.R.T
         lights, intensity = _lights_in(camera, self.appearance)
         lambert = np.maximum(normals @ lights.T, 0.0) @ intensity
         return self.appearance["ambient"] + lambert
@@ -786,7 +831,7 @@ class _MarkerCaster:
         start = cells = 0
         for i, size in zip(present, sizes, strict=True):
             u0, u1, v0, v1 = self.windows[i]
-            us, vs, ideal = sample_rays(self.camera, self.windows[i], ss)
+            us, vs, ideal = _sample_rays(self.camera, self.windows[i], ss)
             shape = ideal.shape[:2]
             end = start + shape[0] * shape[1]
             local = ((np.arange(shape[0]) // ss) * (u1 - u0))[:, None] + np.arange(shape[1]) // ss
@@ -857,7 +902,9 @@ class _MarkerCaster:
         above = (xs * t - c0) * n0 + (ys * t - c1) * n1 + (t - c2) * n2 >= 0.0
         return idx[above], t[above]
 
-    def _hit_depth(self, x: np.ndarray, y: np.ndarray, a: np.ndarray, dome: np.ndarray) -> np.ndarray:
+    def _hit_depth(
+        self, x: np.ndarray, y: np.ndarray, a: np.ndarray, dome: np.ndarray
+    ) -> np.ndarray:
         idx, t = self._hits(x, y, a, dome)
         depth = np.full(len(x), np.inf)
         depth[idx] = t
@@ -892,7 +939,9 @@ class _MarkerCaster:
             p0, p1 = ranges[i]
             if p1 > p0:
                 k = hit[p0:p1]
-                keep[p0:p1] &= th[p0:p1] <= self._hit_depth(smp.x[k], smp.y[k], smp.a[k], domes[:, j])
+                keep[p0:p1] &= th[p0:p1] <= self._hit_depth(
+                    smp.x[k], smp.y[k], smp.a[k], domes[:, j]
+                )
         return hit[keep], th[keep]
 
     def _shade(self, point: np.ndarray, owner: np.ndarray, s: int) -> np.ndarray:
@@ -905,7 +954,8 @@ class _MarkerCaster:
         half /= np.linalg.norm(half, axis=1, keepdims=True)
         specular = np.maximum((normal * half).sum(1), 0.0) ** 30
         app = self.scene.appearance
-        colour = self.base_colour * (app["ambient"] + lambert)[:, None]
+        light = app["marker_ambient"] + app["marker_diffuse"] * lambert
+        colour = self.base_colour * light[:, None]
         return colour + (app["marker_specular"] * specular)[:, None]
 
     def _cast_all(self, raster: _Raster, displacement: np.ndarray) -> None:
@@ -970,13 +1020,10 @@ class _MarkerCaster:
         part += colour
 
     def touching(self, visible: np.ndarray) -> tuple[tuple[int, int], ...]:
-        """Visible marker pairs whose well-covered pixels are 8-connected (one blob to a detector)."""
+        """Visible marker pairs whose well-covered pixels are 8-connected (one blob to a
+        threshold detector)."""
         kernel = np.ones((3, 3), np.uint8)
-        pairs = {
-            (min(i, j), max(i, j))
-            for i, j in self.pairs
-            if visible[i] and visible[j]
-        }
+        pairs = {(min(i, j), max(i, j)) for i, j in self.pairs if visible[i] and visible[j]}
         return tuple(sorted(p for p in pairs if self._pair_touches(*p, kernel)))
 
     def _pair_touches(self, i: int, j: int, kernel: np.ndarray) -> bool:
@@ -1047,8 +1094,6 @@ def render_chessboard(
 
 _BOARD_BLACK, _BOARD_WHITE, _BOARD_BACKGROUND = 0.08, 0.86, 0.42
 _FULL_RAYS: OrderedDict[tuple, tuple[np.ndarray, np.ndarray]] = OrderedDict()
-
-
 _PATTERN_SEED = 20150  # the sensor's fixed sub-sample pattern; not scene randomness
 
 
@@ -1056,7 +1101,7 @@ def _full_image_rays(camera: Camera, supersample: int) -> tuple[np.ndarray, np.n
     """Ideal x and y, float32 (n, H, W), of n = supersample^2 stratified-jittered samples per
     pixel (one at a random spot of each sub-cell). A fixed regular pattern would locate edges
     of some slopes to only 1/supersample px; jitter turns that into noise that averages out.
-    The pattern is fixed per sensor; the last camera's rays are cached (~40 MB at 4 x 4)."""
+    The pattern is fixed per sensor; the last two cameras are cached (~40 MB each at 4 x 4)."""
     key = (camera.K.tobytes(), camera.dist.tobytes(), camera.size, supersample)
     if key not in _FULL_RAYS:
         grid = _normalised_grid(camera)
@@ -1071,7 +1116,7 @@ def _full_image_rays(camera: Camera, supersample: int) -> tuple[np.ndarray, np.n
             dv = (row + jitter.random((h, w))) / supersample - 0.5
             x[k], y[k] = _bilinear(grid, u + du + 1.0, v + dv + 1.0)
         _FULL_RAYS[key] = (x, y)
-        while len(_FULL_RAYS) > 1:
+        while len(_FULL_RAYS) > 2:
             _FULL_RAYS.popitem(last=False)
     _FULL_RAYS.move_to_end(key)
     return _FULL_RAYS[key]
@@ -1125,8 +1170,12 @@ def _board_extent(cols: int, rows: int, square: float, margin: float) -> np.ndar
     lo_x, hi_x = -square - margin, cols * square + margin
     lo_y, hi_y = -square - margin, rows * square + margin
     edge = np.linspace(0.0, 1.0, 9)
-    xs = np.r_[lo_x + (hi_x - lo_x) * edge, np.full(9, hi_x), hi_x - (hi_x - lo_x) * edge, np.full(9, lo_x)]
-    ys = np.r_[np.full(9, lo_y), lo_y + (hi_y - lo_y) * edge, np.full(9, hi_y), hi_y - (hi_y - lo_y) * edge]
+    xs = np.r_[
+        lo_x + (hi_x - lo_x) * edge, np.full(9, hi_x), hi_x - (hi_x - lo_x) * edge, np.full(9, lo_x)
+    ]
+    ys = np.r_[
+        np.full(9, lo_y), lo_y + (hi_y - lo_y) * edge, np.full(9, hi_y), hi_y - (hi_y - lo_y) * edge
+    ]
     return np.column_stack([xs, ys, np.zeros_like(xs)])
 
 
@@ -1148,11 +1197,19 @@ def _pose_from_camera(camera: Camera, rotation_bc: np.ndarray, t_bc: np.ndarray)
 
 
 def _propose_pose(
-    camera: Camera, rng: np.random.Generator, target_px: np.ndarray, cols: int, rows: int, square: float
+    camera: Camera,
+    rng: np.random.Generator,
+    target_px: np.ndarray,
+    cols: int,
+    rows: int,
+    square: float,
 ) -> tuple:
-    rotation = _random_rotation(rng, 35.0)
+    # Steep tilts and large boards: with a ~25 deg field of view the principal point is only
+    # pinned down by strongly foreshortened views (35 deg and half-width boards left cx, cy
+    # ~1 % off; 50 deg and 0.5-0.75 of the width give < 0.4 %).
+    rotation = _random_rotation(rng, MAX_BOARD_TILT_DEG)
     board_width = (cols + 1) * square
-    depth = camera.K[0, 0] * board_width / (camera.width * rng.uniform(0.38, 0.6))
+    depth = camera.K[0, 0] * board_width / (camera.width * rng.uniform(0.5, 0.75))
     ray = camera.normalised_coords(target_px[None])[0]
     centre_cam = np.r_[ray, 1.0] * depth
     centre_board = np.array([(cols - 1) * square / 2, (rows - 1) * square / 2, 0.0])
@@ -1175,9 +1232,10 @@ def chessboard_poses(
     square_mm: float = 10.0,
 ) -> list[tuple[np.ndarray, np.ndarray, str]]:
     """Board->world poses in front of `camera`: n_good fully visible views spread over the image
-    (tilts up to 35 deg), then n_bad alternating "cut_off" (a third to a half of the corners
-    outside the image) and "blurred" (fully visible; render with blur_sigma=BLURRED_VIEW_SIGMA_PX,
-    which defeats the corner detector)."""
+    (tilts up to MAX_BOARD_TILT_DEG), then n_bad alternating "cut_off" (a third to a half of the corners
+    outside the image) and "blurred" (fully visible; render it with blur_sigma =
+    BLURRED_VIEW_SIGMA_PX: cv2.findChessboardCorners then fails, or finds corners ~1 px off, a
+    per-view outlier)."""
     whole = _board_extent(cols, rows, square_mm, 0.5 * square_mm)
     corners = board_object_points(cols, rows, square_mm)
     targets = _spread_targets(camera, n_good, rng)
@@ -1187,7 +1245,9 @@ def chessboard_poses(
             poses.append((*_cut_off_pose(camera, rng, corners, cols, rows, square_mm), "cut_off"))
         else:
             target = np.array(camera.size, float) / 2 + rng.uniform(-60, 60, 2)
-            poses.append((*_good_pose(camera, rng, target, whole, cols, rows, square_mm), "blurred"))
+            poses.append(
+                (*_good_pose(camera, rng, target, whole, cols, rows, square_mm), "blurred")
+            )
     return poses
 
 
@@ -1196,14 +1256,17 @@ def _spread_targets(camera: Camera, n: int, rng: np.random.Generator) -> list[np
     fractions = [(fx, fy) for fy in (0.3, 0.5, 0.7) for fx in (0.28, 0.5, 0.72)]
     order = [4, 0, 8, 2, 6, 1, 7, 3, 5]
     size = np.array(camera.size, float)
-    return [
-        np.array(fractions[order[k % 9]]) * size + rng.uniform(-20, 20, 2) for k in range(n)
-    ]
+    return [np.array(fractions[order[k % 9]]) * size + rng.uniform(-20, 20, 2) for k in range(n)]
 
 
 def _good_pose(
-    camera: Camera, rng: np.random.Generator, target: np.ndarray, whole: np.ndarray,
-    cols: int, rows: int, square: float,
+    camera: Camera,
+    rng: np.random.Generator,
+    target: np.ndarray,
+    whole: np.ndarray,
+    cols: int,
+    rows: int,
+    square: float,
 ) -> tuple:
     centre = np.array(camera.size, float) / 2
     for attempt in range(200):
@@ -1216,7 +1279,12 @@ def _good_pose(
 
 
 def _cut_off_pose(
-    camera: Camera, rng: np.random.Generator, corners: np.ndarray, cols: int, rows: int, square: float
+    camera: Camera,
+    rng: np.random.Generator,
+    corners: np.ndarray,
+    cols: int,
+    rows: int,
+    square: float,
 ) -> tuple:
     size = np.array(camera.size, float)
     for _ in range(500):

@@ -1,0 +1,240 @@
+"""3D reconstruction accuracy on a simulated study, orthogonal vs triangulate, per axis (issue 4).
+
+Usage: .venv/bin/python bench/bench_reconstruct.py [--config config/config.yaml]
+       [--results results] [--participant P01 ...] [--take TAKE ...] [--pixels truth]
+Reads the study's tracks (results/<p>/tracks/<take>/<camera>.csv) and calibrations; stereo files
+results/<p>/calibration/stereo_front_<side>.yaml are used if present, else computed here. Truth
+from <truth_dir>/<p>/takes/<take>/markers.csv.
+--pixels truth: instead of the tracker's output, the simulator's pixel truth (visible-region
+centroids, undistorted with the true lens) and the true rig: the geometry's own error, without
+tracking or calibration error (needs only the simulated raw + truth, no results).
+
+Metric (issue 4): per take, marker and axis, the RMSE of the lip-relative translation over the
+frames whose status is `seen`, as % of that marker-axis's range of motion in the truth (max - min
+over the take); reported as the median over all marker-axes of all takes, per axis. Targets:
+orthogonal <= 2 %, triangulate <= 1 % (Moore et al. 2022: 2.0 % of ROM median, DLC + Anipose).
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from vtukit.config import load_config, resolve
+from vtukit.layout import load_layout
+from vtukit.reconstruct import (
+    FRONT,
+    divisor,
+    make_rig,
+    orthogonal,
+    read_truth,
+    reconstruct_take,
+    rom_rmse_percent,
+    tracks_from_truth_pixels,
+    triangulate,
+)
+from vtukit.stereo import (
+    Intrinsics,
+    load_stereo,
+    pose_error,
+    stereo_calibrate,
+    stereo_options,
+    true_relative_pose,
+    write_stereo,
+)
+
+MODES = ("orthogonal", "triangulate")
+TARGET = {"orthogonal": 2.0, "triangulate": 1.0}
+
+
+def stereo_files(config, results: Path, participant: str, scratch: Path) -> dict[str, Path]:
+    """Existing stereo YAMLs, or fresh ones from the raw extrinsic views; prints truth errors."""
+    files = {}
+    calibration = results / participant / "calibration"
+    cameras_yaml = Path(config["truth_dir"]) / participant / "cameras.yaml"
+    for side in [c for c in config["cameras"] if c != FRONT]:
+        path = calibration / f"stereo_{FRONT}_{side}.yaml"
+        if not path.is_file():
+            extrinsics = Path(config["data_dir"]) / participant / "calibration" / "extrinsics"
+            result = stereo_calibrate(
+                extrinsics / FRONT, extrinsics / side,
+                Intrinsics.load(calibration / f"{FRONT}.yaml"),
+                Intrinsics.load(calibration / f"{side}.yaml"),
+                (FRONT, side), **stereo_options(config["calibration"]),
+            )  # fmt: skip
+            path = scratch / f"{participant}_stereo_{FRONT}_{side}.yaml"
+            write_stereo(path, result)
+        files[side] = path
+        error = pose_error(*load_stereo(path), *true_relative_pose(cameras_yaml, FRONT, side))
+        print(
+            f"  stereo {FRONT}+{side}: rotation {error['rotation_deg']:.3f} deg, translation "
+            f"{error['translation_mm']:.2f} mm ({error['translation_pct']:.2f} % of baseline)"
+        )
+    return files
+
+
+def takes_with_tracks(results: Path, participant: str, cameras: list[str]) -> list[str]:
+    root = results / participant / "tracks"
+    if not root.is_dir():
+        return []
+    return sorted(
+        t.name for t in root.iterdir() if all((t / f"{c}.csv").is_file() for c in cameras)
+    )
+
+
+def truth_pixel_takes(config, participant: str) -> list[str]:
+    root = Path(config["truth_dir"]) / participant / "takes"
+    return sorted(t.name for t in root.iterdir() if (t / "markers.csv").is_file())
+
+
+def _truth_inputs(config, layout, participant: str, take: str):
+    """Tracks from the pixel truth and the true rig (front camera at the origin)."""
+    truth = Path(config["truth_dir"]) / participant
+    cameras = yaml.safe_load((truth / "cameras.yaml").read_text())
+    tracks = {
+        c: tracks_from_truth_pixels(
+            truth / "takes" / take / f"pixels_{c}.csv",
+            np.array(cameras[c]["K"]),
+            np.array(cameras[c]["dist"]),
+            layout,
+            c,
+        )  # fmt: skip
+        for c in config["cameras"]
+    }
+    sides = [c for c in config["cameras"] if c != FRONT]
+    poses = {s: true_relative_pose(truth / "cameras.yaml", FRONT, s) for s in sides}
+    rig = make_rig({c: np.array(cameras[c]["K"]) for c in config["cameras"]}, poses)
+    return tracks, rig
+
+
+def _reconstruct(config, layout, results, participant, take, stereo, mode, pixels):
+    if pixels == "truth":
+        tracks, rig = _truth_inputs(config, layout, participant, take)
+        if mode == "orthogonal":
+            return orthogonal(tracks, layout, take)
+        return triangulate(tracks, layout, rig, take)
+    cameras = config["cameras"]
+    tracks = {c: results / participant / "tracks" / take / f"{c}.csv" for c in cameras}
+    calibrations = {c: results / participant / "calibration" / f"{c}.yaml" for c in cameras}
+    return reconstruct_take(tracks, layout, mode, calibrations, stereo, take)
+
+
+def bench_take(config, layout, results, participant, take, stereo, pixels) -> dict[str, dict]:
+    truth_rel, truth_mm = read_truth(
+        Path(config["truth_dir"]) / participant / "takes" / take / "markers.csv", layout
+    )
+    out = {}
+    for mode in MODES:
+        start = time.perf_counter()
+        result = _reconstruct(config, layout, results, participant, take, stereo, mode, pixels)
+        seconds = time.perf_counter() - start
+        out[mode] = {
+            "percent": rom_rmse_percent(result.relative, result.status, truth_rel),
+            "seen": float((result.status == "seen").mean()),
+            "seconds": seconds,
+            "reproj": result.extra.get("reproj_px"),
+            "mm_error": _mm_error(result, truth_mm),
+        }
+    out["triangulate"]["true_scale"] = _true_scale_percent(
+        config, layout, participant, result, truth_rel
+    )
+    return out
+
+
+def _true_scale_percent(config, layout, participant, result, truth_rel) -> np.ndarray:
+    """% of ROM of the triangulated mm translation divided by the truth's neutral lip scale:
+    what is left when the scale measured on the (dome-centroid) neutral frame is not used."""
+    speaker = yaml.safe_load((Path(config["truth_dir"]) / participant / "speaker.yaml").read_text())
+    scale = {"width": speaker["lip_width_mm"], "height": speaker["lip_height_mm"]}
+    scale.update({f"depth_{k}": v for k, v in speaker["lip_depth_mm"].items()})
+    mm = np.stack([result.extra[k] for k in ("x_mm", "y_mm", "z_mm")], axis=-1)
+    return rom_rmse_percent(mm / divisor(scale, layout), result.status, truth_rel)
+
+
+def _mm_error(result, truth_mm: np.ndarray) -> np.ndarray | None:
+    """(3,) RMSE in mm of the neutral-relative translation (triangulate), head-frame truth."""
+    if "x_mm" not in result.extra:
+        return None
+    estimate = np.stack([result.extra[k] for k in ("x_mm", "y_mm", "z_mm")], axis=-1)
+    n = min(len(estimate), len(truth_mm))
+    seen = (result.status[:n] == "seen")[..., None]
+    error = np.where(seen, estimate[:n] - (truth_mm[:n] - truth_mm[0]), np.nan)
+    return np.sqrt(np.nanmean(error**2, axis=(0, 1)))
+
+
+def report(rows: dict[str, list[dict]]) -> None:
+    print("\nlip-relative RMSE as % of ROM, median over marker-axes of all takes (seen frames)")
+    print(f"{'axis':6s}" + "".join(f"{m:>14s}" for m in MODES) + "   targets")
+    for a, axis in enumerate("xyz"):
+        cells = []
+        for mode in MODES:
+            values = np.concatenate([r["percent"][:, a] for r in rows[mode]])
+            cells.append(f"{np.nanmedian(values):13.2f}%")
+        targets = " / ".join(f"{TARGET[m]:.0f} %" for m in MODES)
+        print(f"{axis:6s}" + " ".join(cells) + f"   {targets}")
+    every = {m: np.concatenate([r["percent"].ravel() for r in rows[m]]) for m in MODES}
+    print(f"{'all':6s}" + " ".join(f"{np.nanmedian(every[m]):13.2f}%" for m in MODES))
+    print(
+        "p90   " + " ".join(f"{np.nanpercentile(every[m], 90):13.2f}%" for m in MODES)
+        + "   (90th percentile over all marker-axes)"
+    )  # fmt: skip
+    true_scale = np.concatenate([r["true_scale"] for r in rows["triangulate"]])
+    print(
+        "triangulate with the truth's neutral lip scale instead of the measured one: "
+        + " ".join(f"{a} {v:.2f}%" for a, v in zip("xyz", np.nanmedian(true_scale, 0), strict=True))
+    )
+    for mode in MODES:
+        seen = np.mean([r["seen"] for r in rows[mode]])
+        seconds = np.sum([r["seconds"] for r in rows[mode]])
+        print(f"{mode}: {100 * seen:.1f} % marker-frames seen, {seconds:.2f} s for all takes")
+    reproj = np.concatenate([r["reproj"].ravel() for r in rows["triangulate"]])
+    mm = np.array([r["mm_error"] for r in rows["triangulate"]])
+    print(
+        f"triangulate: reprojection median {np.nanmedian(reproj):.3f} px, p99 "
+        f"{np.nanpercentile(reproj, 99):.3f} px; translation RMSE mm (median over takes) "
+        + " ".join(f"{axis} {v:.3f}" for axis, v in zip("xyz", np.median(mm, axis=0), strict=True))
+    )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--config", default="config/config.yaml")
+    parser.add_argument("--results", default="results", type=Path)
+    parser.add_argument("--participant", action="append")
+    parser.add_argument("--take", action="append")
+    parser.add_argument("--pixels", choices=("tracks", "truth"), default="tracks")
+    args = parser.parse_args()
+    config = load_config(args.config)
+    layout = load_layout(resolve(config["layout"]))
+    rows: dict[str, list[dict]] = {m: [] for m in MODES}
+    with tempfile.TemporaryDirectory() as scratch:
+        for participant in args.participant or list(config["participants"]):
+            if args.pixels == "truth":
+                takes = args.take or truth_pixel_takes(config, participant)
+            else:
+                takes = args.take or takes_with_tracks(args.results, participant, config["cameras"])
+            if not takes:
+                print(f"{participant}: no tracks under {args.results}, skipped")
+                continue
+            print(f"{participant}: {len(takes)} takes ({args.pixels} pixels)")
+            stereo = {}
+            if args.pixels == "tracks":
+                stereo = stereo_files(config, args.results, participant, Path(scratch))
+            for take in takes:
+                result = bench_take(
+                    config, layout, args.results, participant, take, stereo, args.pixels
+                )
+                for mode in MODES:
+                    rows[mode].append(result[mode])
+    if not rows["orthogonal"]:
+        raise SystemExit("no takes with tracks: run the workflow first")
+    report(rows)
+
+
+if __name__ == "__main__":
+    main()

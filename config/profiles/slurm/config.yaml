@@ -1,0 +1,57 @@
+# Snakemake profile for a SLURM cluster (snakemake-executor-plugin-slurm, pinned in
+# requirements.lock). Use: snakemake --profile config/profiles/slurm --configfile STUDY.yaml
+# Site settings come from the environment, so this file needs no edits per site:
+#   VTU_SLURM_ACCOUNT    sbatch -A (empty: the plugin tries sacct, then submits without one)
+#   VTU_SLURM_PARTITION  sbatch -p (empty: the cluster's default partition)
+# Command-line options override anything here (e.g. --jobs 20, --slurm-status-command sacct).
+executor: slurm
+jobs: 100                       # most jobs (group jobs count as one) queued or running at once
+latency-wait: 60                # shared file systems may show a job's outputs late
+rerun-incomplete: true          # a killed or timed-out job's outputs are redone, never trusted
+printshellcmds: true
+# Without slurmdbd, sacct never answers: squeue reads the controller (needs MinJobAge >= 300 s).
+slurm-status-command: squeue
+slurm-init-seconds-before-status-checks: 20
+
+# Every rule states threads/mem_mb/runtime in workflow/rules; these are for rules that do not
+# (and the site keys). runtime is minutes, mem_mb megabytes: --time and --mem of sbatch.
+default-resources:
+  mem_mb: 1000
+  runtime: 30
+  slurm_account: "__import__('os').environ.get('VTU_SLURM_ACCOUNT', '')"
+  slurm_partition: "__import__('os').environ.get('VTU_SLURM_PARTITION', '')"
+
+# Sizes for the demo-scale study (320-640 px frames, a few hundred frames per take).
+# Raise them here, not in the rules, when a site's takes are longer or frames larger.
+set-threads:
+  simulate_take: 1
+  calibrate: 1
+  track: 1
+set-resources:
+  simulate_take:
+    mem_mb: 1500
+    runtime: 30
+  calibrate:
+    mem_mb: 800
+    runtime: 15
+  track:
+    mem_mb: 1000
+    runtime: 30
+
+# Job grouping: a take's chain (render -> track x cameras -> QC) runs as one job on one node,
+# and take_chain (below) takes share a submission, so a study of P participants x T takes needs about
+# P*T/TAKES_PER_JOB + P submissions instead of P*T*(2 + cameras) + P*(1 + cameras).
+# A group's resources: threads and mem_mb summed over jobs that may run at once (capped by
+# `cores:` below, beyond which they run in series), runtime summed over the series.
+groups:
+  simulate_calibration: participant_setup
+  calibrate: participant_setup
+  simulate_take: take_chain
+  track: take_chain
+  qc_take: take_chain
+group-components:
+  participant_setup: 4
+  take_chain: 4
+# The most cores one group job asks of a node (set it to the nodes' CPU count): a group's jobs
+# beyond it run one after another. On a cluster it does not limit how many jobs run at once.
+cores: 4

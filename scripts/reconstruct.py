@@ -1,0 +1,18 @@
+"""Rule reconstruct: thin entry point (logic in vtukit.reconstruct)."""
+
+from vtukit.logs import job_log
+from vtukit.reconstruct import write_take
+
+sm = snakemake  # noqa: F821 - injected by Snakemake
+with job_log(sm.log[0]) as log:
+    summary = write_take(
+        sm.config,
+        sm.wildcards.participant,
+        sm.wildcards.take,
+        list(sm.input.tracks),
+        list(sm.input.calibrations),
+        list(sm.input.stereo),
+        sm.output[0],
+        sm.input.participant[0] if sm.input.participant else None,
+    )
+    log.info("%s", summary)

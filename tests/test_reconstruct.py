@@ -1,0 +1,244 @@
+"""Reconstruction of the tiny study's take in both modes against the simulator's truth.
+
+The tracks here are the simulator's pixel truth (visible-region centroids, or projected centres),
+undistorted with the true lens: this tests the geometry and the units, not the tracker.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+
+from vtukit.config import resolve
+from vtukit.layout import load_layout
+from vtukit.reconstruct import (
+    CameraTracks,
+    ReconstructionError,
+    lip_scale_nan,
+    load_tracks,
+    make_rig,
+    motion_targets,
+    orthogonal,
+    read_truth,
+    reconstruct_options,
+    reconstruct_take,
+    rom_rmse_percent,
+    summary,
+    tracks_from_truth_pixels,
+    triangulate,
+    write_take,
+)
+from vtukit.stereo import true_relative_pose, write_stereo
+from vtukit.track import CSV_HEADER
+from vtukit.units import lip_scale
+from vtukit.xmlio import read_motion
+
+TAKE = "w_map_1"
+CAMERAS = ("front", "left", "right")
+
+
+@pytest.fixture(scope="module")
+def layout(tiny_study):
+    return load_layout(resolve(tiny_study[0]["layout"]))
+
+
+@pytest.fixture(scope="module")
+def cameras(tiny_study) -> dict:
+    return yaml.safe_load((tiny_study[1] / "truth/T01/cameras.yaml").read_text())
+
+
+def truth_tracks(root: Path, cameras: dict, layout, columns=("u", "v")) -> dict[str, CameraTracks]:
+    return {
+        camera: tracks_from_truth_pixels(
+            root / f"truth/T01/takes/{TAKE}/pixels_{camera}.csv",
+            np.array(cameras[camera]["K"]),
+            np.array(cameras[camera]["dist"]),
+            layout,
+            camera,
+            columns,
+        )  # fmt: skip
+        for camera in CAMERAS
+    }
+
+
+def true_rig(root: Path, cameras: dict):
+    K = {c: np.array(cameras[c]["K"]) for c in CAMERAS}
+    poses = {
+        s: true_relative_pose(root / "truth/T01/cameras.yaml", "front", s) for s in CAMERAS[1:]
+    }
+    return make_rig(K, poses)
+
+
+@pytest.fixture(scope="module")
+def truth(tiny_study, layout):
+    return read_truth(tiny_study[1] / f"truth/T01/takes/{TAKE}/markers.csv", layout)
+
+
+def median_percent(result, truth_rel) -> np.ndarray:
+    return np.nanmedian(rom_rmse_percent(result.relative, result.status, truth_rel), axis=0)
+
+
+def test_triangulation_is_exact_on_projected_centres(tiny_study, cameras, layout, truth):
+    root = tiny_study[1]
+    tracks = truth_tracks(root, cameras, layout, columns=("u_proj", "v_proj"))
+    result = triangulate(tracks, layout, true_rig(root, cameras))
+    mm = np.stack([result.extra[k] for k in ("x_mm", "y_mm", "z_mm")], axis=-1)
+    # the head frame's axes are the front camera's: rotate the truth into them
+    R_front = cv2.Rodrigues(np.array(cameras["front"]["rvec"]))[0]
+    expected = (truth[1] - truth[1][0]) @ R_front.T * np.array([1.0, -1.0, -1.0])
+    seen = result.status == "seen"
+    assert seen.mean() > 0.9
+    np.testing.assert_allclose(mm[seen], expected[seen], atol=1e-3)
+    assert np.nanmax(result.extra["reproj_px"]) < 1e-3
+
+
+def test_orthogonal_mode_is_within_its_model_error(tiny_study, cameras, layout, truth):
+    tracks = truth_tracks(tiny_study[1], cameras, layout)
+    result = orthogonal(tracks, layout)
+    x, y, z = median_percent(result, truth[0])
+    # measured 3.3 / 0.5 / 2.4 % of ROM: perspective (a 300 mm rig), centroid bias
+    assert x < 5.0 and y < 1.5 and z < 4.0, (x, y, z)
+    np.testing.assert_array_equal(result.relative[0][result.status[0] != "missing"], 0.0)
+
+
+def test_triangulate_mode_beats_orthogonal(tiny_study, cameras, layout, truth):
+    root = tiny_study[1]
+    tracks = truth_tracks(root, cameras, layout)
+    tri = median_percent(triangulate(tracks, layout, true_rig(root, cameras)), truth[0])
+    ortho = median_percent(orthogonal(tracks, layout), truth[0])
+    # measured 1.2 / 0.4 / 1.1 %: the dome centroid bias and the head vs front-camera axes
+    assert np.all(tri < [2.0, 1.0, 2.0]), tri
+    assert np.all(tri < ortho), (tri, ortho)
+
+
+def test_depth_signs_follow_each_side_camera(tiny_study, cameras, layout, truth):
+    result = orthogonal(truth_tracks(tiny_study[1], cameras, layout), layout)
+    for side in ("left", "right"):
+        j = [i for i, c in enumerate(layout.depth_from) if c == side and layout.roles[i] != "chin"]
+        ok = result.status[:, j] == "seen"
+        estimate, expected = result.relative[:, j, 2][ok], truth[0][:, j, 2][ok]
+        assert np.corrcoef(estimate, expected)[0, 1] > 0.95, side
+
+
+def test_missing_stays_missing_and_filled_is_carried(tiny_study, cameras, layout):
+    root = tiny_study[1]
+    tracks = truth_tracks(root, cameras, layout)
+    m2, m3, m8 = (layout.index_of(m) for m in (2, 3, 8))
+    left = tracks["left"]
+    left.status[5, [m2, m8]] = "missing"
+    left.uv[5, [m2, m8]] = np.nan
+    tracks["front"].status[6, m3] = "filled"
+    for result in (
+        orthogonal(tracks, layout),
+        triangulate(tracks, layout, true_rig(root, cameras)),
+    ):
+        assert result.status[5, m2] == "missing" and np.isnan(result.relative[5, m2]).all()
+        assert result.status[6, m3] == "filled" and np.isfinite(result.relative[6, m3]).all()
+    # marker 8 takes its depth from the left camera; triangulation still has front + right
+    assert orthogonal(tracks, layout).status[5, m8] == "missing"
+    tri = triangulate(tracks, layout, true_rig(root, cameras))
+    assert tri.status[5, m8] == "seen" and np.isfinite(tri.extra["reproj_px"][5, m8])
+
+
+def test_nan_aware_lip_scale_equals_the_units_definition(layout):
+    neutral = layout.neutral_mm
+    scale, reference = lip_scale_nan(neutral, layout), lip_scale(neutral, layout)
+    assert scale["width"] == pytest.approx(reference.width)
+    assert scale["height"] == pytest.approx(reference.height)
+    assert scale["depth_left"] == pytest.approx(reference.depth["left"])
+    assert scale["depth_right"] == pytest.approx(reference.depth["right"])
+
+
+def test_cameras_of_different_length_are_refused(tiny_study, cameras, layout):
+    tracks = truth_tracks(tiny_study[1], cameras, layout)
+    tracks["left"] = CameraTracks(tracks["left"].uv[:-1], tracks["left"].status[:-1])
+    with pytest.raises(ReconstructionError, match="different frame counts"):
+        orthogonal(tracks, layout, "T01/w_map_1")
+
+
+def write_tracks_csv(path: Path, tracks: CameraTracks, layout) -> None:
+    rows = [CSV_HEADER]
+    for f in range(len(tracks.status)):
+        for j, marker in enumerate(layout.ids):
+            s = tracks.status[f, j]
+            if s == "missing":
+                rows.append(f"{f},{marker},,,,{s}")
+            else:
+                rows.append(
+                    f"{f},{marker},{tracks.uv[f, j, 0]:.4f},{tracks.uv[f, j, 1]:.4f},20,{s}"
+                )
+    path.write_text("\n".join(rows) + "\n")
+
+
+@pytest.mark.parametrize("mode", ["orthogonal", "triangulate"])
+def test_write_take_writes_a_valid_motion_file(tiny_study, cameras, layout, tmp_path, mode):
+    config, root = tiny_study
+    config = {**config, "reconstruct": {"mode": mode}}
+    tracks = truth_tracks(root, cameras, layout)
+    paths, calibrations, stereo = [], [], []
+    for camera in CAMERAS:
+        write_tracks_csv(tmp_path / f"{camera}.csv", tracks[camera], layout)
+        paths.append(tmp_path / f"{camera}.csv")
+        calib = {"K": cameras[camera]["K"], "dist": cameras[camera]["dist"],
+                 "image_size": cameras[camera]["size"]}  # fmt: skip
+        (tmp_path / f"{camera}.yaml").write_text(yaml.safe_dump(calib))
+        calibrations.append(tmp_path / f"{camera}.yaml")
+    for side in CAMERAS[1:]:
+        R, T = true_relative_pose(root / "truth/T01/cameras.yaml", "front", side)
+        write_stereo(tmp_path / f"stereo_front_{side}.yaml", {"R": R.tolist(), "T_mm": T.tolist()})
+        stereo.append(tmp_path / f"stereo_front_{side}.yaml")
+    out = tmp_path / "motion" / f"{TAKE}.xml"
+    write_take(config, "T01", TAKE, paths, calibrations, stereo, out)
+    motion = read_motion(out)
+    assert motion.attrs["mode"] == mode and motion.attrs["take"] == TAKE
+    assert motion.attrs["study"] == "tiny" and motion.attrs["map"] == "thesis20"
+    direct = reconstruct_take(
+        dict(zip(CAMERAS, paths, strict=True)), layout, mode,
+        dict(zip(CAMERAS, calibrations, strict=True)),
+        {s: tmp_path / f"stereo_front_{s}.yaml" for s in CAMERAS[1:]},
+    )  # fmt: skip
+    assert (motion.status == direct.status).all()
+    np.testing.assert_allclose(motion.frames, direct.relative, atol=1e-6, equal_nan=True)
+    assert ("reproj_px" in motion.extra) == (mode == "triangulate")
+    assert bool(motion.scale) == (mode == "triangulate")
+
+
+def test_load_tracks_rejects_a_marker_outside_the_layout(layout, tmp_path):
+    path = tmp_path / "front.csv"
+    path.write_text(f"{CSV_HEADER}\n0,99,1.0,2.0,5,seen\n")
+    with pytest.raises(ReconstructionError, match="marker 99"):
+        load_tracks(path, layout)
+
+
+def test_mode_option_defaults_to_orthogonal_and_rejects_others():
+    assert reconstruct_options({})["mode"] == "orthogonal"
+    assert reconstruct_options({"reconstruct": {"mode": "triangulate"}})["mode"] == "triangulate"
+    with pytest.raises(ValueError, match="reconstruct.mode"):
+        reconstruct_options({"reconstruct": {"mode": "guess"}})
+
+
+def test_motion_targets_list_every_take_and_stereo_pair():
+    config = {"cameras": ["front", "left", "right"]}
+    targets = motion_targets(config, ["P01"], {"P01": ["v01_back", "w_map_1"]})
+    assert targets == [
+        "results/P01/calibration/stereo_front_left.yaml",
+        "results/P01/calibration/stereo_front_right.yaml",
+        "results/P01/motion/v01_back.xml",
+        "results/P01/motion/w_map_1.xml",
+    ]
+
+
+def test_a_lip_scale_measured_without_all_its_markers_is_reported(tiny_study, cameras, layout):
+    tracks = truth_tracks(tiny_study[1], cameras, layout)
+    complete = orthogonal(tracks, layout)
+    assert complete.scale_gaps == {}
+    m6 = layout.index_of(6)
+    tracks["left"].status[0, m6] = "missing"
+    tracks["left"].uv[0, m6] = np.nan
+    result = orthogonal(tracks, layout)
+    assert result.scale_gaps == {"depth_left": [6]}
+    assert "WARNING lip depth_left measured without markers [6]" in summary(result, "T01", "x")

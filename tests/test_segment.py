@@ -1,0 +1,196 @@
+"""Segmentation into VTUs: exact boundaries from a hand-written TextGrid, files, errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from vtukit.segment import (
+    Cut,
+    SegmentError,
+    find_alignment,
+    segment_participant,
+    take_cuts,
+)
+from vtukit.study import viseme_map
+from vtukit.textgrid import TextGridError
+from vtukit.xmlio import Motion, read_motion, write_motion
+
+from .conftest import tiny_config
+
+FPS = 30.0
+BILABIAL, AE, NEUTRAL = 19, 1, 0  # thesis20 (Table 4.2): M/B/P, AE/AX/AH, silence
+
+
+def textgrid(intervals: list[tuple[float, float, str]], xmax: float) -> str:
+    """A long-format TextGrid typed out the way Praat writes it (one phones tier)."""
+    lines = [
+        'File type = "ooTextFile"',
+        'Object class = "TextGrid"',
+        "",
+        "xmin = 0",
+        f"xmax = {xmax}",
+        "tiers? <exists>",
+        "size = 1",
+        "item []:",
+        "    item [1]:",
+        '        class = "IntervalTier"',
+        '        name = "phones"',
+        "        xmin = 0",
+        f"        xmax = {xmax}",
+        f"        intervals: size = {len(intervals)}",
+    ]
+    for k, (start, end, label) in enumerate(intervals, start=1):
+        lines += [
+            f"        intervals [{k}]:",
+            f"            xmin = {start}",
+            f"            xmax = {end}",
+            f'            text = "{label}"',
+        ]
+    return "\n".join(lines) + "\n"
+
+
+# "mmm-ha-m": M and B merge into one bilabial run, HH takes AE's viseme, silence on both ends.
+PHONES = [
+    (0, 0.5, ""),
+    (0.5, 0.6, "M"),  # frames 15-18
+    (0.6, 0.7, "B"),  # 18-21: bilabial run 15-21, centre 18
+    (0.7, 0.8, "HH"),  # 21-24: AE's viseme
+    (0.8, 1.1, "AE1"),  # 24-33: AE run 21-33, centre 27
+    (1.1, 1.3, "M"),  # 33-39: centre 36
+    (1.3, 1.8, "sil"),  # 39-54
+]
+N_FRAMES = 54  # 1.8 s at 30 fps: frames 0..53
+
+
+@pytest.fixture(scope="module")
+def vmap():
+    return viseme_map(tiny_config())
+
+
+def take_motion(n_frames: int = N_FRAMES, take: str = "t1") -> Motion:
+    """A take whose x coordinate of every marker is the frame number (to check the cut)."""
+    frames = np.zeros((n_frames, 17, 3))
+    frames[:, :, 0] = np.arange(n_frames)[:, None]
+    status = np.full((n_frames, 17), "seen", dtype="<U7")
+    frames[3, 4], status[3, 4] = np.nan, "missing"
+    attrs = {
+        "kind": "take", "participant": "T01", "take": take, "fps": "30",
+        "units": "lip-relative", "mode": "orthogonal", "map": "thesis20", "study": "tiny",
+    }  # fmt: skip
+    return Motion(attrs, tuple(range(1, 18)), frames, status, np.arange(n_frames))
+
+
+def test_hand_written_textgrid_gives_exact_vtu_boundaries(tmp_path, vmap):
+    path = tmp_path / "alignment.TextGrid"
+    path.write_text(textgrid(PHONES, 1.8))
+    assert take_cuts(path, vmap, FPS, N_FRAMES - 1) == [
+        Cut(NEUTRAL, BILABIAL, 1, 0, 18),
+        Cut(BILABIAL, AE, 1, 18, 27),
+        Cut(AE, BILABIAL, 1, 27, 36),
+        Cut(BILABIAL, NEUTRAL, 1, 36, 53),
+    ]
+
+
+def test_yaml_alignment_counts_repeated_transitions_and_rounds_half_up(tmp_path, vmap):
+    path = tmp_path / "alignment.yaml"
+    rows = [("", 0, 4), ("M", 4, 7), ("AE", 7, 10), ("M", 10, 13), ("AH0", 13, 16), ("", 16, 20)]
+    path.write_text("".join(f"- {{phone: '{p}', start: {a}, end: {b}}}\n" for p, a, b in rows))
+    cuts = take_cuts(path, vmap, FPS, 19)
+    assert [(c.name, c.k, c.start, c.end) for c in cuts] == [
+        ("0-19", 1, 0, 6),  # M 4-7: centre 5.5 -> 6
+        ("19-1", 1, 6, 9),  # AE 7-10: 8.5 -> 9
+        ("1-19", 1, 9, 12),
+        ("19-1", 2, 12, 15),
+        ("1-0", 1, 15, 19),
+    ]
+
+
+def test_speech_from_the_first_frame_still_starts_at_neutral(tmp_path, vmap):
+    path = tmp_path / "alignment.yaml"
+    path.write_text("- {phone: M, start: 0, end: 6}\n- {phone: AE, start: 6, end: 12}\n")
+    cuts = take_cuts(path, vmap, FPS, 11)
+    assert [(c.name, c.start, c.end) for c in cuts] == [
+        ("0-19", 0, 3), ("19-1", 3, 9), ("1-0", 9, 11),
+    ]  # fmt: skip
+
+
+def test_segment_participant_writes_one_valid_file_per_instance(tmp_path, vmap):
+    take_dir = tmp_path / "raw/T01/takes/t1"
+    take_dir.mkdir(parents=True)
+    (take_dir / "alignment.TextGrid").write_text(textgrid(PHONES, 1.8))
+    write_motion(tmp_path / "t1.xml", take_motion())
+    out = tmp_path / "vtu"
+    written = segment_participant([tmp_path / "t1.xml"], [take_dir], vmap, out)
+    names = sorted(str(p.relative_to(out)) for p in written)
+    assert names == ["0-19/t1_1.xml", "1-19/t1_1.xml", "19-0/t1_1.xml", "19-1/t1_1.xml"]
+    assert sorted(str(p.relative_to(out)) for p in out.rglob("*.xml")) == names
+    unit = read_motion(out / "19-1/t1_1.xml")  # read_motion validates against vtu.xsd
+    assert unit.attrs["kind"] == "vtu" and unit.attrs["take"] == "t1"
+    assert (unit.attrs["from"], unit.attrs["to"]) == ("19", "1")
+    assert (unit.attrs["source_start"], unit.attrs["source_end"]) == ("18", "27")
+    assert unit.source.tolist() == list(range(18, 28))
+    assert np.array_equal(unit.frames[:, 0, 0], np.arange(18, 28))  # the take's own frames
+    first = read_motion(out / "0-19/t1_1.xml")
+    assert first.status[3, 4] == "missing" and np.isnan(first.frames[3, 4]).all()
+
+
+def test_unknown_phone_names_the_file_and_line(tmp_path, vmap):
+    path = tmp_path / "alignment.TextGrid"
+    text = textgrid([(0, 0.5, ""), (0.5, 0.9, "QX"), (0.9, 1.2, "")], 1.2)
+    path.write_text(text)
+    line = text.splitlines().index('            text = "QX"') + 1
+    with pytest.raises(SegmentError, match=rf"{path}:{line}: phone 'QX' is not in viseme map"):
+        take_cuts(path, vmap, FPS, 35)
+
+
+def test_unknown_phone_in_yaml_names_the_line(tmp_path, vmap):
+    path = tmp_path / "alignment.yaml"
+    path.write_text("- {phone: M, start: 0, end: 5}\n- {phone: Q9, start: 5, end: 9}\n")
+    with pytest.raises(SegmentError, match=rf"{path}:2: phone 'Q'"):
+        take_cuts(path, vmap, FPS, 8)
+
+
+def test_malformed_textgrid_names_the_file_and_line(tmp_path, vmap):
+    path = tmp_path / "alignment.TextGrid"
+    lines = textgrid(PHONES, 1.8).splitlines()
+    bad = next(k for k, s in enumerate(lines) if s.strip() == "xmax = 0.7")
+    lines[bad] = "            xmax = 0.65"  # interval 3 now ends before interval 4 starts
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(TextGridError, match=rf"{path}:\d+: .*contiguous"):
+        take_cuts(path, vmap, FPS, N_FRAMES - 1)
+
+
+def test_gapped_yaml_alignment_is_rejected_with_its_line(tmp_path, vmap):
+    path = tmp_path / "alignment.yaml"
+    path.write_text("- {phone: M, start: 0, end: 5}\n- {phone: AE, start: 6, end: 9}\n")
+    with pytest.raises(SegmentError, match=rf"{path}:2: .*contiguous"):
+        take_cuts(path, vmap, FPS, 8)
+
+
+def test_take_without_alignment_is_named(tmp_path):
+    with pytest.raises(SegmentError, match=str(tmp_path)):
+        find_alignment(tmp_path)
+
+
+def test_failed_take_leaves_no_partial_vtu_folder(tmp_path, vmap):
+    good, bad = tmp_path / "good", tmp_path / "bad"
+    for folder in (good, bad):
+        folder.mkdir()
+    (good / "alignment.TextGrid").write_text(textgrid(PHONES, 1.8))
+    (bad / "alignment.yaml").write_text("- {phone: QX, start: 0, end: 5}\n")
+    write_motion(tmp_path / "t1.xml", take_motion())
+    write_motion(tmp_path / "t2.xml", take_motion(take="t2"))
+    with pytest.raises(SegmentError):
+        segment_participant(
+            [tmp_path / "t1.xml", tmp_path / "t2.xml"], [good, bad], vmap, tmp_path / "vtu"
+        )
+    assert not Path(tmp_path / "vtu").exists()
+
+
+def test_a_silent_take_records_no_transition(tmp_path, vmap):
+    path = tmp_path / "alignment.yaml"
+    path.write_text("- {phone: sil, start: 0, end: 5}\n- {phone: HH, start: 5, end: 9}\n")
+    assert take_cuts(path, vmap, FPS, 8) == []  # HH before silence takes the silence viseme

@@ -1,0 +1,516 @@
+"""VTU banks (schemas/bank.xsd): per speaker, merged across speakers, and leave-one-speaker-out.
+
+Speaker bank: for each transition a->b, every instance the segmentation cut is checked against
+`bank.min_seen_fraction` (share of marker-frames not missing); instances below it are kept in
+the provenance with used="false". The representative of the remaining instances is, by default,
+their medoid under dynamic time warping (DTW): the instance with the smallest summed DTW
+distance to the others. A medoid is a real recorded movement (no averaging blur of out-of-phase
+gestures) and is robust to one odd instance; ties go to the instance with fewer missing
+markers, then to the first by file name. The representative is then time-normalised (linear
+resampling) to the median length of the used instances. `bank.representative: mean` instead
+resamples every used instance to that length and averages them.
+
+Coverage: every transition of the map between two different visemes (neutral included) that
+has no unit gets a reason, checked in this order: "lost to QC" (recorded, but every instance
+failed the missing-marker threshold), "vowel-to-vowel" (never recorded by design), "not in
+script" (no capture-script take records it), "not recorded" (the script has it but none of this
+participant's takes produced it).
+
+Merged bank: each transition's speaker units resampled to their median length and averaged per
+frame and marker-axis (NaN-aware), with the per-frame standard deviation across speakers as
+spread (sx, sy, sz). A leave-one-speaker-out bank merges every speaker bank but one.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from lxml import etree
+
+from .script import script_transitions
+from .study import script_entries, viseme_map
+from .visemes import VisemeMap
+from .xmlio import (
+    Motion,
+    XmlError,
+    fmt,
+    frame_element,
+    parse_frames,
+    read_motion,
+    safe_parse,
+    validate,
+    write_validated,
+)
+
+Transition = tuple[int, int]
+REPRESENTATIVES = ("medoid", "mean")
+DEFAULTS = {"representative": "medoid", "min_seen_fraction": 0.8, "length": "median"}
+LOST_TO_QC, VOWEL_TO_VOWEL = "lost to QC", "vowel-to-vowel"
+NOT_IN_SCRIPT, NOT_RECORDED = "not in script", "not recorded"
+RESULTS = "results"
+_HEADER = ("kind", "participant", "study", "map", "fps", "units", "mode", "markers")
+
+
+class BankError(ValueError):
+    """A bank cannot be built or read; the message names the file."""
+
+
+@dataclass
+class Instance:
+    take: str
+    k: int
+    source_start: int
+    source_end: int
+    file: str
+    seen_fraction: float
+    used: bool
+    participant: str = ""
+    cost: float = math.nan  # summed DTW distance to the other used instances (medoid only)
+
+
+@dataclass
+class Unit:
+    transition: Transition
+    method: str
+    ids: tuple[int, ...]
+    frames: np.ndarray  # (L, n, 3), NaN where missing
+    status: np.ndarray  # (L, n)
+    instances: list[Instance]
+    spread: np.ndarray | None = None  # (L, n, 3) std across speakers (merged banks)
+    representative: str = ""  # "<take>_<k>" of the medoid; "" for averages
+
+
+@dataclass
+class Bank:
+    attrs: dict[str, str]  # kind, participant, study, map, fps, units, mode, markers, ...
+    units: dict[Transition, Unit]
+    coverage: dict[Transition, str] = field(default_factory=dict)  # missing -> reason
+
+
+# ---------------------------------------------------------------- settings and targets
+
+
+def bank_settings(config: dict) -> dict:
+    """config `bank` with defaults filled in, checked."""
+    settings = {**DEFAULTS, **(config.get("bank") or {})}
+    if settings["representative"] not in REPRESENTATIVES:
+        raise BankError(f"bank.representative must be one of {REPRESENTATIVES}")
+    if not 0.0 <= float(settings["min_seen_fraction"]) <= 1.0:
+        raise BankError("bank.min_seen_fraction must be between 0 and 1")
+    length = settings["length"]
+    if length != "median" and not (isinstance(length, int) and length >= 2):
+        raise BankError("bank.length must be 'median' or an integer >= 2")
+    return settings
+
+
+def speaker_bank_path(participant: str) -> str:
+    return f"{RESULTS}/{participant}/bank.xml"
+
+
+def loso_bank_path(participant: str) -> str:
+    return f"{RESULTS}/bank/loso/{participant}.xml"
+
+
+MERGED_BANK = f"{RESULTS}/bank/merged.xml"
+
+
+def speaker_banks(config: dict, exclude: str | None = None) -> list[str]:
+    """Speaker bank paths of every participant except `exclude` (inputs of merged/loso)."""
+    return [speaker_bank_path(p) for p in config["participants"] if p != exclude]
+
+
+def bank_targets(config: dict) -> list[str]:
+    """Every bank the study produces (for rule all)."""
+    participants = list(config["participants"])
+    return [
+        *(speaker_bank_path(p) for p in participants),
+        MERGED_BANK,
+        *(loso_bank_path(p) for p in participants),
+    ]
+
+
+def map_transitions(vmap: VisemeMap) -> list[Transition]:
+    """Every transition between two different visemes of the map (neutral included)."""
+    return [(a, b) for a in vmap.ids for b in vmap.ids if a != b]
+
+
+# ---------------------------------------------------------------- numerics
+
+
+def seen_fraction(status: np.ndarray) -> float:
+    """Share of marker-frames with coordinates (seen or filled)."""
+    return float(np.mean(status != "missing")) if status.size else 0.0
+
+
+def frame_distances(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(La, Lb) RMS distance between frames of (L, n, 3) tracks over the axes both have."""
+    diff = a.reshape(len(a), 1, -1) - b.reshape(1, len(b), -1)
+    valid = np.isfinite(diff)
+    count = valid.sum(axis=2)
+    total = np.where(valid, diff * diff, 0.0).sum(axis=2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        dist = np.sqrt(total / count)
+    if not np.isfinite(dist).any():
+        return np.zeros_like(dist)
+    # frames sharing no marker: as far apart as the farthest comparable pair
+    return np.where(count > 0, dist, np.nanmax(dist))
+
+
+def dtw_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """DTW cost of aligning two tracks (steps 1-0, 0-1, 1-1), divided by La + Lb so that
+    long and short units compare fairly."""
+    cost = frame_distances(a, b)
+    acc = np.full((len(a) + 1, len(b) + 1), np.inf)
+    acc[0, 0] = 0.0
+    for i in range(1, len(a) + 1):
+        for j in range(1, len(b) + 1):
+            acc[i, j] = cost[i - 1, j - 1] + min(acc[i - 1, j], acc[i, j - 1], acc[i - 1, j - 1])
+    return float(acc[-1, -1] / (len(a) + len(b)))
+
+
+def medoid(tracks: Sequence[np.ndarray], seen: Sequence[float]) -> tuple[int, list[float]]:
+    """Index of the DTW medoid and every track's summed distance to the others."""
+    n = len(tracks)
+    dist = np.zeros((n, n))
+    for i in range(n):
+        for j in range(i + 1, n):
+            dist[i, j] = dist[j, i] = dtw_distance(tracks[i], tracks[j])
+    costs = dist.sum(axis=1)
+    best = min(range(n), key=lambda i: (round(costs[i], 12), -seen[i], i))
+    return best, [float(c) for c in costs]
+
+
+def resample(frames: np.ndarray, status: np.ndarray, length: int) -> tuple[np.ndarray, np.ndarray]:
+    """Linear time-normalisation to `length` frames. A value between a missing and a present
+    frame is missing; one between two seen frames is seen, otherwise filled."""
+    n_frames = len(frames)
+    if n_frames == 1:
+        return np.repeat(frames, length, axis=0), np.repeat(status, length, axis=0)
+    t = np.linspace(0.0, n_frames - 1, length)
+    lo = np.minimum(np.floor(t).astype(int), n_frames - 2)
+    hi = lo + 1
+    w = t - lo
+    at_lo, at_hi = np.isclose(w, 0.0), np.isclose(w, 1.0)
+    with np.errstate(invalid="ignore"):
+        out = frames[lo] * (1 - w)[:, None, None] + frames[hi] * w[:, None, None]
+    out[at_lo], out[at_hi] = frames[lo[at_lo]], frames[hi[at_hi]]
+    seen_lo = (status[lo] == "seen") | at_hi[:, None]
+    seen_hi = (status[hi] == "seen") | at_lo[:, None]
+    out_status = np.where(seen_lo & seen_hi, "seen", "filled").astype("<U7")
+    missing = ~np.isfinite(out).all(axis=2)
+    out[missing] = np.nan
+    out_status[missing] = "missing"
+    return out, out_status
+
+
+def average(
+    tracks: Sequence[tuple[np.ndarray, np.ndarray]],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """NaN-aware mean and std (ddof 0) of equal-length tracks, and the status of the mean:
+    missing where no track has the marker, seen where every track saw it, else filled."""
+    stack = np.stack([f for f, _ in tracks])  # (S, L, n, 3)
+    statuses = np.stack([s for _, s in tracks])  # (S, L, n)
+    present = np.isfinite(stack)
+    count = present.sum(axis=0)
+    safe = np.where(present, stack, 0.0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = safe.sum(axis=0) / count
+        var = np.where(present, (safe - mean) ** 2, 0.0).sum(axis=0) / count
+    missing = (count == 0).any(axis=2)
+    mean[missing], var[missing] = np.nan, np.nan
+    status = np.where((statuses == "seen").all(axis=0), "seen", "filled").astype("<U7")
+    status[missing] = "missing"
+    return mean, np.sqrt(var), status
+
+
+def target_length(lengths: Iterable[int], setting: str | int) -> int:
+    if setting != "median":
+        return int(setting)
+    return max(2, math.floor(float(np.median(list(lengths))) + 0.5))
+
+
+# ---------------------------------------------------------------- speaker bank
+
+
+def instance_of(path: Path, motion: Motion, min_seen: float) -> Instance:
+    seen = seen_fraction(motion.status)
+    return Instance(
+        take=motion.attrs["take"],
+        k=int(path.stem.rsplit("_", 1)[1]),
+        source_start=int(motion.attrs["source_start"]),
+        source_end=int(motion.attrs["source_end"]),
+        file=str(path),
+        seen_fraction=seen,
+        used=seen >= min_seen,
+        participant=motion.attrs.get("participant", ""),
+    )
+
+
+def speaker_unit(
+    transition: Transition, vtus: Sequence[tuple[Path, Motion]], settings: dict
+) -> Unit | None:
+    """The representative unit of one transition, or None when every instance failed QC."""
+    min_seen = float(settings["min_seen_fraction"])
+    instances = [instance_of(path, motion, min_seen) for path, motion in vtus]
+    used = [(inst, motion) for inst, (_, motion) in zip(instances, vtus, strict=True) if inst.used]
+    if not used:
+        return None
+    length = target_length((len(m.source) for _, m in used), settings["length"])
+    ids = used[0][1].ids
+    if settings["representative"] == "mean":
+        mean, _, status = average([resample(m.frames, m.status, length) for _, m in used])
+        return Unit(transition, "mean", ids, mean, status, instances)
+    best, costs = medoid([m.frames for _, m in used], [i.seen_fraction for i, _ in used])
+    for (inst, _), cost in zip(used, costs, strict=True):
+        inst.cost = cost
+    chosen_inst, chosen = used[best]
+    frames, status = resample(chosen.frames, chosen.status, length)
+    name = f"{chosen_inst.take}_{chosen_inst.k}"
+    return Unit(transition, "dtw-medoid", ids, frames, status, instances, representative=name)
+
+
+def read_vtus(vtu_dir: str | Path) -> dict[Transition, list[tuple[Path, Motion]]]:
+    """Every VTU file under <vtu_dir>/<from>-<to>/, grouped by transition, sorted by name."""
+    grouped: dict[Transition, list[tuple[Path, Motion]]] = {}
+    for path in sorted(Path(vtu_dir).glob("*-*/*.xml")):
+        motion = read_motion(path)
+        transition = (int(motion.attrs["from"]), int(motion.attrs["to"]))
+        if path.parent.name != f"{transition[0]}-{transition[1]}":
+            raise BankError(f"{path}: from/to {transition} disagree with its folder")
+        grouped.setdefault(transition, []).append((path, motion))
+    return grouped
+
+
+def coverage(
+    vmap: VisemeMap,
+    have: set[Transition],
+    recorded: set[Transition],
+    in_script: set[Transition],
+) -> dict[Transition, str]:
+    """Reason for every map transition without a unit (see the module docstring)."""
+    reasons = {}
+    for a, b in map_transitions(vmap):
+        if (a, b) in have:
+            continue
+        if (a, b) in recorded:
+            reasons[a, b] = LOST_TO_QC
+        elif vmap.is_vowel(a) and vmap.is_vowel(b):
+            reasons[a, b] = VOWEL_TO_VOWEL
+        elif (a, b) not in in_script:
+            reasons[a, b] = NOT_IN_SCRIPT
+        else:
+            reasons[a, b] = NOT_RECORDED
+    return reasons
+
+
+def build_speaker_bank(vtu_dir: str | Path, config: dict, participant: str) -> Bank:
+    settings = bank_settings(config)
+    vmap = viseme_map(config)
+    grouped = read_vtus(vtu_dir)
+    units = {}
+    for transition, vtus in sorted(grouped.items()):
+        unit = speaker_unit(transition, vtus, settings)
+        if unit is not None:
+            units[transition] = unit
+    in_script = script_transitions(script_entries(config), vmap)
+    first = next((m for vtus in grouped.values() for _, m in vtus), None)
+    attrs = _header(config, "speaker", participant, vmap, first)
+    attrs.update(method=_method(settings), min_seen_fraction=fmt(settings["min_seen_fraction"]))
+    attrs["participants"] = participant
+    return Bank(attrs, units, coverage(vmap, set(units), set(grouped), in_script))
+
+
+def _method(settings: dict) -> str:
+    return "dtw-medoid" if settings["representative"] == "medoid" else "mean"
+
+
+def _header(
+    config: dict, kind: str, participant: str, vmap: VisemeMap, motion: Motion | None
+) -> dict[str, str]:
+    source = motion.attrs if motion is not None else {}
+    return {
+        "kind": kind,
+        "participant": participant,
+        "study": str(config.get("study", "")),
+        "map": vmap.name,
+        "fps": source.get("fps", str(config["fps"])),
+        "units": source.get("units", "lip-relative"),
+        "mode": source.get("mode", ""),
+        "markers": source.get("markers", "0"),
+    }
+
+
+# ---------------------------------------------------------------- merged banks
+
+
+def merge_banks(
+    banks: Sequence[Bank], config: dict, kind: str = "merged", held_out: str = ""
+) -> Bank:
+    """Average the speaker banks' units per transition (see the module docstring)."""
+    settings = bank_settings(config)
+    vmap = viseme_map(config)
+    by_transition: dict[Transition, list[tuple[Bank, Unit]]] = {}
+    for bank in banks:
+        for transition, unit in bank.units.items():
+            by_transition.setdefault(transition, []).append((bank, unit))
+    units = {t: _merged_unit(t, pairs, settings) for t, pairs in sorted(by_transition.items())}
+    lost = {t for bank in banks for t, reason in bank.coverage.items() if reason == LOST_TO_QC}
+    in_script = script_transitions(script_entries(config), vmap)
+    attrs = dict(banks[0].attrs) if banks else _header(config, kind, held_out, vmap, None)
+    attrs.update(kind=kind, participant=held_out, method="mean-of-speakers")
+    attrs["min_seen_fraction"] = fmt(settings["min_seen_fraction"])
+    attrs["participants"] = " ".join(b.attrs["participant"] for b in banks)
+    return Bank(attrs, units, coverage(vmap, set(units), set(units) | lost, in_script))
+
+
+def _merged_unit(transition: Transition, pairs: list[tuple[Bank, Unit]], settings: dict) -> Unit:
+    length = target_length((len(u.frames) for _, u in pairs), settings["length"])
+    mean, std, status = average([resample(u.frames, u.status, length) for _, u in pairs])
+    instances = [_speaker_instance(bank, unit) for bank, unit in pairs]
+    ids = pairs[0][1].ids
+    if any(unit.ids != ids for _, unit in pairs):
+        speakers = [bank.attrs["participant"] for bank, _ in pairs]
+        raise BankError(f"transition {transition}: speakers {speakers} have different markers")
+    return Unit(transition, "mean-of-speakers", ids, mean, status, instances, spread=std)
+
+
+def _speaker_instance(bank: Bank, unit: Unit) -> Instance:
+    """A speaker's unit as provenance of a merged unit: its representative (or first) instance."""
+    used = [i for i in unit.instances if i.used]
+    chosen = next((i for i in used if f"{i.take}_{i.k}" == unit.representative), used[0])
+    participant = bank.attrs["participant"]
+    return Instance(
+        take=chosen.take,
+        k=chosen.k,
+        source_start=chosen.source_start,
+        source_end=chosen.source_end,
+        file=speaker_bank_path(participant),
+        seen_fraction=seen_fraction(unit.status),
+        used=True,
+        participant=participant,
+    )
+
+
+# ---------------------------------------------------------------- XML
+
+
+def bank_element(bank: Bank) -> etree._Element:
+    root = etree.Element("bank", _bank_attrs(bank))
+    for transition in sorted(bank.units):
+        _unit_element(root, bank.units[transition])
+    table = etree.SubElement(
+        root,
+        "coverage",
+        {"units": str(len(bank.units)), "missing": str(len(bank.coverage))},
+    )
+    for (a, b), reason in sorted(bank.coverage.items()):
+        etree.SubElement(table, "missing", {"from": str(a), "to": str(b), "reason": reason})
+    return root
+
+
+def _bank_attrs(bank: Bank) -> dict[str, str]:
+    order = (*_HEADER, "method", "min_seen_fraction", "participants")
+    return {key: str(bank.attrs.get(key, "")) for key in order}
+
+
+def _unit_element(root: etree._Element, unit: Unit) -> None:
+    a, b = unit.transition
+    element = etree.SubElement(
+        root,
+        "unit",
+        {
+            "from": str(a),
+            "to": str(b),
+            "method": unit.method,
+            "frames": str(len(unit.frames)),
+            "instances": str(len(unit.instances)),
+            "used": str(sum(i.used for i in unit.instances)),
+            "representative": unit.representative,
+        },
+    )
+    for inst in unit.instances:
+        etree.SubElement(element, "instance", _instance_attrs(inst))
+    for f in range(len(unit.frames)):
+        extra = {}
+        if unit.spread is not None:
+            extra = {name: unit.spread[f, :, axis] for axis, name in enumerate(("sx", "sy", "sz"))}
+        frame = frame_element(element, f, f, unit.ids, unit.frames[f], unit.status[f], extra)
+        del frame.attrib["source"]  # a bank frame is time-normalised: no take frame behind it
+
+
+def _instance_attrs(inst: Instance) -> dict[str, str]:
+    attrs = {
+        "participant": inst.participant,
+        "take": inst.take,
+        "k": str(inst.k),
+        "source_start": str(inst.source_start),
+        "source_end": str(inst.source_end),
+        "file": inst.file,
+        "seen_fraction": fmt(inst.seen_fraction),
+        "used": "true" if inst.used else "false",
+    }
+    if math.isfinite(inst.cost):
+        attrs["dtw_cost"] = fmt(inst.cost)
+    return attrs
+
+
+def write_bank(path: str | Path, bank: Bank) -> None:
+    """Write `bank`, validated against schemas/bank.xsd, atomically (XsdError else)."""
+    write_validated(path, bank_element(bank), "bank")
+
+
+def read_bank(path: str | Path) -> Bank:
+    """Read and validate a bank XML through the hardened parser."""
+    tree = safe_parse(path)
+    validate(tree, "bank", str(path))
+    root = tree.getroot()
+    units = {}
+    for element in root.iterfind("unit"):
+        unit = _read_unit(element, str(path))
+        units[unit.transition] = unit
+    reasons = {
+        (int(m.get("from")), int(m.get("to"))): m.get("reason")
+        for m in root.iterfind("coverage/missing")
+    }
+    return Bank(dict(root.attrib), units, reasons)
+
+
+def _read_unit(element: etree._Element, name: str) -> Unit:
+    frames = element.findall("frame")
+    for frame in frames:
+        frame.set("source", frame.get("id"))  # parse_frames expects the motion frame shape
+    try:
+        ids, xyz, status, _, extra = parse_frames(frames, name)
+    except XmlError as exc:
+        raise BankError(str(exc)) from None
+    spread = None
+    if {"sx", "sy", "sz"} <= set(extra):
+        spread = np.stack([extra["sx"], extra["sy"], extra["sz"]], axis=2)
+    instances = [
+        Instance(
+            take=i.get("take"),
+            k=int(i.get("k")),
+            source_start=int(i.get("source_start")),
+            source_end=int(i.get("source_end")),
+            file=i.get("file"),
+            seen_fraction=float(i.get("seen_fraction")),
+            used=i.get("used") == "true",
+            participant=i.get("participant", ""),
+            cost=float(i.get("dtw_cost", "nan")),
+        )
+        for i in element.iterfind("instance")
+    ]
+    return Unit(
+        transition=(int(element.get("from")), int(element.get("to"))),
+        method=element.get("method"),
+        ids=ids,
+        frames=xyz,
+        status=status,
+        instances=instances,
+        spread=spread,
+        representative=element.get("representative", ""),
+    )

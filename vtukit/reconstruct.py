@@ -1,0 +1,534 @@
+"""3D marker motion of a take from its three tracks (thesis 4.2.5), in lip-relative units.
+
+Two modes (config `reconstruct: {mode: orthogonal | triangulate}`, default orthogonal):
+
+orthogonal (the thesis): x, y from the front camera's undistorted pixels (image y flipped to
+    y-up); z of each marker from the image x of the side camera named by its `depth_from` in the
+    layout. The left camera looks along +x, so its image right is +z; the right camera looks along
+    -x, its image right is -z. Each axis is taken relative to the neutral (first) frame and divided
+    by the neutral lip width / height / depth measured in the same camera's pixels.
+
+triangulate: the front camera at the origin, each side camera placed by its stereo extrinsics
+    (results/<p>/calibration/stereo_front_<side>.yaml); cv2.triangulatePoints on undistorted
+    normalised points for every marker seen by the front and a side camera. A marker seen by both
+    side cameras is the mean of its two pair estimates. Reprojection error (px, RMS over the views
+    used) per marker and frame. The head frame's axes are the front camera's image right, image
+    up and towards-camera; the same lip-relative units come from the triangulated neutral frame,
+    and the neutral-relative translation is written in millimetres too.
+
+Either way a marker is missing in a frame when a camera it needs is missing there, and filled when
+any input it uses was filled by the tracker. Missing stays NaN, never zero.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+from .layout import MarkerLayout
+from .track import read_tracks
+from .xmlio import Motion
+
+MODES = ("orthogonal", "triangulate")
+FRONT = "front"
+# Sign of a side camera's image x as head-frame z (see the module docstring).
+DEPTH_SIGN = {"left": 1.0, "right": -1.0}
+
+
+class ReconstructionError(ValueError):
+    """Tracks that cannot give a 3D take (no neutral lip scale, unsynchronized cameras...)."""
+
+
+@dataclass(frozen=True)
+class CameraTracks:
+    uv: np.ndarray  # (F, n, 2) undistorted px (K as the new matrix), NaN where missing
+    status: np.ndarray  # (F, n) seen | missing | filled
+
+
+@dataclass
+class Reconstruction:
+    relative: np.ndarray  # (F, n, 3) lip-relative, neutral-relative, NaN where missing
+    status: np.ndarray  # (F, n)
+    scale: dict[str, float]  # width, height, depth_<camera>; px (orthogonal) or mm
+    extra: dict[str, np.ndarray] = field(default_factory=dict)  # x_mm, y_mm, z_mm, reproj_px
+    scale_gaps: dict[str, list[int]] = field(default_factory=dict)  # see scale_gaps()
+
+
+def reconstruct_options(config: dict[str, Any]) -> dict[str, Any]:
+    """The `reconstruct` config section with defaults (mode orthogonal)."""
+    section = config.get("reconstruct") or {}
+    mode = str(section.get("mode", "orthogonal"))
+    if mode not in MODES:
+        raise ValueError(f"reconstruct.mode: {mode!r} is not one of {', '.join(MODES)}")
+    return {"mode": mode}
+
+
+# ----------------------------------------------------------------------------- input
+
+
+def load_tracks(path: str | Path, layout: MarkerLayout) -> CameraTracks:
+    """A tracks CSV as (F, n) arrays in layout order; markers absent from the file are missing."""
+    data = read_tracks(Path(path))
+    n_frames = int(data["frame"].max()) + 1 if len(data["frame"]) else 0
+    uv = np.full((n_frames, layout.n, 2), np.nan)
+    status = np.full((n_frames, layout.n), "missing", dtype="<U7")
+    column = {marker: j for j, marker in enumerate(layout.ids)}
+    for f, marker, u, v, s in zip(
+        data["frame"], data["marker"], data["u"], data["v"], data["status"], strict=True
+    ):
+        j = column.get(int(marker))
+        if j is None:
+            raise ReconstructionError(f"{path}: marker {marker} is not in the layout")
+        status[f, j] = s
+        if s != "missing":
+            uv[f, j] = (u, v)
+    bad = (status != "missing") & ~np.isfinite(uv).all(axis=2)
+    if bad.any():
+        raise ReconstructionError(f"{path}: a {status[bad][0]} marker without u, v")
+    return CameraTracks(uv, status)
+
+
+def synchronize(tracks: dict[str, CameraTracks], label: str) -> dict[str, CameraTracks]:
+    lengths = {name: len(t.status) for name, t in tracks.items()}
+    if len(set(lengths.values())) != 1:
+        raise ReconstructionError(f"{label}: cameras have different frame counts {lengths}")
+    if not next(iter(lengths.values())):
+        raise ReconstructionError(f"{label}: the tracks have no frames")
+    return tracks
+
+
+def combine_status(*statuses: np.ndarray) -> np.ndarray:
+    """missing if any input is missing, else filled if any is filled, else seen."""
+    stack = np.stack(statuses)
+    out = np.full(stack.shape[1:], "seen", dtype="<U7")
+    out[(stack == "filled").any(axis=0)] = "filled"
+    out[(stack == "missing").any(axis=0)] = "missing"
+    return out
+
+
+# ----------------------------------------------------------------------------- units
+
+
+def lip_scale_nan(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, float]:
+    """vtukit.units.lip_scale over the markers present (NaN rows skipped); y up.
+
+    Keys: width, height, depth_<camera>. Raises when a scale has no markers to measure it."""
+    commissures, upper, lower = (layout.indices(r) for r in ("commissure", "upper", "lower"))
+    scale = {
+        "width": _ptp(neutral[commissures, 0]),
+        "height": float(np.nanmax(neutral[upper, 1]) - np.nanmin(neutral[lower, 1]))
+        if np.isfinite(neutral[upper, 1]).any() and np.isfinite(neutral[lower, 1]).any()
+        else np.nan,
+    }
+    for camera in sorted(set(layout.depth_from)):
+        lips = [
+            i for i, c in enumerate(layout.depth_from) if c == camera and layout.roles[i] != "chin"
+        ]
+        scale[f"depth_{camera}"] = _ptp(neutral[lips, 2])
+    return scale
+
+
+def scale_gaps(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, list[int]]:
+    """Marker ids each lip scale should be measured on but the neutral frame lacks. A gap makes
+    that scale (and every translation divided by it) biased: reported, not hidden."""
+    wanted = {
+        "width": layout.indices("commissure"),
+        "height": layout.indices("upper") + layout.indices("lower"),
+    }
+    for camera in sorted(set(layout.depth_from)):
+        wanted[f"depth_{camera}"] = [
+            i for i, c in enumerate(layout.depth_from) if c == camera and layout.roles[i] != "chin"
+        ]
+    axis = {"width": 0, "height": 1}
+    gaps = {}
+    for key, rows in wanted.items():
+        column = axis.get(key, 2)
+        missing = [layout.ids[i] for i in rows if not np.isfinite(neutral[i, column])]
+        if missing:
+            gaps[key] = missing
+    return gaps
+
+
+def _ptp(values: np.ndarray) -> float:
+    values = values[np.isfinite(values)]
+    return float(np.ptp(values)) if len(values) >= 2 else np.nan
+
+
+def divisor(scale: dict[str, float], layout: MarkerLayout) -> np.ndarray:
+    return np.array(
+        [[scale["width"], scale["height"], scale[f"depth_{c}"]] for c in layout.depth_from]
+    )
+
+
+def relative_units(
+    positions: np.ndarray, layout: MarkerLayout, label: str, neutral: np.ndarray | None = None
+) -> tuple[np.ndarray, dict[str, float]]:
+    """(F, n, 3) y-up positions -> (lip-relative translations from frame 0, the scale).
+
+    `neutral` (n, 3), if given, is what the scale is measured on (default: frame 0); it may hold
+    markers that frame 0 lacks for some axis, e.g. the front camera's x, y of a marker that no
+    side camera sees."""
+    neutral = positions[0] if neutral is None else neutral
+    scale = lip_scale_nan(neutral, layout)
+    bad = [k for k, v in scale.items() if not (np.isfinite(v) and v > 0)]
+    if bad:
+        raise ReconstructionError(
+            f"{label}: the neutral frame cannot give the lip {', '.join(bad)} (markers missing)"
+        )
+    return (positions - positions[0]) / divisor(scale, layout), scale
+
+
+def _drop_unreferenced(relative: np.ndarray, status: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A marker with no neutral (frame 0) reference has no relative translation: missing."""
+    status = status.copy()
+    status[~np.isfinite(relative).all(axis=2)] = "missing"
+    relative = relative.copy()
+    relative[status == "missing"] = np.nan
+    return relative, status
+
+
+# ----------------------------------------------------------------------------- orthogonal
+
+
+def orthogonal(
+    tracks: dict[str, CameraTracks], layout: MarkerLayout, label: str = "take"
+) -> Reconstruction:
+    """The thesis's reconstruction: front x, y and a side camera's x as z (pixels)."""
+    tracks = synchronize(tracks, label)
+    front = tracks[FRONT]
+    positions = np.full(front.uv.shape[:2] + (3,), np.nan)
+    positions[..., 0] = front.uv[..., 0]
+    positions[..., 1] = -front.uv[..., 1]
+    statuses = []
+    for j, camera in enumerate(layout.depth_from):
+        if camera not in tracks:
+            raise ReconstructionError(f"{label}: marker {layout.ids[j]} needs camera {camera!r}")
+        positions[:, j, 2] = DEPTH_SIGN[camera] * tracks[camera].uv[:, j, 0]
+        statuses.append(tracks[camera].status[:, j])
+    status = combine_status(front.status, np.stack(statuses, axis=1))
+    # each axis's scale from its own camera, before a marker is dropped for another camera
+    relative, scale = relative_units(positions, layout, label, neutral=positions[0].copy())
+    gaps = scale_gaps(positions[0], layout)
+    return Reconstruction(*_drop_unreferenced(relative, status), scale, scale_gaps=gaps)
+
+
+# ----------------------------------------------------------------------------- triangulate
+
+
+@dataclass(frozen=True)
+class Rig:
+    """Cameras in the front camera's frame: K (undistorted pixels) and [R | T] per camera."""
+
+    K: dict[str, np.ndarray]
+    pose: dict[str, tuple[np.ndarray, np.ndarray]]  # x_cam = R x_front + T
+
+    def projection(self, camera: str) -> np.ndarray:
+        R, T = self.pose[camera]
+        return np.hstack([R, T.reshape(3, 1)])
+
+
+def make_rig(K: dict[str, np.ndarray], stereo: dict[str, tuple[np.ndarray, np.ndarray]]) -> Rig:
+    pose = {FRONT: (np.eye(3), np.zeros(3))}
+    pose.update(
+        {side: (np.asarray(R, float), np.asarray(T, float)) for side, (R, T) in stereo.items()}
+    )
+    return Rig({c: np.asarray(k, float) for c, k in K.items()}, pose)
+
+
+def normalised(uv: np.ndarray, K: np.ndarray) -> np.ndarray:
+    """(m, 2) undistorted pixels -> (m, 2) normalised image coordinates."""
+    return (uv - K[:2, 2]) / np.array([K[0, 0], K[1, 1]]) if len(uv) else uv
+
+
+def project(points: np.ndarray, rig: Rig, camera: str) -> np.ndarray:
+    """(m, 3) front-camera points -> (m, 2) undistorted pixels of `camera`."""
+    R, T = rig.pose[camera]
+    cam = points @ R.T + T
+    ideal = cam[:, :2] / cam[:, 2:3]
+    K = rig.K[camera]
+    return ideal * np.array([K[0, 0], K[1, 1]]) + K[:2, 2]
+
+
+def triangulate_pair(uv_front: np.ndarray, uv_side: np.ndarray, rig: Rig, side: str) -> np.ndarray:
+    """(m, 2) + (m, 2) pixels -> (m, 3) points in the front camera's frame (mm)."""
+    if not len(uv_front):
+        return np.zeros((0, 3))
+    a = normalised(uv_front, rig.K[FRONT]).T
+    b = normalised(uv_side, rig.K[side]).T
+    homogeneous = cv2.triangulatePoints(rig.projection(FRONT), rig.projection(side), a, b)
+    return (homogeneous[:3] / homogeneous[3]).T
+
+
+def _pair_estimates(
+    tracks: dict[str, CameraTracks], rig: Rig
+) -> tuple[np.ndarray, np.ndarray, list[tuple[str, np.ndarray]]]:
+    """Per side camera triangulations summed: (sum of points, count, usable mask per side)."""
+    front = tracks[FRONT]
+    shape = front.status.shape
+    total, count, used = np.zeros(shape + (3,)), np.zeros(shape), []
+    for side in rig.pose:
+        if side == FRONT or side not in tracks:
+            continue
+        ok = (front.status != "missing") & (tracks[side].status != "missing")
+        points = triangulate_pair(front.uv[ok], tracks[side].uv[ok], rig, side)
+        total[ok] += points
+        count[ok] += 1
+        used.append((side, ok))
+    return total, count, used
+
+
+def _reprojection(
+    points: np.ndarray, tracks: dict[str, CameraTracks], rig: Rig, used
+) -> np.ndarray:
+    """RMS pixel distance between each point's projections and its observations, per view used."""
+    sq, views = np.zeros(points.shape[:2]), np.zeros(points.shape[:2])
+    front_ok = np.any([ok for _, ok in used], axis=0) if used else np.zeros(sq.shape, bool)
+    for camera, ok in [(FRONT, front_ok), *used]:
+        sq[ok] += np.sum((project(points[ok], rig, camera) - tracks[camera].uv[ok]) ** 2, axis=1)
+        views[ok] += 1
+    out = np.full(sq.shape, np.nan)
+    out[views > 0] = np.sqrt(sq[views > 0] / views[views > 0])
+    return out
+
+
+def _triangulated_status(tracks: dict[str, CameraTracks], used) -> np.ndarray:
+    status = np.full(tracks[FRONT].status.shape, "missing", dtype="<U7")
+    for side, ok in used:
+        pair = combine_status(tracks[FRONT].status, tracks[side].status)
+        better = ok & ((status == "missing") | (pair == "filled"))
+        status[better] = pair[better]
+    return status
+
+
+def head_frame(points_front: np.ndarray) -> np.ndarray:
+    """Front camera axes (x right, y down, z forward) -> head axes (x right, y up, z to camera)."""
+    return points_front * np.array([1.0, -1.0, -1.0])
+
+
+def scale_neutral(neutral: np.ndarray, uv_front: np.ndarray, K_front: np.ndarray) -> np.ndarray:
+    """The neutral frame for the lip width and height: a marker that was not triangulated but is
+    seen by the front camera is put on its front ray at the mean depth of the triangulated ones
+    (an error of ~depth spread x ray angle, < 0.1 mm at 300 mm). Its z stays unknown."""
+    out = neutral.copy()
+    known = np.isfinite(neutral).all(axis=1)
+    rays = np.isfinite(uv_front).all(axis=1) & ~known
+    if not known.any() or not rays.any():
+        return out
+    depth = -float(neutral[known, 2].mean())  # head z = -camera z
+    xy = normalised(uv_front[rays], K_front) * depth
+    out[rays, 0], out[rays, 1], out[rays, 2] = xy[:, 0], -xy[:, 1], np.nan
+    return out
+
+
+def triangulate(
+    tracks: dict[str, CameraTracks], layout: MarkerLayout, rig: Rig, label: str = "take"
+) -> Reconstruction:
+    tracks = synchronize(tracks, label)
+    total, count, used = _pair_estimates(tracks, rig)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        points = total / count[..., None]
+    points[count == 0] = np.nan
+    reproj = _reprojection(points, tracks, rig, used)
+    status = _triangulated_status(tracks, used)
+    positions = head_frame(points)
+    neutral = scale_neutral(positions[0], tracks[FRONT].uv[0], rig.K[FRONT])
+    relative, scale = relative_units(positions, layout, label, neutral=neutral)
+    mm = positions - positions[0]
+    extra = {"x_mm": mm[..., 0], "y_mm": mm[..., 1], "z_mm": mm[..., 2], "reproj_px": reproj}
+    gaps = scale_gaps(neutral, layout)
+    return Reconstruction(*_drop_unreferenced(relative, status), scale, extra, gaps)
+
+
+# ----------------------------------------------------------------------------- output
+
+
+def to_motion(
+    result: Reconstruction,
+    layout: MarkerLayout,
+    attrs: dict[str, str],
+    mode: str,
+) -> Motion:
+    """The take's Motion (schemas/vtu.xsd); mm scale only in triangulate mode."""
+    n_frames = len(result.status)
+    scale = {}
+    if mode == "triangulate":
+        scale = {"width_mm": result.scale["width"], "height_mm": result.scale["height"]}
+        scale.update({f"{k}_mm": v for k, v in result.scale.items() if k.startswith("depth_")})
+    frames = np.where((result.status == "missing")[..., None], np.nan, result.relative)
+    return Motion(
+        attrs={**attrs, "kind": "take", "mode": mode, "units": "lip-relative"},
+        ids=layout.ids,
+        frames=frames,
+        status=result.status.copy(),
+        source=np.arange(n_frames),
+        extra={k: np.where(result.status == "missing", np.nan, v) for k, v in result.extra.items()},
+        scale=scale,
+    )
+
+
+def reconstruct_take(
+    track_paths: dict[str, str | Path],
+    layout: MarkerLayout,
+    mode: str,
+    calibrations: dict[str, str | Path] | None = None,
+    stereo_paths: dict[str, str | Path] | None = None,
+    label: str = "take",
+) -> Reconstruction:
+    """Load the take's tracks (and, to triangulate, the calibrations and stereo files) and
+    reconstruct it in `mode`."""
+    from .calibrate import load_calibration
+    from .stereo import load_stereo
+
+    tracks = {name: load_tracks(path, layout) for name, path in track_paths.items()}
+    if mode == "orthogonal":
+        return orthogonal(tracks, layout, label)
+    if not calibrations or not stereo_paths:
+        raise ReconstructionError(f"{label}: triangulate mode needs calibrations and stereo files")
+    K = {name: load_calibration(path)[0] for name, path in calibrations.items()}
+    rig = make_rig(K, {side: load_stereo(path) for side, path in stereo_paths.items()})
+    return triangulate(tracks, layout, rig, label)
+
+
+def write_take(
+    config: dict[str, Any],
+    participant: str,
+    take: str,
+    track_paths: list[str | Path],
+    calibration_paths: list[str | Path],
+    stereo_paths: list[str | Path],
+    out: str | Path,
+    participant_yaml: str | Path | None = None,
+) -> str:
+    """The rule's job: reconstruct a take and write results/<p>/motion/<take>.xml. Files are
+    matched to cameras by name (<camera>.csv, <camera>.yaml, stereo_front_<side>.yaml)."""
+    from .config import resolve
+    from .layout import load_layout
+    from .study import viseme_map
+    from .xmlio import write_motion
+
+    mode = reconstruct_options(config)["mode"]
+    layout = load_layout(resolve(config["layout"]))
+    label = f"{participant}/{take}"
+    result = reconstruct_take(
+        {Path(p).stem: p for p in track_paths}, layout, mode,
+        {Path(p).stem: p for p in calibration_paths},
+        {Path(p).stem.split("_")[-1]: p for p in stereo_paths}, label,
+    )  # fmt: skip
+    attrs = {
+        "participant": participant, "take": take, "fps": f"{take_fps(config, participant_yaml):g}",
+        "map": viseme_map(config).name, "study": str(config.get("study", "")),
+    }  # fmt: skip
+    write_motion(out, to_motion(result, layout, attrs, mode))
+    return summary(result, label, mode)
+
+
+def take_fps(config: dict[str, Any], participant_yaml: str | Path | None) -> float:
+    """fps from the participant's participant.yaml if it states one, else the study's."""
+    import yaml
+
+    if participant_yaml and Path(participant_yaml).is_file():
+        data = yaml.safe_load(Path(participant_yaml).read_text()) or {}
+        if "fps" in data:
+            return float(data["fps"])
+    return float(config["fps"])
+
+
+def summary(result: Reconstruction, label: str, mode: str) -> str:
+    counts = {s: int((result.status == s).sum()) for s in ("seen", "filled", "missing")}
+    text = f"{label}: {mode}, {len(result.status)} frames, marker-frames {counts}"
+    if "reproj_px" in result.extra and np.isfinite(result.extra["reproj_px"]).any():
+        reproj = result.extra["reproj_px"]
+        text += f", reprojection median {np.nanmedian(reproj):.3f} px, max {np.nanmax(reproj):.3f}"
+    for key, missing in result.scale_gaps.items():
+        text += (
+            f"\nWARNING lip {key} measured without markers {missing} (missing in the neutral"
+            " frame): that axis's lip-relative values are biased"
+        )
+    return text
+
+
+def stereo_inputs(config: dict[str, Any], participant: str, results: str = "results") -> list[str]:
+    """The stereo files a take's reconstruction needs (none in orthogonal mode)."""
+    if reconstruct_options(config)["mode"] != "triangulate":
+        return []
+    sides = [c for c in config["cameras"] if c != FRONT]
+    return [f"{results}/{participant}/calibration/stereo_{FRONT}_{s}.yaml" for s in sides]
+
+
+def motion_targets(
+    config: dict[str, Any],
+    participants: list[str],
+    takes: dict[str, list[str]],
+    results: str = "results",
+) -> list[str]:
+    """For rule all: every take's motion XML and every participant's stereo files (these are
+    made in orthogonal mode too: they are the rig's calibration record)."""
+    sides = [c for c in config["cameras"] if c != FRONT]
+    outputs = []
+    for p in participants:
+        outputs += [f"{results}/{p}/calibration/stereo_{FRONT}_{s}.yaml" for s in sides]
+        outputs += [f"{results}/{p}/motion/{t}.xml" for t in takes[p]]
+    return outputs
+
+
+# ----------------------------------------------------------------------------- accuracy
+
+
+def read_truth(path: str | Path, layout: MarkerLayout) -> tuple[np.ndarray, np.ndarray]:
+    """The simulator's markers.csv -> (lip-relative (F, n, 3), head-frame mm (F, n, 3))."""
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    n_frames = int(data[:, 0].max()) + 1
+    column = {marker: j for j, marker in enumerate(layout.ids)}
+    rel, mm = np.full((n_frames, layout.n, 3), np.nan), np.full((n_frames, layout.n, 3), np.nan)
+    for row in data:
+        f, j = int(row[0]), column[int(row[1])]
+        mm[f, j], rel[f, j] = row[2:5], row[5:8]
+    return rel, mm
+
+
+def rom_rmse_percent(
+    estimate: np.ndarray, status: np.ndarray, truth: np.ndarray, use: tuple[str, ...] = ("seen",)
+) -> np.ndarray:
+    """(n, 3) RMSE over the frames whose status is in `use`, as % of the truth's range of motion
+    (max - min over the take) per marker and axis; NaN where no frame counts or ROM is 0."""
+    n_frames = min(len(estimate), len(truth))
+    estimate, status, truth = estimate[:n_frames], status[:n_frames], truth[:n_frames]
+    counted = np.isin(status, use)[..., None] & np.isfinite(estimate)
+    error = np.where(counted, estimate - truth, 0.0)
+    frames = counted.sum(axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rmse = np.sqrt((error**2).sum(axis=0) / frames)
+        rom = np.nanmax(truth, axis=0) - np.nanmin(truth, axis=0)
+        percent = 100.0 * rmse / rom
+    percent[(frames == 0) | ~(rom > 0)] = np.nan
+    return percent
+
+
+def tracks_from_truth_pixels(
+    path: str | Path,
+    K: np.ndarray,
+    dist: np.ndarray,
+    layout: MarkerLayout,
+    camera: str,
+    columns: tuple[str, str] = ("u", "v"),
+) -> CameraTracks:
+    """The simulator's pixels_<camera>.csv as tracks (undistorted with the true lens): the
+    geometry without the tracker. A side camera keeps its template's markers, as the tracker."""
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    n_frames = int(data["frame"].max()) + 1
+    uv = np.full((n_frames, layout.n, 2), np.nan)
+    status = np.full((n_frames, layout.n), "missing", dtype="<U7")
+    pixels = np.stack([data[columns[0]], data[columns[1]]], axis=1).reshape(-1, 1, 2)
+    criteria = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 40, 1e-12)
+    ideal = cv2.undistortPointsIter(pixels, K, dist, None, K, criteria).reshape(-1, 2)
+    sees = layout.camera_sees.get(camera, layout.ids)
+    for row, point in zip(data, ideal, strict=True):
+        marker = int(row["marker"])
+        if row["visible"] > 0 and marker in sees:
+            f, j = int(row["frame"]), layout.index_of(marker)
+            uv[f, j], status[f, j] = point, "seen"
+    return CameraTracks(uv, status)

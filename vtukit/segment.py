@@ -1,0 +1,293 @@
+"""Cut a take's motion into Viseme Transition Units (thesis 4.2.5) from its phone alignment.
+
+Phones come from the take's alignment.TextGrid (tier "phones", seconds) or alignment.yaml
+([{phone, start, end}] in frames). Each phone gets a viseme (VisemeMap.per_phone, so HH takes the
+viseme that follows it); consecutive equal visemes merge into one interval. A VTU a->b spans from
+the centre of a's interval to the centre of b's. Neutral (the map's silence viseme) is pinned to
+the take's first frame before speech and to its last frame after it, so the first unit starts at
+frame 0 and the last ends at the take's end. Centres are rounded to the nearest frame; adjacent
+units share their boundary frame, which is what concatenation needs (the end pose of a->b is the
+start pose of b->c).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from . import textgrid
+from .fsutil import atomic_dir
+from .study import participant_takes
+from .visemes import UnknownPhoneError, VisemeMap, normalise_phone
+from .xmlio import Motion, read_motion, write_motion
+
+PHONE_TIER = "phones"
+ALIGNMENT_NAMES = ("alignment.TextGrid", "alignment.yaml")
+
+
+class SegmentError(ValueError):
+    """A take's alignment cannot be segmented; the message names the file and line."""
+
+
+@dataclass(frozen=True)
+class Phone:
+    label: str
+    start: float  # frames (fractional: a TextGrid time times the fps)
+    end: float
+    line: int  # line of the phone in the alignment file (for error messages)
+
+
+@dataclass(frozen=True)
+class VisemeInterval:
+    viseme: int
+    start: float  # frames
+    end: float
+
+    @property
+    def centre(self) -> float:
+        return (self.start + self.end) / 2
+
+
+@dataclass(frozen=True)
+class Cut:
+    """One transition instance: frames [start, end] of the take (inclusive)."""
+
+    from_viseme: int
+    to_viseme: int
+    k: int  # 1-based count of this transition within the take
+    start: int
+    end: int
+
+    @property
+    def name(self) -> str:
+        return f"{self.from_viseme}-{self.to_viseme}"
+
+
+# ---------------------------------------------------------------- reading alignments
+
+
+def find_alignment(take_dir: str | Path) -> Path:
+    """The take's alignment file: alignment.TextGrid, else alignment.yaml."""
+    for name in ALIGNMENT_NAMES:
+        path = Path(take_dir) / name
+        if path.is_file():
+            return path
+    raise SegmentError(f"{take_dir}: no alignment file ({' or '.join(ALIGNMENT_NAMES)})")
+
+
+def read_phones(path: str | Path, fps: float) -> list[Phone]:
+    """Phones of an alignment file with times in frames (TextGrid seconds times `fps`)."""
+    path = Path(path)
+    if path.suffix.lower() == ".textgrid":
+        return _textgrid_phones(path, fps)
+    if path.suffix.lower() in (".yaml", ".yml"):
+        return _yaml_phones(path)
+    raise SegmentError(f"{path}: unknown alignment format (expected .TextGrid or .yaml)")
+
+
+def _textgrid_phones(path: Path, fps: float) -> list[Phone]:
+    tiers = textgrid.read_textgrid(path)  # TextGridError names file:line
+    if PHONE_TIER not in tiers:
+        raise SegmentError(f"{path}: no interval tier {PHONE_TIER!r} (tiers: {sorted(tiers)})")
+    intervals = tiers[PHONE_TIER]
+    lines = _textgrid_label_lines(path, len(intervals))
+    return [
+        Phone(i.label, i.start * fps, i.end * fps, line)
+        for i, line in zip(intervals, lines, strict=True)
+    ]
+
+
+def _textgrid_label_lines(path: Path, count: int) -> list[int]:
+    """Line of each phone label. The reader returns no positions, so re-tokenise with its own
+    tokenizer: after the tier name come xmin, xmax, size, then (xmin, xmax, text) per interval."""
+    tokens = textgrid._tokens(textgrid._decode(path.read_bytes()), path)
+    for index in range(1, len(tokens)):
+        if (
+            tokens[index].kind == "string"
+            and tokens[index].value == PHONE_TIER
+            and tokens[index - 1].value == "IntervalTier"
+        ):
+            first_label = index + 4 + 2
+            return [tokens[first_label + 3 * j].line for j in range(count)]
+    raise SegmentError(f"{path}: no interval tier {PHONE_TIER!r}")
+
+
+def _yaml_phones(path: Path) -> list[Phone]:
+    text = path.read_text(encoding="utf-8")
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.MarkedYAMLError as exc:
+        line = f":{exc.problem_mark.line + 1}" if exc.problem_mark else ""
+        raise SegmentError(f"{path}{line}: invalid YAML: {exc.problem}") from None
+    if not isinstance(data, list) or not data:
+        raise SegmentError(f"{path}:1: expected a non-empty list of {{phone, start, end}}")
+    phones = []
+    for node, item in zip(root.value, data, strict=True):
+        line = node.start_mark.line + 1
+        phones.append(_yaml_phone(path, line, item))
+    _check_contiguous(path, phones)
+    return phones
+
+
+def _yaml_phone(path: Path, line: int, item: object) -> Phone:
+    if not isinstance(item, dict) or set(item) != {"phone", "start", "end"}:
+        raise SegmentError(f"{path}:{line}: expected exactly the keys phone, start, end")
+    label, start, end = item["phone"], item["start"], item["end"]
+    label = "" if label is None else label
+    numbers_ok = all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+        for v in (start, end)
+    )
+    if not isinstance(label, str) or not numbers_ok:
+        raise SegmentError(f"{path}:{line}: phone must be a string, start and end numbers")
+    if not end > start:
+        raise SegmentError(f"{path}:{line}: end {end} is not after start {start}")
+    return Phone(label, float(start), float(end), line)
+
+
+def _check_contiguous(path: Path, phones: Sequence[Phone]) -> None:
+    for before, after in zip(phones[:-1], phones[1:], strict=True):
+        if abs(after.start - before.end) > 1e-6:
+            raise SegmentError(
+                f"{path}:{after.line}: starts at {after.start} but the phone before ends at "
+                f"{before.end} (phones must be ordered and contiguous)"
+            )
+
+
+# ---------------------------------------------------------------- phones -> cuts
+
+
+def viseme_intervals(
+    phones: Sequence[Phone], vmap: VisemeMap, path: str | Path
+) -> list[VisemeInterval]:
+    """One interval per run of equal visemes, in time order."""
+    try:
+        visemes = vmap.per_phone([p.label for p in phones])
+    except UnknownPhoneError as exc:
+        line = next(p.line for p in phones if normalise_phone(p.label) == exc.phone)
+        raise SegmentError(f"{path}:{line}: {exc}") from None
+    runs: list[VisemeInterval] = []
+    for phone, viseme in zip(phones, visemes, strict=True):
+        if runs and runs[-1].viseme == viseme:
+            runs[-1] = replace(runs[-1], end=phone.end)
+        else:
+            runs.append(VisemeInterval(viseme, phone.start, phone.end))
+    return runs
+
+
+def cuts(intervals: Sequence[VisemeInterval], silence: int, last_frame: int) -> list[Cut]:
+    """Transition instances from neutral (frame 0) through the intervals to neutral (last_frame)."""
+    speech = list(intervals)
+    while speech and speech[0].viseme == silence:
+        speech.pop(0)
+    while speech and speech[-1].viseme == silence:
+        speech.pop()
+    if not speech:  # a take of silence records no transition
+        return []
+    anchors = [(silence, 0)]
+    anchors += [(run.viseme, _frame(run.centre, last_frame)) for run in speech]
+    anchors.append((silence, last_frame))
+    counts: Counter[tuple[int, int]] = Counter()
+    out = []
+    for (a, start), (b, end) in zip(anchors[:-1], anchors[1:], strict=True):
+        counts[a, b] += 1
+        out.append(Cut(a, b, counts[a, b], start, end))
+    return out
+
+
+def _frame(time_in_frames: float, last_frame: int) -> int:
+    """Nearest frame, halves rounded up (Python's round() would round half to even)."""
+    return min(max(math.floor(time_in_frames + 0.5), 0), last_frame)
+
+
+def take_cuts(alignment: str | Path, vmap: VisemeMap, fps: float, last_frame: int) -> list[Cut]:
+    """Every transition instance of one take, in time order."""
+    phones = read_phones(alignment, fps)
+    return cuts(viseme_intervals(phones, vmap, alignment), vmap.silence, last_frame)
+
+
+# ---------------------------------------------------------------- motion -> VTU files
+
+
+def vtu_motion(take_motion: Motion, cut: Cut, map_name: str) -> Motion:
+    """The frames of `cut` from a take's Motion, as a kind="vtu" Motion (frame ids from 0)."""
+    rows = np.flatnonzero((take_motion.source >= cut.start) & (take_motion.source <= cut.end))
+    if rows.size == 0:
+        raise SegmentError(
+            f"take {take_motion.attrs.get('take')!r}: no frames in {cut.start}..{cut.end}"
+        )
+    attrs = dict(take_motion.attrs)
+    attrs.update(
+        {
+            "kind": "vtu",
+            "map": map_name,
+            "from": str(cut.from_viseme),
+            "to": str(cut.to_viseme),
+            "source_start": str(int(take_motion.source[rows[0]])),
+            "source_end": str(int(take_motion.source[rows[-1]])),
+        }
+    )
+    return Motion(
+        attrs=attrs,
+        ids=take_motion.ids,
+        frames=take_motion.frames[rows].copy(),
+        status=take_motion.status[rows].copy(),
+        source=take_motion.source[rows].copy(),
+        extra={key: value[rows].copy() for key, value in take_motion.extra.items()},
+        scale=dict(take_motion.scale),
+    )
+
+
+def vtu_path(out_dir: str | Path, take: str, cut: Cut) -> Path:
+    return Path(out_dir) / cut.name / f"{take}_{cut.k}.xml"
+
+
+def segment_take(
+    motion_path: str | Path, alignment: str | Path, vmap: VisemeMap, out_dir: str | Path
+) -> list[Path]:
+    """Write one VTU XML per transition instance of a take; returns the paths written."""
+    motion = read_motion(motion_path)
+    take = motion.attrs["take"]
+    last_frame = int(motion.source.max())
+    written = []
+    for cut in take_cuts(alignment, vmap, float(motion.attrs["fps"]), last_frame):
+        path = vtu_path(out_dir, take, cut)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        write_motion(path, vtu_motion(motion, cut, vmap.name))
+        written.append(path)
+    return written
+
+
+# ---------------------------------------------------------------- workflow
+
+
+def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
+    """Inputs of rule segment: every take's motion XML and raw take folder (its alignment)."""
+    takes = participant_takes(config, participant)
+    return {
+        "motion": [f"results/{participant}/motion/{take}.xml" for take in takes],
+        "takes": [f"{config['data_dir']}/{participant}/takes/{take}" for take in takes],
+    }
+
+
+def segment_participant(
+    motion_paths: Sequence[str | Path],
+    take_dirs: Sequence[str | Path],
+    vmap: VisemeMap,
+    out_dir: str | Path,
+) -> list[Path]:
+    """Segment every take of a participant into `out_dir` (written whole or not at all)."""
+    final = Path(out_dir)
+    written = []
+    with atomic_dir(final) as tmp:
+        for motion_path, take_dir in zip(motion_paths, take_dirs, strict=True):
+            paths = segment_take(motion_path, find_alignment(take_dir), vmap, tmp)
+            written += [final / p.relative_to(tmp) for p in paths]
+    return written

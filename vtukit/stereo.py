@@ -1,0 +1,229 @@
+"""Stereo extrinsics of a camera pair from synchronized chessboard views (cv2.stereoCalibrate).
+
+Views are the files of <calibration>/extrinsics/<camera>/ with the same name in both cameras'
+folders (same name = same instant). A view pair is rejected, with its reason, when either image is
+unreadable or either camera does not find the whole board, and, after a first fit, when its
+reprojection error is an outlier (above max(outlier_factor x median, outlier_floor_px)).
+
+The intrinsics are the per-camera calibrations, held fixed (CALIB_FIX_INTRINSIC). The result maps
+camera a's coordinates into camera b's: x_b = R x_a + T (mm).
+
+Corner order: for a 9x6 board findChessboardCorners may start at either end (the board looks the
+same turned by 180 degrees). Both cameras stand upright, so each camera's corners are put in the
+order whose first corner is higher in the image than its last one; the same physical corner then
+comes first in both views.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import yaml
+
+from .calibrate import Board, find_corners, load_calibration, read_gray
+from .frames import FrameError, list_frames
+from .fsutil import write_yaml
+
+STEREO_CRITERIA = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-9)
+DEFAULT_OUTLIER_FACTOR = 3.0
+DEFAULT_OUTLIER_FLOOR_PX = 1.0
+
+
+class StereoError(ValueError):
+    """No usable synchronized view for a camera pair."""
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    K: np.ndarray
+    dist: np.ndarray
+    size: tuple[int, int]
+
+    @classmethod
+    def load(cls, path: str | Path) -> Intrinsics:
+        K, dist, size = load_calibration(path)
+        return cls(K, dist, size)
+
+
+@dataclass
+class _Pair:
+    view: str
+    corners_a: np.ndarray
+    corners_b: np.ndarray
+
+
+def upright_order(corners: np.ndarray) -> np.ndarray:
+    """Corners (n, 1, 2) reversed if needed so that the first is above the last in the image."""
+    return corners[::-1].copy() if corners[0, 0, 1] > corners[-1, 0, 1] else corners
+
+
+def paired_views(folder_a: Path, folder_b: Path) -> tuple[list[str], list[str]]:
+    """(views in both folders, views in only one) by file stem."""
+    stems_a = {p.stem: p for p in list_frames(folder_a)} if folder_a.is_dir() else {}
+    stems_b = {p.stem: p for p in list_frames(folder_b)} if folder_b.is_dir() else {}
+    return sorted(stems_a.keys() & stems_b.keys()), sorted(stems_a.keys() ^ stems_b.keys())
+
+
+def _find(path: Path, board: Board) -> tuple[np.ndarray | None, str | None]:
+    try:
+        gray = read_gray(path)
+    except FrameError as exc:
+        return None, f"unreadable ({exc})"
+    corners = find_corners(gray, board)
+    return (None, "board not found") if corners is None else (upright_order(corners), None)
+
+
+def _frame_path(folder: Path, stem: str) -> Path:
+    return next(p for p in list_frames(folder) if p.stem == stem)
+
+
+def detect_pairs(
+    folder_a: Path, folder_b: Path, names: tuple[str, str], board: Board
+) -> tuple[list[_Pair], list[dict]]:
+    views, _ = paired_views(folder_a, folder_b)  # a view in one folder belongs to another pair
+    rejected: list[dict] = []
+    pairs = []
+    for view in views:
+        found = {}
+        for name, folder in zip(names, (folder_a, folder_b), strict=True):
+            corners, reason = _find(_frame_path(folder, view), board)
+            if reason:
+                rejected.append({"view": view, "reason": f"{name}: {reason}"})
+                break
+            found[name] = corners
+        else:
+            pairs.append(_Pair(view, found[names[0]], found[names[1]]))
+    return pairs, rejected
+
+
+def _fit(pairs: list[_Pair], board: Board, a: Intrinsics, b: Intrinsics) -> dict[str, Any]:
+    objects = [board.object_points() for _ in pairs]
+    rms, _, _, _, _, R, T, _, _, _, _, errors = cv2.stereoCalibrateExtended(
+        objects,
+        [p.corners_a for p in pairs],
+        [p.corners_b for p in pairs],
+        a.K.copy(), a.dist.copy(), b.K.copy(), b.dist.copy(), a.size,
+        np.eye(3), np.zeros((3, 1)),
+        flags=cv2.CALIB_FIX_INTRINSIC, criteria=STEREO_CRITERIA,
+    )  # fmt: skip
+    per_view = np.sqrt(np.mean(np.asarray(errors).reshape(len(pairs), 2) ** 2, axis=1))
+    return {"rms": float(rms), "R": R, "T": T.ravel(), "errors": per_view.tolist()}
+
+
+def _outliers(errors: list[float], factor: float, floor: float) -> tuple[list[int], float]:
+    limit = max(factor * float(np.median(errors)), floor)
+    return [i for i, e in enumerate(errors) if e > limit], limit
+
+
+def stereo_calibrate(
+    folder_a: str | Path,
+    folder_b: str | Path,
+    intrinsics_a: Intrinsics,
+    intrinsics_b: Intrinsics,
+    names: tuple[str, str],
+    board: tuple[int, int] = (9, 6),
+    square_mm: float = 10.0,
+    outlier_factor: float = DEFAULT_OUTLIER_FACTOR,
+    outlier_floor_px: float = DEFAULT_OUTLIER_FLOOR_PX,
+) -> dict[str, Any]:
+    """R, T (x_b = R x_a + T), rms and the views used/rejected for cameras a, b."""
+    folder_a, folder_b = Path(folder_a), Path(folder_b)
+    spec = Board(int(board[0]), int(board[1]), float(square_mm))
+    pairs, rejected = detect_pairs(folder_a, folder_b, names, spec)
+    if not pairs:
+        raise StereoError(
+            f"{folder_a} + {folder_b}: no synchronized view shows the whole "
+            f"{spec.cols}x{spec.rows} board in both cameras ({len(rejected)} rejected)"
+        )
+    previous = cv2.getNumThreads()
+    cv2.setNumThreads(1)  # deterministic sums
+    try:
+        fit = _fit(pairs, spec, intrinsics_a, intrinsics_b)
+        while (
+            len(pairs) > 1
+            and (found := _outliers(fit["errors"], outlier_factor, outlier_floor_px))[0]
+        ):
+            bad, limit = found
+            for i in sorted(bad, reverse=True):
+                reason = f"reprojection error {fit['errors'][i]:.3f} px > {limit:.3f} px"
+                rejected.append({"view": pairs[i].view, "reason": reason})
+                del pairs[i]
+            fit = _fit(pairs, spec, intrinsics_a, intrinsics_b)
+    finally:
+        cv2.setNumThreads(previous)
+    return _result(names, fit, pairs, rejected, spec)
+
+
+def _result(names, fit, pairs, rejected, board: Board) -> dict[str, Any]:
+    rvec = cv2.Rodrigues(fit["R"])[0].ravel()
+    return {
+        "cameras": list(names),
+        "convention": f"x_{names[1]} = R x_{names[0]} + T (mm)",
+        "R": np.round(fit["R"], 9).tolist(),
+        "rvec": np.round(rvec, 9).tolist(),
+        "T_mm": np.round(fit["T"], 6).tolist(),
+        "baseline_mm": round(float(np.linalg.norm(fit["T"])), 6),
+        "rms": round(fit["rms"], 4),
+        "per_view_errors": {p.view: round(e, 4) for p, e in zip(pairs, fit["errors"], strict=True)},
+        "views_used": [p.view for p in pairs],
+        "views_rejected": sorted(rejected, key=lambda r: r["view"]),
+        "board": f"{board.cols}x{board.rows}",
+        "square_mm": board.square_mm,
+        "intrinsics": "fixed (CALIB_FIX_INTRINSIC)",
+    }
+
+
+def write_stereo(path: str | Path, result: dict[str, Any]) -> None:
+    write_yaml(path, result)
+
+
+def load_stereo(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
+    """(R 3x3, T (3,)) of a stereo YAML: x_b = R x_a + T."""
+    data = yaml.safe_load(Path(path).read_text())
+    try:
+        return np.array(data["R"], float).reshape(3, 3), np.array(data["T_mm"], float).reshape(3)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ValueError(f"{path}: not a stereo calibration file ({exc!r})") from exc
+
+
+def true_relative_pose(cameras_yaml: str | Path, a: str, b: str) -> tuple[np.ndarray, np.ndarray]:
+    """Truth (R, T) from the simulator's cameras.yaml (world->camera rvec/tvec per camera)."""
+    data = yaml.safe_load(Path(cameras_yaml).read_text())
+    Ra = cv2.Rodrigues(np.array(data[a]["rvec"], float))[0]
+    Rb = cv2.Rodrigues(np.array(data[b]["rvec"], float))[0]
+    ta, tb = np.array(data[a]["tvec"], float), np.array(data[b]["tvec"], float)
+    R = Rb @ Ra.T
+    return R, tb - R @ ta
+
+
+def pose_error(R: np.ndarray, T: np.ndarray, R_true: np.ndarray, T_true: np.ndarray) -> dict:
+    """Rotation error (deg, angle of R R_true^T) and translation error (mm and % of baseline)."""
+    cos = (np.trace(R @ R_true.T) - 1.0) / 2.0
+    angle = float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
+    t_err = float(np.linalg.norm(T - T_true))
+    return {
+        "rotation_deg": angle,
+        "translation_mm": t_err,
+        "translation_pct": 100.0 * t_err / float(np.linalg.norm(T_true)),
+    }
+
+
+def stereo_options(section: dict[str, Any]) -> dict[str, Any]:
+    """stereo_calibrate keyword arguments from config["calibration"]."""
+    from .calibrate import parse_board
+
+    return {
+        "board": parse_board(str(section.get("board", "9x6"))),
+        "square_mm": float(section.get("square_mm", 10.0)),
+        "outlier_factor": float(section.get("outlier_factor", DEFAULT_OUTLIER_FACTOR)),
+        "outlier_floor_px": float(section.get("outlier_floor_px", DEFAULT_OUTLIER_FLOOR_PX)),
+    }
+
+
+def stereo_pairs(cameras: list[str], reference: str = "front") -> list[tuple[str, str]]:
+    """(front, side) for every other camera of the study."""
+    return [(reference, c) for c in cameras if c != reference] if reference in cameras else []

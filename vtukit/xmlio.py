@@ -1,0 +1,259 @@
+"""Motion XML (schemas/vtu.xsd): one hardened parser, XSD validation, atomic writes.
+
+Every XML file the pipeline reads goes through `safe_parse`: no entity expansion, no network, no
+DTD loading, no huge trees, and any DTD or entity declaration is refused outright (external
+entities and "billion laughs" need one). Every file it writes is validated before it is renamed
+into place, so a file that fails its schema never exists on disk.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+from lxml import etree
+
+SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
+MAX_BYTES = 256 * 1024 * 1024  # far above any take; a bound on what a hostile file can cost
+STATUSES = ("seen", "missing", "filled")
+MOTION_ATTRS = (
+    "kind", "participant", "take", "fps", "units", "mode", "map", "from", "to",
+    "source_start", "source_end", "markers", "study",
+)  # fmt: skip
+EXTRA_ATTRS = ("x_mm", "y_mm", "z_mm", "reproj_px", "sx", "sy", "sz")
+SCALE_ATTRS = ("width_mm", "height_mm", "depth_left_mm", "depth_right_mm")
+
+
+class XmlError(ValueError):
+    """An XML file that cannot be read (malformed, wrong shape)."""
+
+
+class HostileXmlError(XmlError):
+    """An XML file with a DTD, entity declarations or other constructs the pipeline refuses."""
+
+
+class XsdError(XmlError):
+    """An XML document that does not match its schema."""
+
+
+@dataclass
+class Motion:
+    attrs: dict[str, str]  # the <motion> attributes (all strings)
+    ids: tuple[int, ...]  # marker ids in column order
+    frames: np.ndarray  # (F, n, 3) float64, NaN where missing
+    status: np.ndarray  # (F, n) '<U7': seen | missing | filled
+    source: np.ndarray  # (F,) int: frame in the take
+    extra: dict[str, np.ndarray] = field(default_factory=dict)  # (F, n) per-marker arrays
+    scale: dict[str, float] = field(default_factory=dict)  # optional <scale> attributes
+
+
+def _parser() -> etree.XMLParser:
+    return etree.XMLParser(
+        resolve_entities=False,
+        no_network=True,
+        load_dtd=False,
+        dtd_validation=False,
+        huge_tree=False,
+        remove_comments=True,
+        remove_pis=True,
+    )
+
+
+def _refuse_hostile(tree: etree._ElementTree, name: str) -> None:
+    docinfo = tree.docinfo
+    if docinfo.internalDTD is not None or docinfo.externalDTD is not None or docinfo.doctype:
+        raise HostileXmlError(f"{name}: DTD/DOCTYPE declarations are not allowed")
+    for node in tree.iter():
+        if isinstance(node, etree._Entity):
+            raise HostileXmlError(f"{name}: entity reference &{node.name}; is not allowed")
+
+
+def safe_parse(path: str | Path) -> etree._ElementTree:
+    """Parse `path` with the one hardened parser; HostileXmlError / XmlError name the file."""
+    path = Path(path)
+    data = path.read_bytes()
+    if len(data) > MAX_BYTES:
+        raise HostileXmlError(f"{path}: {len(data)} bytes is more than the {MAX_BYTES} allowed")
+    return _parse_bytes(data, str(path))
+
+
+def _parse_bytes(data: bytes, name: str) -> etree._ElementTree:
+    if b"<!DOCTYPE" in data or b"<!ENTITY" in data:
+        raise HostileXmlError(f"{name}: DTD/ENTITY declarations are not allowed")
+    try:
+        root = etree.fromstring(data, _parser(), base_url=name)
+    except etree.XMLSyntaxError as exc:
+        raise XmlError(f"{name}: line {exc.lineno}: malformed XML ({exc.msg})") from exc
+    tree = root.getroottree()
+    _refuse_hostile(tree, name)
+    return tree
+
+
+@cache
+def _schema(xsd_name: str) -> etree.XMLSchema:
+    path = SCHEMA_DIR / f"{xsd_name}.xsd"
+    parser = etree.XMLParser(no_network=True, resolve_entities=False)
+    return etree.XMLSchema(etree.parse(str(path), parser))
+
+
+def validate(tree: etree._ElementTree, xsd_name: str, name: str | None = None) -> None:
+    """Check `tree` against schemas/<xsd_name>.xsd; XsdError names the file and line."""
+    schema = _schema(xsd_name)
+    if schema.validate(tree):
+        return
+    label = name or tree.docinfo.URL or "<document>"
+    errors = "; ".join(f"line {e.line}: {e.message}" for e in list(schema.error_log)[:5])
+    raise XsdError(f"{label}: does not match {xsd_name}.xsd: {errors}")
+
+
+def write_validated(path: str | Path, root: etree._Element, xsd_name: str) -> None:
+    """Serialise, re-parse and validate the bytes, then write atomically. On failure no file is
+    left at `path` (not even a stale one from an earlier run)."""
+    path = Path(path)
+    data = etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+    try:
+        validate(_parse_bytes(data, str(path)), xsd_name, str(path))
+    except XmlError:
+        path.unlink(missing_ok=True)
+        raise
+    _write_atomic(path, data)
+
+
+def _write_atomic(path: Path, data: bytes) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".partial", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def fmt(value: float) -> str:
+    return f"{value:.6f}"
+
+
+def _check_motion(motion: Motion) -> None:
+    n_frames, n = motion.status.shape
+    if motion.frames.shape != (n_frames, n, 3) or len(motion.ids) != n:
+        raise ValueError("Motion: frames, status and ids disagree in shape")
+    if len(motion.source) != n_frames:
+        raise ValueError("Motion: source needs one entry per frame")
+    unknown = set(np.unique(motion.status)) - set(STATUSES)
+    if unknown:
+        raise ValueError(f"Motion: unknown status {sorted(unknown)}")
+    finite = np.isfinite(motion.frames).all(axis=2)
+    missing = motion.status == "missing"
+    if np.any(missing & np.isfinite(motion.frames).any(axis=2)):
+        raise ValueError("Motion: a missing marker carries coordinates")
+    if np.any(~missing & ~finite):
+        raise ValueError("Motion: a seen/filled marker has a NaN coordinate (mark it missing)")
+    bad = set(motion.extra) - set(EXTRA_ATTRS)
+    if bad:
+        raise ValueError(f"Motion: unknown extra arrays {sorted(bad)}")
+
+
+def motion_attrs(motion: Motion) -> dict[str, str]:
+    """The <motion> attributes in their fixed order, with defaults for the derivable ones."""
+    defaults = {
+        "kind": "take", "mode": "", "map": "", "from": "", "to": "", "study": "",
+        "markers": str(len(motion.ids)),
+        "source_start": str(int(motion.source.min())) if len(motion.source) else "0",
+        "source_end": str(int(motion.source.max())) if len(motion.source) else "0",
+    }  # fmt: skip
+    unknown = set(motion.attrs) - set(MOTION_ATTRS)
+    if unknown:
+        raise ValueError(f"Motion: unknown attributes {sorted(unknown)}")
+    merged = {**defaults, **{k: str(v) for k, v in motion.attrs.items()}}
+    missing = [k for k in MOTION_ATTRS if k not in merged]
+    if missing:
+        raise ValueError(f"Motion: missing attributes {missing}")
+    return {k: merged[k] for k in MOTION_ATTRS}
+
+
+def frame_element(
+    parent: etree._Element,
+    frame_id: int,
+    source: int,
+    ids: tuple[int, ...],
+    xyz: np.ndarray,
+    status: np.ndarray,
+    extra: dict[str, np.ndarray],
+) -> etree._Element:
+    """One <frame> of <marker> rows (shared with bank units). `extra` maps name -> (n,) values."""
+    frame = etree.SubElement(parent, "frame", {"id": str(frame_id), "source": str(source)})
+    for j, marker_id in enumerate(ids):
+        attrs = {"id": str(marker_id)}
+        if status[j] != "missing":
+            attrs.update(x=fmt(xyz[j, 0]), y=fmt(xyz[j, 1]), z=fmt(xyz[j, 2]))
+        attrs["status"] = str(status[j])
+        for name in EXTRA_ATTRS:
+            if name in extra and np.isfinite(extra[name][j]):
+                attrs[name] = fmt(extra[name][j])
+        etree.SubElement(frame, "marker", attrs)
+    return frame
+
+
+def motion_element(motion: Motion) -> etree._Element:
+    _check_motion(motion)
+    root = etree.Element("motion", motion_attrs(motion))
+    if motion.scale:
+        scale = {k: fmt(motion.scale[k]) for k in SCALE_ATTRS if k in motion.scale}
+        etree.SubElement(root, "scale", scale)
+    for f in range(len(motion.source)):
+        extra = {name: values[f] for name, values in motion.extra.items()}
+        frame_element(
+            root, f, int(motion.source[f]), motion.ids, motion.frames[f], motion.status[f], extra
+        )
+    return root
+
+
+def write_motion(path: str | Path, motion: Motion) -> None:
+    """Write `motion` to `path`, validated against schemas/vtu.xsd, atomically (XsdError else)."""
+    write_validated(path, motion_element(motion), "vtu")
+
+
+def parse_frames(
+    frames: list[etree._Element], name: str
+) -> tuple[tuple[int, ...], np.ndarray, np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+    """<frame> elements -> (ids, xyz (F, n, 3), status (F, n), source (F,), extra)."""
+    if not frames:
+        raise XmlError(f"{name}: no <frame> elements")
+    ids = tuple(int(m.get("id")) for m in frames[0].iterfind("marker"))
+    xyz = np.full((len(frames), len(ids), 3), np.nan)
+    status = np.full((len(frames), len(ids)), "missing", dtype="<U7")
+    extra: dict[str, np.ndarray] = {}
+    for f, frame in enumerate(frames):
+        markers = frame.findall("marker")
+        if tuple(int(m.get("id")) for m in markers) != ids:
+            raise XmlError(f"{name}: line {frame.sourceline}: marker ids differ from frame 0")
+        for j, marker in enumerate(markers):
+            status[f, j] = marker.get("status")
+            if status[f, j] != "missing":
+                xyz[f, j] = [float(marker.get(a)) for a in "xyz"]
+            for attr in EXTRA_ATTRS:
+                if marker.get(attr) is not None:
+                    column = extra.setdefault(attr, np.full(status.shape, np.nan))
+                    column[f, j] = float(marker.get(attr))
+    source = np.array([int(frame.get("source")) for frame in frames], dtype=int)
+    return ids, xyz, status, source, extra
+
+
+def read_motion(path: str | Path) -> Motion:
+    """Read and validate a motion XML through `safe_parse`."""
+    tree = safe_parse(path)
+    validate(tree, "vtu", str(path))
+    root = tree.getroot()
+    ids, xyz, status, source, extra = parse_frames(root.findall("frame"), str(path))
+    scale_el = root.find("scale")
+    scale = {k: float(v) for k, v in scale_el.attrib.items()} if scale_el is not None else {}
+    return Motion(
+        attrs=dict(root.attrib), ids=ids, frames=xyz, status=status, source=source,
+        extra=extra, scale=scale,
+    )  # fmt: skip

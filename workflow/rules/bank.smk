@@ -1,0 +1,78 @@
+# Issue 4: speaker banks, the merged bank and leave-one-speaker-out banks (logic in vtukit.bank).
+# merged/loso read only the speaker banks, so a new participant reruns its own chain and these.
+
+
+from vtukit.bank import MERGED_BANK, bank_settings, speaker_banks
+
+
+rule speaker_bank:
+    input:
+        vtu=f"{RESULTS}/{{participant}}/vtu",
+    output:
+        bank=f"{RESULTS}/{{participant}}/bank.xml",
+    log:
+        log_path("speaker_bank", "{participant}"),
+    benchmark:
+        bench_path("speaker_bank", "{participant}")
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=10,
+    params:
+        kind="speaker",
+        held_out="",
+        settings=bank_settings(config),
+        viseme_map=config["viseme_map"],
+        capture_script=config["capture_script"],
+    script:
+        "../../scripts/bank.py"
+
+
+rule merged_bank:
+    input:
+        banks=speaker_banks(config),
+    output:
+        bank=MERGED_BANK,
+    log:
+        log_path("merged_bank"),
+    benchmark:
+        bench_path("merged_bank")
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=10,
+    params:
+        kind="merged",
+        held_out="",
+        settings=bank_settings(config),
+        capture_script=config["capture_script"],
+    script:
+        "../../scripts/bank.py"
+
+
+rule loso_bank:
+    input:
+        banks=lambda w: speaker_banks(config, exclude=w.participant),
+    output:
+        bank=f"{RESULTS}/bank/loso/{{participant}}.xml",
+    log:
+        log_path("loso_bank", "{participant}"),
+    benchmark:
+        bench_path("loso_bank", "{participant}")
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=10,
+    params:
+        kind="loso",
+        held_out=lambda w: w.participant,
+        settings=bank_settings(config),
+        capture_script=config["capture_script"],
+    script:
+        "../../scripts/bank.py"

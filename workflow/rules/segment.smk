@@ -1,0 +1,26 @@
+# Issue 4: cut each participant's takes into Viseme Transition Units (logic in vtukit.segment).
+# One job per participant: the set of VTU files is only known once the alignments are read.
+
+
+from vtukit.segment import segment_inputs
+
+
+rule segment:
+    input:
+        unpack(lambda w: segment_inputs(config, w.participant)),
+    output:
+        vtu=directory(f"{RESULTS}/{{participant}}/vtu"),
+    log:
+        log_path("segment", "{participant}"),
+    benchmark:
+        bench_path("segment", "{participant}")
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=10,
+    params:
+        viseme_map=config["viseme_map"],
+    script:
+        "../../scripts/segment.py"
