@@ -18,6 +18,9 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/track.smk"
+include: "workflow/rules/reconstruct.smk"
+include: "workflow/rules/segment.smk"
+include: "workflow/rules/bank.smk"
 
 
 rule all:
@@ -26,3 +29,5 @@ rule all:
         simulated_outputs(),
         calibration_outputs(),
         track_outputs(),
+        motion_targets(config, PARTICIPANTS, TAKES),
+        bank_targets(config),

@@ -139,6 +139,7 @@ def bench_take(config, layout, results, participant, take, stereo, pixels) -> di
             "seconds": seconds,
             "reproj": result.extra.get("reproj_px"),
             "mm_error": _mm_error(result, truth_mm),
+            "scale_gaps": result.scale_gaps,
         }
     out["triangulate"]["true_scale"] = _true_scale_percent(
         config, layout, participant, result, truth_rel
@@ -188,6 +189,14 @@ def report(rows: dict[str, list[dict]]) -> None:
         "triangulate with the truth's neutral lip scale instead of the measured one: "
         + " ".join(f"{a} {v:.2f}%" for a, v in zip("xyz", np.nanmedian(true_scale, 0), strict=True))
     )
+    for mode in MODES:
+        gaps: dict[str, int] = {}
+        for r in rows[mode]:
+            for key in r["scale_gaps"]:
+                gaps[key] = gaps.get(key, 0) + 1
+        if gaps:
+            listed = ", ".join(f"{k} in {v}" for k, v in sorted(gaps.items()))
+            print(f"{mode}: lip scale measured with neutral-frame markers missing: {listed} takes")
     for mode in MODES:
         seen = np.mean([r["seen"] for r in rows[mode]])
         seconds = np.sum([r["seconds"] for r in rows[mode]])

@@ -252,6 +252,18 @@ properties:
         type: string
         pattern: "^(all|none|every:[1-9][0-9]*)$"
         default: "every:10"
+  reconstruct:
+    description: 3D reconstruction of every take
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      mode:
+        description: >-
+          orthogonal = the thesis (x, y from the front camera, z from a side camera's image x);
+          triangulate = calibrated stereo (front+left, front+right) with cv2.triangulatePoints
+        enum: [orthogonal, triangulate]
+        default: orthogonal
   bank:
     description: VTU banks (vtukit/bank.py)
     type: object

@@ -15,4 +15,8 @@ with job_log(sm.log[0]) as log:
         sm.output[0],
         sm.input.participant[0] if sm.input.participant else None,
     )
-    log.info("%s", summary)
+    for line in summary.splitlines():
+        if line.startswith("WARNING "):
+            log.warning("%s", line.removeprefix("WARNING "))
+        else:
+            log.info("%s", line)

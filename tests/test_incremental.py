@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from .workflow_runs import (
+    Job,
     jobs_in_log,
     participant_of,
     result_files,
@@ -29,18 +30,23 @@ def study(*participants: str) -> dict:
     return config
 
 
-def as_participant(job: tuple[str, frozenset], participant: str) -> tuple[str, frozenset]:
-    rule, wildcards = job
-    return rule, frozenset((k, participant if k == "participant" else v) for k, v in wildcards)
+def as_participant(job: Job, participant: str) -> tuple[str, frozenset]:
+    """The job's rule and wildcards with the participant swapped for another."""
+    swapped = ((k, participant if k == "participant" else v) for k, v in job.wildcards)
+    return job.rule, frozenset(swapped)
+
+
+def owner(job: Job) -> str | None:
+    return participant_of(job, {FIRST, SECOND})
 
 
 @pytest.fixture(scope="module")
-def first_run(tmp_path_factory) -> tuple[Path, set]:
+def first_run(tmp_path_factory) -> tuple[Path, set[Job]]:
     """The study with its first participant, run for real; and the jobs that run executed."""
     workdir = write_study(tmp_path_factory.mktemp("incremental"), study(FIRST))
     result = snakemake(workdir, "--cores", "2")
     jobs = jobs_in_log(result.stdout + result.stderr)
-    assert any(participant_of(job) == FIRST for job in jobs)
+    assert any(owner(job) == FIRST for job in jobs)
     return workdir, jobs
 
 
@@ -51,12 +57,13 @@ def test_adding_a_participant_plans_only_its_chain_and_merged_outputs(first_run)
     planned = jobs_in_log(dry_run.stdout + dry_run.stderr)
     write_study(workdir, study(FIRST))
 
-    assert not [job for job in planned if participant_of(job) == FIRST]
-    expected = {as_participant(job, SECOND) for job in first_jobs if participant_of(job)}
-    assert {job for job in planned if participant_of(job) == SECOND} == expected
-    # jobs without a participant merge across participants (rule all, a study-wide bank)
-    merged_rules = {job[0] for job in first_jobs if participant_of(job) is None}
-    assert {job[0] for job in planned if participant_of(job) is None} <= merged_rules
+    assert not [job for job in planned if owner(job) == FIRST]
+    expected = {as_participant(job, SECOND) for job in first_jobs if owner(job)}
+    assert {(job.rule, job.wildcards) for job in planned if owner(job) == SECOND} == expected
+    # the rest merge across participants (rule all, the study's banks); none of them is a rule
+    # that writes a participant's own results
+    per_participant_rules = {job.rule for job in first_jobs if owner(job)}
+    assert not {job.rule for job in planned if owner(job) is None} & per_participant_rules
 
 
 def test_removing_a_participant_leaves_the_others_results_untouched(first_run, tmp_path):
@@ -68,7 +75,7 @@ def test_removing_a_participant_leaves_the_others_results_untouched(first_run, t
     assert kept
 
     result = snakemake(write_study(workdir, study(SECOND)), "--cores", "2")
-    assert not [job for job in jobs_in_log(result.stdout + result.stderr) if participant_of(job)]
+    assert not [job for job in jobs_in_log(result.stdout + result.stderr) if owner(job)]
     after = {path: (path.stat().st_mtime_ns, path.read_bytes()) for path in kept}
     assert after == before
     assert participant_files(workdir, FIRST), "removing a participant must not delete its results"

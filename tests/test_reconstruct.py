@@ -222,14 +222,22 @@ def test_mode_option_defaults_to_orthogonal_and_rejects_others():
 
 
 def test_motion_targets_list_every_take_and_stereo_pair():
-    config = {"cameras": ["front", "left", "right"]}
-    targets = motion_targets(config, ["P01"], {"P01": ["v01_back", "w_map_1"]})
-    assert targets == [
+    config = {"cameras": ["front", "left", "right"], "simulate": {"enabled": True}}
+    takes = {"P01": ["v01_back", "w_map_1"]}
+    assert motion_targets(config, ["P01"], takes) == [
         "results/P01/calibration/stereo_front_left.yaml",
         "results/P01/calibration/stereo_front_right.yaml",
         "results/P01/motion/v01_back.xml",
         "results/P01/motion/w_map_1.xml",
     ]
+    # a real study without extrinsic views: orthogonal needs no stereo, triangulate does
+    real = {"cameras": config["cameras"], "simulate": {"enabled": False}, "data_dir": "/nowhere"}
+    assert motion_targets(real, ["P01"], takes) == [
+        "results/P01/motion/v01_back.xml",
+        "results/P01/motion/w_map_1.xml",
+    ]
+    real["reconstruct"] = {"mode": "triangulate"}
+    assert len(motion_targets(real, ["P01"], takes)) == 4
 
 
 def test_a_lip_scale_measured_without_all_its_markers_is_reported(tiny_study, cameras, layout):

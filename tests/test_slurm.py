@@ -9,10 +9,12 @@ import os
 import re
 import shutil
 import subprocess
+import tempfile
 import time
 from pathlib import Path
 
 import pytest
+import yaml
 
 from vtukit.config import PROJECT_DIR
 
@@ -46,21 +48,23 @@ def idle_node() -> bool:
 
 
 @pytest.fixture(scope="module")
-def cluster(tmp_path_factory):
+def cluster():
     """A SLURM cluster with an idle node for the duration of the module."""
     if idle_node():
         yield "already running"
         return
     if os.geteuid() != 0:
         pytest.fail("VTU_SLURM_TEST=1 but no SLURM node is idle and only root can start one")
-    state = tmp_path_factory.mktemp("slurm")
+    # not under pytest's basetemp: another pytest session may prune that while daemons run
+    state = Path(tempfile.mkdtemp(prefix="vtu-slurm."))
     started = time.monotonic()
-    subprocess.run([str(SLURM_SCRIPTS / "start.sh"), str(state)], check=True, timeout=900)
-    print(f"slurm setup: {time.monotonic() - started:.1f} s")
-    try:
+    try:  # stop.sh also when start.sh fails half-way: it stops whatever did start
+        subprocess.run([str(SLURM_SCRIPTS / "start.sh"), str(state)], check=True, timeout=900)
+        print(f"slurm setup: {time.monotonic() - started:.1f} s")
         yield state
     finally:
         subprocess.run([str(SLURM_SCRIPTS / "stop.sh"), str(state)], check=True, timeout=120)
+        shutil.rmtree(state, ignore_errors=True)
 
 
 def timed_run(workdir: Path, *args: str) -> tuple[float, str]:
@@ -100,7 +104,7 @@ def test_slurm_run_matches_local_run_byte_for_byte(cluster, tmp_path):
     assert differing_files(slurm_results, local_results) == []
     # grouping: the participant's setup and its batch of takes go to SLURM as group jobs
     submissions = submitted_log_paths(slurm_output)
-    grouped_rules = {"simulate_calibration", "calibrate", "simulate_take", "track", "qc_take"}
+    grouped_rules = yaml.safe_load((PROFILE / "config.yaml").read_text())["groups"]
     assert not [path for path in submissions if any(f"/rule_{r}/" in path for r in grouped_rules)]
     assert sum("/group_take_chain_" in path for path in submissions) == 1
     assert len(submissions) < len(jobs_in_log(local_output)) / 3

@@ -21,6 +21,7 @@ from vtukit.track import (
     Tracker,
     TrackError,
     TrackParams,
+    blob_extent,
     camera_template,
     csv_rows,
     missing_inputs,
@@ -76,13 +77,15 @@ def test_seed_reports_a_wrong_blob_count():
     assert (info.assignment >= 0).sum() == 14
 
 
-def run(tpl, frames):
-    tracker = Tracker(tpl, TrackParams())
+def run(tpl, frames, params=None):
+    tracker = Tracker(tpl, params or TrackParams())
     return [tracker.step(n, b) for n, b in enumerate(frames)]
 
 
-def test_two_markers_merging_and_parting_never_swap():
-    """Markers 2 and 3 (one column) close in, share one blob for 5 frames, then part."""
+@pytest.mark.parametrize("mode", ["estimate", "missing"])
+def test_two_markers_merging_and_parting_never_swap(mode):
+    """Markers 2 and 3 (one column) close in, share one blob for 5 frames, then part. Merged,
+    they are estimated at their offsets from the blob (status filled) or missing, by config."""
     tpl, uv = front_points()
     i2, i3 = tpl.ids.index(2), tpl.ids.index(3)
     frames = [blobs(uv)]
@@ -101,12 +104,18 @@ def test_two_markers_merging_and_parting_never_swap():
             frames.append(blobs(pts, area, half=6))
         else:
             frames.append(blobs(cur))
-    results = run(tpl, frames)
+    results = run(tpl, frames, TrackParams(merged=mode))
     merged_frames = [r.frame for r in results if r.merged]
     assert merged_frames == [6, 7, 8, 9, 10, 11, 12, 13]
     for r in results:
-        if r.frame in merged_frames:
+        if r.frame in merged_frames and mode == "missing":
             assert r.status[i2] == r.status[i3] == MISSING
+            assert np.isnan(r.uv[[i2, i3]]).all()
+        elif r.frame in merged_frames:
+            assert r.status[i2] == r.status[i3] == FILLED
+            blob = frames[r.frame].undistorted[i2]
+            assert r.uv[i2, 1] < blob[1] < r.uv[i3, 1]  # either side of their blob, in order
+            np.testing.assert_allclose(r.uv[i2, 0], blob[0], atol=1.0)
         else:
             assert r.status[i2] == r.status[i3] == SEEN
             assert r.uv[i2, 1] < r.uv[i3, 1]  # upper stays upper: no swap
@@ -258,3 +267,87 @@ def test_tiny_study_accuracy(tiny_study, tmp_path, camera):
     assert swaps == 0
     assert found >= 0.995 * wanted
     assert wanted >= (17 * len(truth) if camera == "front" else len(truth) * 3)
+
+
+# ----------------------------------------------------------------------------- merged groups
+
+
+def side_neutral(scale=4.3, shift=(300.0, 180.0)):
+    """The left template in pixels with 4+6+8 and 5+7+9 merged into one blob each."""
+    tpl = camera_template(LAYOUT, "left")
+    uv = tpl.points * scale + np.array(shift)
+    groups = [[tpl.ids.index(m) for m in g] for g in ((4, 6, 8), (5, 7, 9))]
+    return tpl, uv, groups
+
+
+def side_blobs(tpl, uv, groups, split=()):
+    """Blobs of a side frame: one per separate marker, one per group (mean centre, summed
+    area); markers in `split` are taken out of their group as a blob of their own."""
+    grouped = {m for g in groups for m in g} - set(split)
+    points = [uv[m] for m in range(tpl.k) if m not in grouped]
+    areas = [50.0] * len(points)
+    for g in groups:
+        rest = [m for m in g if m not in split]
+        points.append(uv[rest].mean(0))
+        areas.append(50.0 * len(rest))
+    half = np.array([8.0 if a > 50 else 4.0 for a in areas])
+    points, areas = np.array(points), np.array(areas)
+    boxes = np.column_stack([points - half[:, None], 2 * half, 2 * half])
+    return SimpleNamespace(undistorted=points, areas=areas, bboxes=boxes)
+
+
+def test_seed_identifies_merged_groups_against_the_template():
+    tpl, uv, groups = side_neutral()
+    b = side_blobs(tpl, uv, groups)
+    info = seed(tpl, b.undistorted, b.areas, blob_extent(b))
+    assert info.method == "template_merged"
+    assert sorted(sorted(tpl.ids[m] for m in g) for _, g in info.groups) == [[4, 6, 8], [5, 7, 9]]
+    for j, members in info.groups:  # each group sits on the blob holding its markers' centre
+        np.testing.assert_allclose(b.undistorted[j], uv[members].mean(0), atol=1e-6)
+    singles = [tpl.ids.index(m) for m in (1, 2, 3, 17)]
+    np.testing.assert_array_equal(b.undistorted[info.assignment[singles]], uv[singles])
+    np.testing.assert_allclose(info.aligned, uv, atol=0.5)
+
+
+def test_a_small_blob_does_not_swallow_a_hidden_marker():
+    tpl, uv, groups = side_neutral()
+    b = side_blobs(tpl, uv, groups)
+    b.areas[b.areas > 50] = 55.0  # one marker's worth: the others are hidden, not merged
+    info = seed(tpl, b.undistorted, b.areas, blob_extent(b))
+    assert info.groups == []
+
+
+def test_merged_members_share_the_group_displacement_then_split_without_swapping():
+    tpl, uv, groups = side_neutral()
+    i4, i6, i8 = groups[0]
+    frames, truth = [], []
+    for f in range(16):
+        cur = uv + [0.6 * f, -0.3 * f]  # the whole face drifts
+        split = ()
+        if f >= 10:  # 4 moves out of its group towards image left and is seen alone
+            cur[i4] += [-3.0 * (f - 9), 0.0]
+            split = (i4,)
+        frames.append(side_blobs(tpl, cur, groups, split))
+        truth.append(cur)
+    results = run(tpl, frames)
+    for f, r in enumerate(results):
+        for m in groups[1] + [i6, i8]:
+            assert r.status[m] == FILLED
+            shift = (r.uv[m] - results[0].uv[m]) - (truth[f][m] - truth[0][m])
+            assert np.abs(shift).max() < (1e-6 if f < 10 else 2.0)
+        assert r.status[i4] == (FILLED if f < 10 else SEEN)
+    np.testing.assert_allclose(results[-1].uv[i4], truth[-1][i4])
+    rows: list[str] = []
+    summary = track_stream(
+        [(f, str(f), b, None) for f, b in enumerate(frames)],
+        lambda b: b, tpl, TrackParams(), rows.append,
+    )  # fmt: skip
+    assert summary.merged[4] == 10 and summary.merged[6] == summary.merged[9] == 16
+    assert summary.filled[4] == 10 and summary.seed["merged_groups"] == [[4, 6, 8], [5, 7, 9]]
+    assert all(",filled" not in r or r.split(",")[4] == "" for r in rows)  # no area invented
+
+
+def test_merged_mode_is_validated():
+    assert TrackParams.from_config({"track": {"merged": "missing"}}).merged == "missing"
+    with pytest.raises(ValueError, match="track.merged"):
+        TrackParams.from_config({"track": {"merged": "guess"}})

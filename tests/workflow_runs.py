@@ -8,6 +8,7 @@ import os
 import re
 import subprocess
 from pathlib import Path
+from typing import NamedTuple
 
 import yaml
 
@@ -17,6 +18,7 @@ from .conftest import TINY, snakemake_bin
 
 # Run bookkeeping, not results: they differ between two runs of the same study by design.
 NOT_RESULTS = ("results/logs", "results/benchmarks", ".snakemake", "config.yaml")
+DIRECTORY_MARKER = ".snakemake_timestamp"  # Snakemake's empty stamp in directory() outputs
 JOB_HEADER = re.compile(r"^(?:local)?(?:rule|checkpoint) (\w+):$")
 
 
@@ -58,23 +60,41 @@ def write_study(workdir: Path, config: dict) -> Path:
     return workdir
 
 
-def jobs_in_log(text: str) -> set[tuple[str, frozenset]]:
-    """(rule, wildcards) of every job a run executed or a dry run plans, from snakemake's log."""
-    jobs, rule, wildcards = set(), None, frozenset()
+class Job(NamedTuple):
+    rule: str
+    wildcards: frozenset
+    outputs: tuple[str, ...]
+
+
+def jobs_in_log(text: str) -> set[Job]:
+    """Every job a run executed or a dry run plans, read from snakemake's log."""
+    jobs, current = set(), None
     for line in text.splitlines() + [""]:
         header = JOB_HEADER.match(line)
         if header or not line.startswith("    "):
-            if rule is not None:
-                jobs.add((rule, wildcards))
-            rule, wildcards = (header.group(1), frozenset()) if header else (None, frozenset())
-        elif rule is not None and line.strip().startswith("wildcards:"):
-            pairs = line.split(":", 1)[1].split(",")
-            wildcards = frozenset(tuple(p.strip().split("=", 1)) for p in pairs if p.strip())
+            if current is not None:
+                jobs.add(Job(current["rule"], current["wildcards"], current["outputs"]))
+            current = None
+            if header:
+                current = {"rule": header.group(1), "wildcards": frozenset(), "outputs": ()}
+        elif current is not None:
+            key, _, value = line.strip().partition(": ")
+            items = tuple(item.strip() for item in value.split(",") if item.strip())
+            if key == "wildcards":
+                current["wildcards"] = frozenset(tuple(i.split("=", 1)) for i in items)
+            elif key == "output":
+                current["outputs"] = items
     return jobs
 
 
-def participant_of(job: tuple[str, frozenset]) -> str | None:
-    return dict(job[1]).get("participant")
+def participant_of(job: Job, participants: set[str]) -> str | None:
+    """The participant whose own folders the job writes into; None for merged outputs (study-wide
+    banks, leave-one-out banks named after a participant, rule all)."""
+    for output in job.outputs:
+        folders = set(Path(output).parts[:-1])
+        if folders & participants:
+            return (folders & participants).pop()
+    return None
 
 
 def result_files(workdir: Path) -> list[Path]:
@@ -82,8 +102,10 @@ def result_files(workdir: Path) -> list[Path]:
     files = []
     for path in sorted(workdir.rglob("*")):
         relative = path.relative_to(workdir).as_posix()
-        if path.is_file() and not any(
-            relative == skip or relative.startswith(skip + "/") for skip in NOT_RESULTS
+        if (
+            path.is_file()
+            and path.name != DIRECTORY_MARKER
+            and not any(relative == skip or relative.startswith(skip + "/") for skip in NOT_RESULTS)
         ):
             files.append(path)
     return files

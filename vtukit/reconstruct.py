@@ -465,14 +465,26 @@ def motion_targets(
     takes: dict[str, list[str]],
     results: str = "results",
 ) -> list[str]:
-    """For rule all: every take's motion XML and every participant's stereo files (these are
-    made in orthogonal mode too: they are the rig's calibration record)."""
+    """For rule all: every take's motion XML, and the stereo files where they can be made (in
+    orthogonal mode too, as the rig's calibration record, if the participant has extrinsic
+    views: simulated ones, or a calibration/extrinsics folder in data_dir)."""
     sides = [c for c in config["cameras"] if c != FRONT]
     outputs = []
     for p in participants:
-        outputs += [f"{results}/{p}/calibration/stereo_{FRONT}_{s}.yaml" for s in sides]
+        if _has_extrinsics(config, p):
+            outputs += [f"{results}/{p}/calibration/stereo_{FRONT}_{s}.yaml" for s in sides]
         outputs += [f"{results}/{p}/motion/{t}.xml" for t in takes[p]]
     return outputs
+
+
+def _has_extrinsics(config: dict[str, Any], participant: str) -> bool:
+    if reconstruct_options(config)["mode"] == "triangulate":
+        return True  # needed: a missing folder must fail the DAG, naming it
+    simulate = config.get("simulate") or {}
+    if simulate.get("enabled"):
+        return int((simulate.get("calibration") or {}).get("extrinsic_views", 1)) > 0
+    folder = Path(config.get("data_dir", "")) / participant / "calibration" / "extrinsics"
+    return folder.is_dir()
 
 
 # ----------------------------------------------------------------------------- accuracy

@@ -63,6 +63,7 @@ class TrackParams:
     merge_margin_px: float = 2.0
     fill_gaps: int = 0
     on_bad_frame: str = "missing"
+    merged: str = "estimate"  # markers sharing a blob: estimate (status filled) or missing
 
     @classmethod
     def from_config(cls, config: dict) -> TrackParams:
@@ -73,11 +74,13 @@ class TrackParams:
             merge_margin_px=float(track.get("merge_margin_px", cls.merge_margin_px)),
             fill_gaps=int(track.get("fill_gaps", cls.fill_gaps)),
             on_bad_frame=str(track.get("on_bad_frame", cls.on_bad_frame)),
+            merged=str(track.get("merged", cls.merged)),
         )
-        if params.on_bad_frame not in ("missing", "fail"):
-            raise ValueError(
-                f"track.on_bad_frame must be 'missing' or 'fail', got {params.on_bad_frame!r}"
-            )
+        choices = {"on_bad_frame": ("missing", "fail"), "merged": ("estimate", "missing")}
+        for key, allowed in choices.items():
+            value = getattr(params, key)
+            if value not in allowed:
+                raise ValueError(f"track.{key} must be one of {list(allowed)}, got {value!r}")
         return params
 
 
@@ -161,6 +164,7 @@ class Seed:
     sort_rule_agrees: bool | None
     n_blobs: int
     notes: list[str] = field(default_factory=list)
+    groups: list[tuple[int, list[int]]] = field(default_factory=list)  # merged at neutral
 
 
 def sort_rule(template: Template, uv: np.ndarray) -> np.ndarray | None:
@@ -272,10 +276,115 @@ def _spacing(points: np.ndarray) -> float:
     return float(np.median(d.min(1)))
 
 
-def seed(template: Template, uv: np.ndarray) -> Seed:
-    """Identify the neutral frame's blobs."""
-    notes = []
-    if len(uv) != template.k:
+def blob_extent(blobs: BlobSet) -> np.ndarray:
+    """(m, 4) reach of each blob's box from its centroid: left, up, right, down (pixels). A
+    merged blob's centroid is off its box's centre (towards the most visible member), so the
+    box is placed around the undistorted centroid as it lies around the raw one."""
+    boxes = np.asarray(blobs.bboxes, float).reshape(-1, 4)
+    raw = getattr(blobs, "centroids", None)
+    if raw is None:
+        raw = boxes[:, :2] + boxes[:, 2:] / 2
+    raw = np.asarray(raw, float).reshape(-1, 2)
+    low = raw - boxes[:, :2] + 0.5
+    high = boxes[:, :2] + boxes[:, 2:] - 0.5 - raw
+    return np.column_stack([np.maximum(low, 0.5), np.maximum(high, 0.5)])
+
+
+def _box_gap(uv: np.ndarray, extent: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """Per blob: how far `point` lies outside the blob's box (0 inside), Chebyshev pixels."""
+    outside = np.maximum(uv - extent[:, :2] - point, point - uv - extent[:, 2:])
+    return np.maximum(outside, 0.0).max(1)
+
+
+def _memberships(
+    aligned: np.ndarray, uv: np.ndarray, extent: np.ndarray, margin: float
+) -> np.ndarray:
+    """Blob per template marker: a one-to-one assignment gives every blob one marker, each
+    marker left over joins the blob whose box contains its prediction (-1: none does)."""
+    member = assign(aligned, uv, gate=np.inf)
+    for k in np.flatnonzero(member < 0):
+        gap = _box_gap(uv, extent, aligned[k])
+        near = np.flatnonzero(gap <= margin)
+        if len(near):
+            member[k] = near[np.argmin(((uv[near] - aligned[k]) ** 2).sum(1))]
+    return member
+
+
+def fit_merged(
+    template: Template, uv: np.ndarray, extent: np.ndarray, iterations: int = 20
+) -> tuple[np.ndarray, np.ndarray, float]:
+    """Template fit for a neutral frame with fewer blobs than markers (markers in line with
+    the viewing direction merge): each blob's centroid is matched with the mean template
+    position of the markers inside it. Returns the blob per marker (several markers may share
+    one, -1 = none), the aligned template (pixels) and the RMS residual per blob (pixels)."""
+    transform = _initial_alignment(template, uv)
+    member = np.full(template.k, -1)
+    for _ in range(iterations):
+        aligned = _apply(template.points, transform)
+        new = _memberships(aligned, uv, extent, margin=0.5 * _spacing(aligned))
+        used = sorted(set(new[new >= 0].tolist()))
+        if len(used) >= 3:
+            means = np.array([template.points[new == j].mean(0) for j in used])
+            transform = similarity(means, uv[used])
+        if np.array_equal(new, member):
+            break
+        member = new
+    aligned = _apply(template.points, transform)
+    used = sorted(set(member[member >= 0].tolist()))
+    residual = np.array([aligned[member == j].mean(0) - uv[j] for j in used]).reshape(-1, 2)
+    rms = float(np.sqrt((residual**2).sum(1).mean())) if used else np.inf
+    return member, aligned, rms
+
+
+def _merged_groups(
+    member: np.ndarray, owner: np.ndarray, areas: np.ndarray, min_ratio: float = 0.25
+) -> tuple[np.ndarray, list[tuple[int, list[int]]], list[int]]:
+    """Split memberships into one-to-one assignment and merged groups. A blob counts as merged
+    only if its area exceeds the median single blob's by `min_ratio` per extra member; else
+    its one-to-one owner keeps it and the others are hidden (unidentified), never placed on
+    someone else's blob."""
+    counts = np.bincount(member[member >= 0], minlength=len(areas))
+    singles = areas[counts == 1]
+    single = float(np.median(singles)) if len(singles) else float(np.median(areas))
+    assignment = owner.copy()
+    groups, hidden = [], []
+    for j in np.flatnonzero(counts > 1):
+        members = [int(m) for m in np.flatnonzero(member == j)]
+        if areas[j] >= single * (1 + min_ratio * (len(members) - 1)):
+            groups.append((int(j), members))
+            assignment[members] = -1
+        else:
+            hidden += [m for m in members if owner[m] != j]
+    return assignment, groups, hidden
+
+
+def seed(template: Template, uv: np.ndarray, areas=None, extent=None) -> Seed:
+    """Identify the neutral frame's blobs. With fewer blobs than markers and the blobs' areas
+    and half box sizes given, merged groups are identified against the template."""
+    if areas is not None and extent is not None and 3 <= len(uv) < template.k:
+        return _seed_merged(template, uv, np.asarray(areas, float), np.asarray(extent, float))
+    return _seed_one_to_one(template, uv)
+
+
+def _seed_merged(template: Template, uv: np.ndarray, areas, extent) -> Seed:
+    notes = [f"neutral frame has {len(uv)} blobs, the layout expects {template.k}"]
+    member, aligned, rms = fit_merged(template, uv, extent)
+    owner = np.where(member >= 0, assign(aligned, uv, gate=np.inf), -1)
+    owner[member != owner] = -1
+    assignment, groups, hidden = _merged_groups(member, owner, areas)
+    ids = template.ids
+    for _, members in groups:
+        notes.append(f"markers {[ids[m] for m in members]} share one blob at neutral")
+    if hidden:
+        notes.append(f"markers {[ids[m] for m in hidden]} lie on a blob too small to hold them")
+    if not groups:
+        return _seed_one_to_one(template, uv, notes)
+    return Seed(assignment, aligned, "template_merged", rms, None, len(uv), notes, groups)
+
+
+def _seed_one_to_one(template: Template, uv: np.ndarray, notes: list[str] | None = None) -> Seed:
+    notes = list(notes or [])
+    if len(uv) != template.k and not notes:
         notes.append(f"neutral frame has {len(uv)} blobs, the layout expects {template.k}")
     if len(uv) == 0:
         return Seed(
@@ -331,6 +440,8 @@ class Tracker:
         self.vel = np.zeros((template.k, 2))
         self.area_ref = np.full(template.k, np.nan)
         self.groups: list[list[int]] = []  # markers sharing a blob in the previous frame
+        # offsets from the group blob's centroid, per member set (sorted tuple) ever merged
+        self.offsets: dict[tuple[int, ...], np.ndarray] = {}
         self.seed_info: Seed | None = None
 
     @property
@@ -343,13 +454,13 @@ class Tracker:
             return self._blind(frame, error)
         uv = np.asarray(blobs.undistorted, float).reshape(-1, 2)
         areas = np.asarray(blobs.areas, float).ravel()
-        extent = np.asarray(blobs.bboxes, float).reshape(-1, 4)[:, 2:] / 2
+        extent = blob_extent(blobs)
         if not self.seeded:
             return self._seed(frame, uv, areas, extent)
         return self._track(frame, uv, areas, extent)
 
     def _seed(self, frame, uv, areas, extent) -> FrameResult:
-        info = seed(self.template, uv)
+        info = seed(self.template, uv, areas, extent)
         self.seed_info = info
         for note in info.notes:
             log.warning("%s frame %d: %s", self.template.camera, frame, note)
@@ -358,15 +469,17 @@ class Tracker:
             self.params.merge_margin_px,
             0.5 * _spacing(info.aligned[np.isfinite(info.aligned[:, 0])]),
         )
-        groups = self._merges(assignment, info.aligned, uv, areas, extent, margin, neutral=True)
+        groups = [(j, list(members)) for j, members in info.groups] or self._merges(
+            assignment, info.aligned, uv, areas, extent, margin, neutral=True
+        )
+        self.offsets = {tuple(sorted(m)): info.aligned[sorted(m)] - uv[j] for j, m in groups}
         seen = assignment >= 0
         self.area_ref[seen] = areas[assignment[seen]]
         single = np.median(areas[assignment[seen]]) if seen.any() else np.median(areas)
         for j, members in groups:
             self.area_ref[members] = min(areas[j] / len(members), single)
         self.area_ref[np.isnan(self.area_ref)] = single
-        estimate = self._lock_to_blobs(info.aligned, groups, uv)
-        self.pos = estimate.copy()
+        estimate = self._lock_to_blobs(info.aligned, groups, uv, extent)
         return self._commit(frame, assignment, uv, areas, groups, estimate, first=True)
 
     def _track(self, frame, uv, areas, extent) -> FrameResult:
@@ -385,16 +498,21 @@ class Tracker:
             extent,
             self.params.merge_margin_px,
             skip=locked,
-            taken={j for j, _ in split_groups},
+            taken=dict(split_groups),
+            raw_pred=pred,
         )
-        estimate = self._lock_to_blobs(refined, groups, uv)
+        estimate = self._lock_to_blobs(refined, groups, uv, extent, start=pred)
         return self._commit(frame, assignment, uv, areas, groups, estimate)
 
     def _smoothed_displacement(
         self, pred: np.ndarray, assignment: np.ndarray, uv: np.ndarray
     ) -> np.ndarray:
-        """Gaussian-weighted mean of the assigned markers' displacements, for every marker."""
+        """Gaussian-weighted mean of the assigned markers' displacements, for every marker.
+        Markers that shared a blob last frame are left out: their blob's centroid is not where
+        any one of them is, so its jump is no displacement to spread to the neighbours."""
         matched = assignment >= 0
+        for members in self.groups:
+            matched[members] = False
         if not matched.any():
             return np.zeros_like(pred)
         disp = uv[assignment[matched]] - pred[matched]
@@ -413,22 +531,28 @@ class Tracker:
         margin,
         neutral=False,
         skip=frozenset(),
-        taken=frozenset(),
+        taken: dict[int, list[int]] | None = None,
+        raw_pred: np.ndarray | None = None,
     ) -> list[tuple[int, list[int]]]:
-        """Blobs that several markers share: unassigned markers whose prediction lies inside a
-        blob join it; a blob with an owner is shared only when its area is well above what the
-        owner alone gives (else the other marker is hidden, not merged). Members lose the blob."""
+        """Blobs that several markers share: unassigned markers whose prediction (`pred`, or
+        `raw_pred` before the neighbours' correction) lies inside a blob join it; a blob with
+        an owner is shared only when its area is well above what the owner alone gives (else
+        the other marker is hidden, not merged). Members lose the blob."""
         joined: dict[int, list[int]] = {}
+        taken = taken or {}
         for k in np.flatnonzero(assignment < 0):
             if k in skip or not np.isfinite(pred[k]).all() or len(uv) == 0:
                 continue
-            gap = np.maximum(np.abs(uv - pred[k]) - extent, 0.0).max(1)
+            gap = _box_gap(uv, extent, pred[k])
+            if raw_pred is not None and np.isfinite(raw_pred[k]).all():
+                gap = np.minimum(gap, _box_gap(uv, extent, raw_pred[k]))
             j = int(np.argmin(gap))
             if gap[j] <= margin:
                 joined.setdefault(j, []).append(int(k))
         groups = []
         for j, others in sorted(joined.items()):
             if j in taken:
+                self._join_taken(taken[j], others, areas[j])
                 continue
             owners = [int(i) for i in np.flatnonzero(assignment == j)]
             if owners and not neutral:
@@ -441,6 +565,13 @@ class Tracker:
             assignment[owners] = -1
             groups.append((j, members))
         return groups
+
+    def _join_taken(self, members: list[int], others: list[int], area: float) -> None:
+        """Markers whose prediction lies in a blob a shared group already holds join the group
+        when the blob's area has room for them (else they are hidden: missing)."""
+        expected = sum(self.area_ref[members]) + 0.5 * min(self.area_ref[k] for k in others)
+        if area > expected:
+            members.extend(others)
 
     def _resolve_splits(self, assignment, pred, uv, areas) -> list[tuple[int, list[int]]]:
         """Markers that shared a blob last frame and now take several blobs: share the blobs out
@@ -485,14 +616,31 @@ class Tracker:
         area_term = ((areas[j] - w.sum()) / max(float(w.mean()), 1.0)) ** 2
         return float(area_term + ((centre - uv[j]) ** 2).sum() / self.params.merge_margin_px**2)
 
-    def _lock_to_blobs(self, pred: np.ndarray, groups, uv: np.ndarray) -> np.ndarray:
-        """Shift each merged group's predictions so their area-weighted mean is the blob's
-        centroid: the members follow their blob until they separate again."""
+    def _lock_to_blobs(
+        self, pred: np.ndarray, groups, uv: np.ndarray, extent, start: np.ndarray | None = None
+    ) -> np.ndarray:
+        """Members of a merged group sit at fixed offsets from their blob's centroid, so they
+        share the group's displacement. A group of the same members as before (at neutral: the
+        fitted template's groups) takes its last offsets again. A new group (a merge, or what
+        is left of a group after a split) takes its members' predictions as they are, so the
+        estimates stay continuous even though the blob's centroid jumps; only when their
+        area-weighted mean would lie outside the blob's box are they centred on the blob.
+        `start`: the predictions a new group starts from (default `pred`); the tracker gives
+        them without the neighbours' correction, which a marker leaving the group would drag."""
+        start = pred if start is None else start
         estimate = pred.copy()
+        offsets = self.offsets  # every member set seen merged in this take (a handful)
         for j, members in groups:
-            w = np.nan_to_num(self.area_ref[members], nan=1.0)[:, None]
-            centre = (pred[members] * w).sum(0) / w.sum()
-            estimate[members] = pred[members] + (uv[j] - centre)
+            key = list(sorted(members))
+            offset = self.offsets.get(tuple(key))
+            if offset is None:
+                offset = start[key] - uv[j]
+                w = np.nan_to_num(self.area_ref[key], nan=1.0)[:, None]
+                centre = (offset * w).sum(0) / w.sum()
+                if _box_gap(uv[j : j + 1], extent[j : j + 1], uv[j] + centre)[0] > 0:
+                    offset = offset - centre
+            offsets[tuple(key)] = offset
+            estimate[key] = uv[j] + offset
         return estimate
 
     def _commit(self, frame, assignment, uv, areas, groups, estimate, first=False) -> FrameResult:
@@ -502,19 +650,39 @@ class Tracker:
         out_uv[seen] = uv[assignment[seen]]
         out_area[seen] = areas[assignment[seen]]
         new_pos = np.where(seen[:, None], out_uv, estimate)
+        in_group = np.zeros(self.template.k, bool)
+        for _, members in groups:
+            in_group[members] = True
+        kept = self._same_groups(groups)
         if first:
             self.vel[:] = 0.0
         else:
-            self.vel = np.where(seen[:, None], new_pos - self.pos, self.vel * self.params.damping)
+            moved = seen | kept
+            self.vel = np.where(moved[:, None], new_pos - self.pos, self.vel * self.params.damping)
         self.pos = new_pos
+        if self.params.merged == "estimate":
+            out_uv[in_group] = estimate[in_group]
         if not first:
             self.area_ref = np.where(
                 seen, 0.7 * self.area_ref + 0.3 * np.nan_to_num(out_area), self.area_ref
             )
         self.groups = [list(members) for _, members in groups]
-        status = [SEEN if s else MISSING for s in seen]
+        filled = in_group & (self.params.merged == "estimate")
+        status = [
+            SEEN if s else FILLED if f else MISSING for s, f in zip(seen, filled, strict=True)
+        ]
         merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
+
+    def _same_groups(self, groups) -> np.ndarray:
+        """Markers whose group is the same as in the previous frame (their estimate moved with
+        the blob, so its step is a velocity)."""
+        before = {tuple(sorted(m)) for m in self.groups}
+        same = np.zeros(self.template.k, bool)
+        for _, members in groups:
+            if tuple(sorted(members)) in before:
+                same[members] = True
+        return same
 
     def _blind(self, frame: int, error: str | None) -> FrameResult:
         k = self.template.k
@@ -597,6 +765,7 @@ class TrackSummary:
     seen: dict[int, int] = field(default_factory=dict)
     missing: dict[int, int] = field(default_factory=dict)
     filled: dict[int, int] = field(default_factory=dict)
+    merged: dict[int, int] = field(default_factory=dict)  # frames a marker shared a blob
     wrong_blob_count: list[dict] = field(default_factory=list)
     unreadable: list[dict] = field(default_factory=list)
     merges: int = 0
@@ -607,6 +776,9 @@ class TrackSummary:
         for marker, status in zip(self.markers, result.status, strict=False):
             table = {SEEN: self.seen, MISSING: self.missing, FILLED: self.filled}[status]
             table[marker] = table.get(marker, 0) + 1
+        for group in result.merged:
+            for marker in group:
+                self.merged[marker] = self.merged.get(marker, 0) + 1
 
     def to_dict(self) -> dict:
         return {
@@ -616,6 +788,7 @@ class TrackSummary:
             "seen": self.seen,
             "missing": self.missing,
             "filled": self.filled,
+            "merged": self.merged,
             "merged_blobs": self.merges,
             "wrong_blob_count": self.wrong_blob_count,
             "unreadable": self.unreadable,
@@ -677,13 +850,17 @@ def _track_frame(tracker, detect, index, name, bgr, error, params, summary) -> F
 
 
 def _seed_report(info: Seed, template: Template) -> dict:
+    grouped = {m for _, members in info.groups for m in members}
     return {
         "method": info.method,
         "blobs": info.n_blobs,
         "expected": template.k,
         "fit_rms_px": round(float(info.rms_px), 3) if np.isfinite(info.rms_px) else None,
         "sort_rule_agrees": info.sort_rule_agrees,
-        "unidentified": [m for m, a in zip(template.ids, info.assignment, strict=False) if a < 0],
+        "unidentified": [
+            template.ids[m] for m in np.flatnonzero(info.assignment < 0) if m not in grouped
+        ],
+        "merged_groups": [[template.ids[m] for m in members] for _, members in info.groups],
         "notes": info.notes,
     }
 

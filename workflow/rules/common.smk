@@ -7,6 +7,8 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 from vtukit.config import ID_PATTERN
 from vtukit.study import participant_takes, take_spec
 from vtukit.track import missing_inputs
+from vtukit.reconstruct import motion_targets
+from vtukit.bank import bank_targets
 
 DATA = config["data_dir"]
 TRUTH = config["truth_dir"]
@@ -19,7 +21,7 @@ TAKES = {p: participant_takes(config, p) for p in PARTICIPANTS}
 wildcard_constraints:
     participant=ID_PATTERN,
     take=ID_PATTERN,
-    camera=ID_PATTERN,
+    camera="|".join(CAMERAS),
 
 
 ENV = "../envs/vtu.yaml"

@@ -6,7 +6,6 @@ RECONSTRUCT = reconstruct_options(config)
 
 
 # stereo_front_left.yaml also matches rule calibrate's {camera}.yaml
-ruleorder: stereo > calibrate
 
 
 rule stereo:

@@ -38,20 +38,31 @@ set-resources:
     mem_mb: 1000
     runtime: 30
 
-# Job grouping: a take's chain (render -> track x cameras -> QC) runs as one job on one node,
-# and take_chain (below) takes share a submission, so a study of P participants x T takes needs about
-# P*T/TAKES_PER_JOB + P submissions instead of P*T*(2 + cameras) + P*(1 + cameras).
-# A group's resources: threads and mem_mb summed over jobs that may run at once (capped by
-# `cores:` below, beyond which they run in series), runtime summed over the series.
+# Job grouping: a participant's setup (calibration render, per-camera and stereo calibration)
+# is one group job; a take's chain (render -> track per camera -> QC -> 3-D reconstruction) is
+# another, and group-components packs that many participants or takes into one submission.
+# A study of P participants x T takes then needs about P/4 + P*T/4 + P/4 + 1 submissions
+# instead of one per job (more than P*T*(3 + cameras)).
+# A group asks for the threads and mem_mb of the jobs that may run at once (summed, capped by
+# `cores:` below, beyond which they run in series) and the runtime summed along the series.
+# Rules named here that a workflow version lacks are ignored.
 groups:
   simulate_calibration: participant_setup
   calibrate: participant_setup
+  stereo: participant_setup
   simulate_take: take_chain
   track: take_chain
   qc_take: take_chain
+  reconstruct: take_chain
+  segment: participant_results
+  speaker_bank: participant_results
+  merged_bank: study_banks
+  loso_bank: study_banks
 group-components:
   participant_setup: 4
   take_chain: 4
+  participant_results: 4
+  study_banks: 100
 # The most cores one group job asks of a node (set it to the nodes' CPU count): a group's jobs
 # beyond it run one after another. On a cluster it does not limit how many jobs run at once.
 cores: 4
