@@ -10,7 +10,8 @@
 3. Merged side-view markers (4+6+8, 5+7+9 left; 8+10+12, 9+11+13 right): error of the
    estimated u displacement from neutral against the simulator's projected dome centre
    (truth u_proj minus its frame-0 value, undistorted with P=K), in px and in % of the
-   marker's u range of motion over all takes; plus swaps and found-% of separated markers.
+   marker's u range of motion over all takes; plus, per camera, swaps and found-% of the
+   separated markers (visible, touching no other).
 
 Calibration: the simulator's true K and distortion (truth cameras.yaml), so the numbers are the
 tracker's alone. Reads results/demo (read-only); writes only to a temp folder.
@@ -173,10 +174,9 @@ def accuracy(participant: str, done: list) -> dict:
     layout = load_layout(PROJECT / "config" / "markers.yaml")
     per_marker: dict[tuple[str, int], list] = {}
     ranges: dict[tuple[str, int], list] = {}
-    swaps = found = wanted = 0
+    swaps = {c: 0 for c in CAMERAS}
+    found, wanted = dict(swaps), dict(swaps)
     for take, camera, _, tracks_csv in done:
-        if camera not in SIDE:
-            continue
         ids = camera_template(layout, camera).ids
         proj = truth_uv(participant, take, camera, ("u_proj", "v_proj"))
         vis = truth_uv(participant, take, camera, ("u", "v"))
@@ -186,15 +186,15 @@ def accuracy(participant: str, done: list) -> dict:
             i = m - 1
             true_du = proj[:, i, 0] - proj[0, i, 0]
             ranges.setdefault((camera, m), []).append(true_du)
-            est = status[:, i] == "filled"
+            est = (status[:, i] == "filled") & (camera in SIDE)
             if est.any():
                 est_du = uv[:, i, 0] - uv[0, i, 0]
                 per_marker.setdefault((camera, m), []).append(est_du[est] - true_du[est])
             seen = status[:, i] == "seen"
-            wanted += int(sep[:, i].sum())
-            found += int((seen & sep[:, i]).sum())
+            wanted[camera] += int(sep[:, i].sum())
+            found[camera] += int((seen & sep[:, i]).sum())
             for f in np.flatnonzero(seen & sep[:, i]):
-                swaps += int(np.nanargmin(np.linalg.norm(vis[f] - uv[f, i], axis=1)) != i)
+                swaps[camera] += int(np.nanargmin(np.linalg.norm(vis[f] - uv[f, i], axis=1)) != i)
     table = {}
     for key, errors in sorted(per_marker.items()):
         err = np.concatenate(errors)
@@ -231,9 +231,10 @@ def main() -> None:
         print("  camera marker frames  RMSE px  max px  u range px  RMSE % of range")
         for (camera, m), (n, rmse, worst, motion, pct) in result["table"].items():
             print(f"  {camera:6s} {m:6d} {n:6d} {rmse:8.2f} {worst:7.2f} {motion:11.1f} {pct:9.1f}")
-        print(f"  separated markers (side cameras): {result['swaps']} swaps, "
-              f"{100 * result['found'] / max(result['wanted'], 1):.2f} % found "
-              f"({result['found']}/{result['wanted']})")  # fmt: skip
+        for camera in CAMERAS:
+            found, wanted = result["found"][camera], max(result["wanted"][camera], 1)
+            print(f"  separated markers, {camera}: {result['swaps'][camera]} swaps, "
+                  f"{100 * found / wanted:.2f} % found ({found}/{wanted})")  # fmt: skip
 
 
 if __name__ == "__main__":

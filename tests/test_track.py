@@ -351,3 +351,13 @@ def test_merged_mode_is_validated():
     assert TrackParams.from_config({"track": {"merged": "missing"}}).merged == "missing"
     with pytest.raises(ValueError, match="track.merged"):
         TrackParams.from_config({"track": {"merged": "guess"}})
+
+
+def test_assignment_prefers_one_near_match_to_two_far_ones():
+    """A (a merged member, say) must not take B's blob and push B onto a stray blob."""
+    from vtukit.track import assign
+
+    pred = np.array([[0.0, 0.0], [30.0, 0.0]])
+    uv = np.array([[29.0, 0.0], [65.0, 0.0]])
+    np.testing.assert_array_equal(assign(pred, uv, gate=40.0), [-1, 0])
+    np.testing.assert_array_equal(assign(pred, uv[:1], gate=np.inf), [-1, 0])

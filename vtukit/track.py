@@ -4,17 +4,25 @@ The first frame of a take is the neutral template. Seeding fits the layout's exp
 arrangement for the camera (config/markers.yaml, `cameras.<camera>.sees`) to the blobs: a
 similarity alignment, then a Hungarian assignment, iterated; the thesis's sorting rule (chin =
 lowest blob, then left to right, upper before lower in each column) verifies it and is the
-fallback when the fit is poor.
+fallback when the fit is poor. With fewer blobs than markers (the side cameras: 4+6+8 and 5+7+9
+in the left view, 8+10+12 and 9+11+13 in the right, lie along the viewing direction and merge
+already at rest) the fit matches each blob's centroid with the mean of the template markers
+inside its box, and a blob big enough for them holds them as a merged group.
 
 Later frames: each marker is predicted (previous position + damped velocity), blobs are
 assigned to markers by a Hungarian assignment on squared distance with a gate, then the
 predictions are corrected by the motion of their neighbours (a smoothed displacement field) and
 the assignment is repeated with a tighter gate. Squared distances make the assignment invariant
 to a common translation of a group of markers, so a jaw opening does not shift ids along a lip.
-A blob that two markers share (its area near the sum of theirs, the other marker's prediction
-inside it) marks both missing: ids are never swapped and positions never invented. Short gaps
-may be filled by linear interpolation after the pass (config `track.fill_gaps`), flagged
-"filled".
+A blob that several markers share (its area near the sum of theirs, the other markers'
+predictions inside its box) is a merged group. With `track.merged: estimate` (default) each
+member is placed at its offset from the group blob's centroid - the fitted template's offset
+for a group found at neutral, else the member's prediction from where it was last seen alone -
+so the members share the group's displacement; the status is "filled" (never "seen") and the
+QC summary counts such frames per marker ("merged"). With `track.merged: missing` they are
+missing. When a group splits, the blobs are shared out along the group's axis, so ids are never
+swapped. Short gaps may be filled by linear interpolation after the pass (config
+`track.fill_gaps`), flagged "filled".
 
 Coordinates are pixels of the undistorted image with K as the new camera matrix. Frames are
 streamed: the tracker keeps one frame of state and the gap filler `fill_gaps` + 1 frames.
@@ -219,14 +227,19 @@ def _initial_alignment(template: Template, uv: np.ndarray) -> tuple[float, np.nd
 
 
 def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
-    """Blob index per predicted marker (-1 = none within `gate`), minimising squared distance."""
+    """Blob index per predicted marker (-1 = none within `gate`), minimising squared distance.
+    With a finite gate, leaving a marker unassigned costs gate**2: two far matches never win
+    over one near match (a merged group's member must not push a neighbour onto a stray blob
+    just so that more markers are matched)."""
     result = np.full(len(pred), -1)
     if len(pred) == 0 or len(uv) == 0:
         return result
     d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
     cost = np.where(d2 <= gate * gate, d2, _FAR)
+    if np.isfinite(gate):
+        cost = np.hstack([cost, np.full((len(pred), len(pred)), gate * gate)])
     rows, cols = linear_sum_assignment(cost)
-    keep = cost[rows, cols] < _FAR
+    keep = (cols < len(uv)) & (cost[rows, cols] < _FAR)
     result[rows[keep]] = cols[keep]
     return result
 
