@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= 2
 
-.PHONY: demo test lint format clean dryrun
+.PHONY: demo test test-slurm lint format clean dryrun
 
 $(STAMP): requirements.txt requirements.lock pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -22,6 +22,11 @@ dryrun: $(STAMP)
 
 test: $(STAMP)
 	PATH=$(CURDIR)/$(BIN):$$PATH $(BIN)/python -m pytest -n $(CORES) --dist loadgroup -q
+
+# The demo's tiny twin through a real single-node SLURM (root: installs slurmctld, slurmd, munge
+# from Debian, starts them, runs tests/test_slurm.py, stops them), compared byte for byte.
+test-slurm: $(STAMP)
+	PATH=$(CURDIR)/$(BIN):$$PATH tests/slurm/run.sh
 
 lint: $(STAMP)
 	$(BIN)/ruff check vtukit scripts tests bench

@@ -36,8 +36,10 @@ def _report(camera: str, result: dict, truth: dict, kinds: dict, seconds: float)
     expected = sorted(v for v, kind in kinds.items() if kind != "good")
     rejected = sorted(Path(r["view"]).stem for r in result["views_rejected"])
     print(f"{camera:6s} rms {result['rms']:.4f} px  {errors}  {seconds:.2f} s")
-    print(f"       rejected {rejected} (truth cut_off/blurred: {expected}) "
-          f"{'OK' if rejected == expected else 'MISMATCH'}")
+    print(
+        f"       rejected {rejected} (truth cut_off/blurred: {expected}) "
+        f"{'OK' if rejected == expected else 'MISMATCH'}"
+    )
     for r in result["views_rejected"]:
         print(f"         {r['view']}: {r['reason']}")
 

@@ -11,6 +11,11 @@ with job_log(sm.log[0]) as log:
     result = calibrate_folder(
         Path(sm.input.views) / camera, camera=camera, **calibration_options(sm.params.calibration)
     )
-    log.info("%s: rms %s px, %d views used, %d rejected", camera, result["rms"],
-             len(result["views_used"]), len(result["views_rejected"]))
+    log.info(
+        "%s: rms %s px, %d views used, %d rejected",
+        camera,
+        result["rms"],
+        len(result["views_used"]),
+        len(result["views_rejected"]),
+    )
     write_calibration(sm.output[0], result)

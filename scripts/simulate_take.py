@@ -8,6 +8,9 @@ from vtukit.simulate import simulate_take
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]):
     simulate_take(
-        sm.config, sm.wildcards.participant, sm.params.spec, Path(sm.output.raw),
+        sm.config,
+        sm.wildcards.participant,
+        sm.params.spec,
+        Path(sm.output.raw),
         Path(sm.output.truth),
     )

@@ -30,7 +30,9 @@ def tiny_study(tmp_path_factory) -> tuple[dict, Path]:
     config["data_dir"], config["truth_dir"] = str(root / "raw"), str(root / "truth")
     simulate_calibration(config, "T01", root / "raw/T01/calibration", root / "truth/T01")
     spec = take_spec(config, "w_map_1")
-    simulate_take(config, "T01", spec, root / "raw/T01/takes/w_map_1", root / "truth/T01/takes/w_map_1")
+    simulate_take(
+        config, "T01", spec, root / "raw/T01/takes/w_map_1", root / "truth/T01/takes/w_map_1"
+    )
     return config, root
 
 

@@ -171,8 +171,20 @@ def test_cli_calibrates_a_folder(tiny_study, tmp_path):
     _, root = tiny_study
     out = tmp_path / "front.yaml"
     folder = root / "raw/T01/calibration/front"
-    code = _cli(["calibrate", "--board", "9x6", "--square", "10", str(folder), "--out", str(out),
-                 "--min-views", "5"])
+    code = _cli(
+        [
+            "calibrate",
+            "--board",
+            "9x6",
+            "--square",
+            "10",
+            str(folder),
+            "--out",
+            str(out),
+            "--min-views",
+            "5",
+        ]
+    )
     assert code == 0
     data = yaml.safe_load(out.read_text())
     assert data["camera"] == "front" and data["board"] == "9x6" and data["square_mm"] == 10.0

@@ -53,11 +53,15 @@ def test_rerun_is_byte_identical(tiny_study, tmp_path):
     config, root = tiny_study
     spec = take_spec(config, "w_map_1")
     simulate_take(config, "T01", spec, tmp_path / "raw", tmp_path / "truth")
-    for ours, theirs in ((tmp_path / "raw", root / "raw/T01/takes/w_map_1"),
-                         (tmp_path / "truth", root / "truth/T01/takes/w_map_1")):
+    for ours, theirs in (
+        (tmp_path / "raw", root / "raw/T01/takes/w_map_1"),
+        (tmp_path / "truth", root / "truth/T01/takes/w_map_1"),
+    ):
         names = sorted(p.relative_to(ours) for p in ours.rglob("*") if p.is_file())
         assert names == sorted(p.relative_to(theirs) for p in theirs.rglob("*") if p.is_file())
-        match, mismatch, errors = filecmp.cmpfiles(ours, theirs, [str(n) for n in names], shallow=False)
+        match, mismatch, errors = filecmp.cmpfiles(
+            ours, theirs, [str(n) for n in names], shallow=False
+        )
         assert not mismatch and not errors
 
 
@@ -68,7 +72,10 @@ def test_projection_of_3d_truth_reproduces_pixel_truth(tiny_study):
     xyz = np.array([[float(r["x_mm"]), float(r["y_mm"]), float(r["z_mm"])] for r in markers])
     for name, cam in _cameras(root).items():
         uv, _ = cv2.projectPoints(
-            xyz, np.array(cam["rvec"]), np.array(cam["tvec"]), np.array(cam["K"]),
+            xyz,
+            np.array(cam["rvec"]),
+            np.array(cam["tvec"]),
+            np.array(cam["K"]),
             np.array(cam["dist"]),
         )
         pixels = _rows(truth / f"pixels_{name}.csv")
@@ -87,13 +94,18 @@ def test_plain_threshold_blob_centroids_match_pixel_truth(tiny_study):
         pixels = _rows(truth / f"pixels_{name}.csv")
         for frame_path in sorted((take / name).glob("*.png"))[::4]:
             frame = int(frame_path.stem)
-            mask = cv2.inRange(cv2.cvtColor(cv2.imread(str(frame_path)), cv2.COLOR_BGR2HSV), low, high)
+            mask = cv2.inRange(
+                cv2.cvtColor(cv2.imread(str(frame_path)), cv2.COLOR_BGR2HSV), low, high
+            )
             n, _, stats, centroids = cv2.connectedComponentsWithStats(mask, connectivity=8)
             blobs = centroids[1:][stats[1:, cv2.CC_STAT_AREA] >= 4]
-            truth_uv = np.array([
-                [float(r["u"]), float(r["v"])] for r in pixels
-                if int(r["frame"]) == frame and r["visible"] == "1"
-            ])
+            truth_uv = np.array(
+                [
+                    [float(r["u"]), float(r["v"])]
+                    for r in pixels
+                    if int(r["frame"]) == frame and r["visible"] == "1"
+                ]
+            )
             visible_total += len(truth_uv)
             for uv in truth_uv:
                 d = np.linalg.norm(blobs - uv, axis=1)
@@ -111,11 +123,15 @@ def test_a_chessboard_view_is_found(tiny_study):
     config, root = tiny_study
     views = yaml.safe_load((root / "truth/T01/calibration.yaml").read_text())["views"]
     good = next(v for v in views["front"] if v["kind"] == "good")
-    image = cv2.imread(str(root / "raw/T01/calibration/front" / f"{good['view']}.png"), cv2.IMREAD_GRAYSCALE)
+    image = cv2.imread(
+        str(root / "raw/T01/calibration/front" / f"{good['view']}.png"), cv2.IMREAD_GRAYSCALE
+    )
     found, corners = cv2.findChessboardCorners(image, (9, 6))
     assert found and len(corners) == 54
     cut = next(v for v in views["front"] if v["kind"] == "cut_off")
-    image = cv2.imread(str(root / "raw/T01/calibration/front" / f"{cut['view']}.png"), cv2.IMREAD_GRAYSCALE)
+    image = cv2.imread(
+        str(root / "raw/T01/calibration/front" / f"{cut['view']}.png"), cv2.IMREAD_GRAYSCALE
+    )
     assert not cv2.findChessboardCorners(image, (9, 6))[0]
 
 
@@ -135,7 +151,9 @@ def test_textgrid_phones_match_frames_and_map_to_visemes(tiny_study):
     assert phones == ["M", "AE", "P"]
     assert vmap.sequence(phones) == [19, 1, 19]
     n_frames = len(list((root / "raw/T01/takes/w_map_1/front").glob("*.png")))
-    assert tiers["phones"][-1].end == pytest.approx(n_frames / config["fps"], abs=1.0 / config["fps"])
+    assert tiers["phones"][-1].end == pytest.approx(
+        n_frames / config["fps"], abs=1.0 / config["fps"]
+    )
     phone_truth = yaml.safe_load((root / "truth/T01/takes/w_map_1/phones.yaml").read_text())
     assert [p["phone"] for p in phone_truth["phones"] if p["phone"]] == phones
 

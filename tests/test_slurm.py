@@ -94,6 +94,8 @@ def test_slurm_run_matches_local_run_byte_for_byte(cluster, tmp_path):
         str(os.cpu_count()),  # a group job may not ask for more CPUs than the node has
         "--slurm-init-seconds-before-status-checks",
         "1",
+        "--seconds-between-status-checks",
+        "2",
         "--slurm-keep-successful-logs",
     )
     local_seconds, local_output = timed_run(local, "--cores", str(os.cpu_count()))

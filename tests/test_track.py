@@ -361,3 +361,53 @@ def test_assignment_prefers_one_near_match_to_two_far_ones():
     uv = np.array([[29.0, 0.0], [65.0, 0.0]])
     np.testing.assert_array_equal(assign(pred, uv, gate=40.0), [-1, 0])
     np.testing.assert_array_equal(assign(pred, uv[:1], gate=np.inf), [-1, 0])
+
+
+def lower_lip_blobs(tpl, uv, groups, p5, touching):
+    """Left view: 4+6+8 one blob; 7 with 9 hidden behind it (a blob too small for two at
+    neutral, so 7 is seen on it and 9 missing); 5 alone, or one blob with 7+9 when touching."""
+    i5, i7, i9 = (tpl.ids.index(m) for m in (5, 7, 9))
+    c79 = 0.75 * uv[i7] + 0.25 * uv[i9]
+    points = [uv[m] for m in range(tpl.k) if m not in groups[0] + [i5, i7, i9]]
+    areas, half = [50.0] * len(points), [4.0] * len(points)
+    points.append(uv[groups[0]].mean(0))
+    areas.append(150.0)
+    half.append(8.0)
+    if touching:
+        points.append((50 * p5 + 60 * c79) / 110)
+        areas.append(110.0)
+        half.append(9.0)
+    else:
+        points += [p5, c79]
+        areas += [50.0, 60.0]
+        half += [4.0, 5.0]
+    points, half = np.array(points), np.array(half)[:, None]
+    boxes = np.column_stack([points - half, 2 * half, 2 * half])
+    return SimpleNamespace(undistorted=points, areas=np.array(areas), bboxes=boxes), c79
+
+
+def test_a_neighbour_touching_a_merged_pair_joins_it_and_parts_without_a_swap():
+    """5 touches the 7+9 blob and parts again, twice; the second time the jaw opens while
+    they touch (5, 7, 9 and the chin move down), and the blobs part flickering. 5 must join
+    the group while it touches (not go missing: its prediction would stay behind while the
+    group's estimates move with their blob), and every seen marker is on its own blob."""
+    tpl, uv, groups = side_neutral()
+    i5, i7, i9 = (tpl.ids.index(m) for m in (5, 7, 9))
+    lower = [i5, i7, i9, tpl.ids.index(17)]
+    touching = [0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 1, 1, 1, 1, 1, 0, 1, 0, 1, 0, 0]
+    frames, own = [], []
+    for f, touch in enumerate(touching):
+        cur = uv.copy()
+        cur[lower, 1] += 2.5 * min(max(f - 9, 0), 5)
+        p5 = cur[i5] + 0.5 * touch * (0.75 * cur[i7] + 0.25 * cur[i9] - cur[i5])
+        b, c79 = lower_lip_blobs(tpl, cur, groups, p5, touch)
+        frames.append(b)
+        singles = [m for m in range(tpl.k) if m not in groups[0] + [i5, i7, i9]]
+        own.append({**{m: cur[m] for m in singles}, **({} if touch else {i5: p5, i7: c79})})
+    for f, r in enumerate(run(tpl, frames)):
+        if touching[f]:
+            assert r.status[i5] == FILLED and (5, 7, 9) in {tuple(sorted(g)) for g in r.merged}
+        for m in np.flatnonzero(np.array(r.status) == SEEN):
+            assert m in own[f], f"frame {f}: marker {tpl.ids[m]} seen on another's blob"
+            np.testing.assert_allclose(r.uv[m], own[f][m], err_msg=f"frame {f}")
+        assert r.status[i9] != SEEN

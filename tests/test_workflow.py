@@ -18,8 +18,14 @@ pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("workflow")]
 
 def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
     cmd = [
-        snakemake_bin(), "-s", str(PROJECT_DIR / "Snakefile"), "--directory", str(workdir),
-        "--configfile", str(workdir / "config.yaml"), *args,
+        snakemake_bin(),
+        "-s",
+        str(PROJECT_DIR / "Snakefile"),
+        "--directory",
+        str(workdir),
+        "--configfile",
+        str(workdir / "config.yaml"),
+        *args,
     ]
     result = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
     if check and result.returncode != 0:
@@ -85,8 +91,15 @@ def test_tracks_agree_with_the_simulator_truth(workdir):
             rows = [r for r in csv.DictReader(handle) if r["status"] == "seen"]
         assert rows
         K, dist = np.array(cam["K"]), np.array(cam["dist"])
-        truth_uv = np.array([[float(truth[r["frame"], r["marker"]]["u"] or "nan"),
-                              float(truth[r["frame"], r["marker"]]["v"] or "nan")] for r in rows])
+        truth_uv = np.array(
+            [
+                [
+                    float(truth[r["frame"], r["marker"]]["u"] or "nan"),
+                    float(truth[r["frame"], r["marker"]]["v"] or "nan"),
+                ]
+                for r in rows
+            ]
+        )
         assert not np.isnan(truth_uv).any(), "a marker reported seen that the truth says is hidden"
         expected = cv2.undistortPoints(truth_uv.reshape(-1, 1, 2), K, dist, P=K).reshape(-1, 2)
         tracked = np.array([[float(r["u"]), float(r["v"])] for r in rows])

@@ -236,7 +236,10 @@ def _fit(views: list[_View], board: Board, size: tuple[int, int]) -> dict[str, A
             objects, images, size, None, None, flags=0
         )
     return {
-        "rms": float(rms), "K": K, "dist": dist.ravel()[:5], "std": std.ravel()[:9],
+        "rms": float(rms),
+        "K": K,
+        "dist": dist.ravel()[:5],
+        "std": std.ravel()[:9],
         "errors": errors.ravel().tolist(),
     }
 
@@ -359,7 +362,9 @@ def add_cli(subparsers: argparse._SubParsersAction) -> None:
     cal.add_argument("--min-views", type=int, default=8, help="usable views needed (default 8)")
     cal.add_argument("--camera", help="camera name in the output (default: the folder's name)")
     cal.add_argument(
-        "--max-blur", type=float, default=DEFAULT_MAX_BLUR_PX,
+        "--max-blur",
+        type=float,
+        default=DEFAULT_MAX_BLUR_PX,
         help=f"reject views with edge blur above this, px (default {DEFAULT_MAX_BLUR_PX})",
     )
     cal.set_defaults(func=_run_cli)

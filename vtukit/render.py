@@ -1232,8 +1232,8 @@ def chessboard_poses(
     square_mm: float = 10.0,
 ) -> list[tuple[np.ndarray, np.ndarray, str]]:
     """Board->world poses in front of `camera`: n_good fully visible views spread over the image
-    (tilts up to MAX_BOARD_TILT_DEG), then n_bad alternating "cut_off" (a third to a half of the corners
-    outside the image) and "blurred" (fully visible; render it with blur_sigma =
+    (tilts up to MAX_BOARD_TILT_DEG), then n_bad alternating "cut_off" (a third to a half of the
+    corners outside the image) and "blurred" (fully visible; render it with blur_sigma =
     BLURRED_VIEW_SIGMA_PX: cv2.findChessboardCorners then fails, or finds corners ~1 px off, a
     per-view outlier)."""
     whole = _board_extent(cols, rows, square_mm, 0.5 * square_mm)

@@ -43,9 +43,7 @@ EXTRINSIC_PAIRS = (("front", "left"), ("front", "right"))
 
 def rng_for(seed: int, *keys: str) -> np.random.Generator:
     """A generator that depends only on the seed and the keys (stable across runs and hosts)."""
-    words = [
-        int.from_bytes(hashlib.sha256(k.encode()).digest()[:4], "little") for k in keys
-    ]
+    words = [int.from_bytes(hashlib.sha256(k.encode()).digest()[:4], "little") for k in keys]
     return np.random.default_rng(np.random.SeedSequence(entropy=seed, spawn_key=words))
 
 
@@ -88,13 +86,21 @@ def simulate_calibration(config: dict, participant: str, raw_dir: Path, truth_di
             for k, (rvec, tvec, kind) in enumerate(poses):
                 blur = rng.uniform(2.5, 4.0) if kind == "blurred" else 0.0
                 image = render_chessboard(
-                    camera, cols, rows, square, (rvec, tvec), rng, blur_sigma=blur,
+                    camera,
+                    cols,
+                    rows,
+                    square,
+                    (rvec, tvec),
+                    rng,
+                    blur_sigma=blur,
                     noise_sigma=sim["noise_sigma"] / 255.0,
                 )
                 view = f"view{k:02d}"
                 _write(out / name / view, image, sim)
                 views[name].append(_view_truth(view, kind, rvec, tvec))
-        views["extrinsics"] = _simulate_extrinsics(config, participant, ses, out, cols, rows, square)
+        views["extrinsics"] = _simulate_extrinsics(
+            config, participant, ses, out, cols, rows, square
+        )
     truth = {
         "board": {"cols": cols, "rows": rows, "square_mm": square},
         "views": views,
@@ -117,7 +123,12 @@ def _simulate_extrinsics(config, participant, ses, out, cols, rows, square) -> l
             view = f"{a}_{b}_{k:02d}"
             for name in (a, b):
                 image = render_chessboard(
-                    ses.cameras[name], cols, rows, square, (rvec, tvec), rng,
+                    ses.cameras[name],
+                    cols,
+                    rows,
+                    square,
+                    (rvec, tvec),
+                    rng,
                     noise_sigma=sim["noise_sigma"] / 255.0,
                 )
                 _write(out / "extrinsics" / name / view, image, sim)
@@ -206,8 +217,11 @@ def simulate_take(
             rows = []
             for frame, poses in enumerate(subframes):
                 rendered = scene.render(
-                    camera, poses, cam_rng,
-                    noise_sigma=sim["noise_sigma"] / 255.0, supersample=sim["supersample"],
+                    camera,
+                    poses,
+                    cam_rng,
+                    noise_sigma=sim["noise_sigma"] / 255.0,
+                    supersample=sim["supersample"],
                 )
                 _write(raw / name / f"{frame:06d}", rendered.image, sim)
                 rows.extend(_pixel_rows(frame, ses.layout, rendered))

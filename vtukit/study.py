@@ -68,8 +68,12 @@ def script_takes(config: dict) -> list[TakeSpec]:
 def planned_takes(config: dict) -> list[TakeSpec]:
     """The takes the simulator records for every participant (script takes, then direct words)."""
     key = json.dumps(
-        [config["capture_script"], config["viseme_map"], config["simulate"]["script_takes"],
-         config["simulate"]["direct_words"]],
+        [
+            config["capture_script"],
+            config["viseme_map"],
+            config["simulate"]["script_takes"],
+            config["simulate"]["direct_words"],
+        ],
         sort_keys=True,
     )
     return list(_planned(key, config))

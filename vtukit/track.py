@@ -15,14 +15,17 @@ predictions are corrected by the motion of their neighbours (a smoothed displace
 the assignment is repeated with a tighter gate. Squared distances make the assignment invariant
 to a common translation of a group of markers, so a jaw opening does not shift ids along a lip.
 A blob that several markers share (its area near the sum of theirs, the other markers'
-predictions inside its box) is a merged group. With `track.merged: estimate` (default) each
-member is placed at its offset from the group blob's centroid - the fitted template's offset
-for a group found at neutral, else the member's prediction from where it was last seen alone -
-so the members share the group's displacement; the status is "filled" (never "seen") and the
-QC summary counts such frames per marker ("merged"). With `track.merged: missing` they are
-missing. When a group splits, the blobs are shared out along the group's axis, so ids are never
-swapped. Short gaps may be filled by linear interpolation after the pass (config
-`track.fill_gaps`), flagged "filled".
+predictions inside its box) is a merged group; a marker predicted inside a group's blob joins
+the group when the blob has grown by half that marker's area over the group's blob last frame
+(else it is hidden: missing). With `track.merged: estimate` (default) each member is placed at
+its offset from the group blob's centroid - the fitted template's offset for a group found at
+neutral, else the member's prediction from where it was last seen alone - so the members share
+the group's displacement; the status is "filled" (never "seen") and the QC summary counts such
+frames per marker ("merged"). With `track.merged: missing` they are missing. When a group
+splits, the blobs are shared out along the group's axis among its members and any missing
+marker predicted at them (which the partition may leave out), so ids are not swapped. Short gaps
+may be filled by linear interpolation after the pass (config `track.fill_gaps`), flagged
+"filled".
 
 Coordinates are pixels of the undistorted image with K as the new camera matrix. Frames are
 streamed: the tracker keeps one frame of state and the gap filler `fill_gaps` + 1 frames.
@@ -453,6 +456,7 @@ class Tracker:
         self.vel = np.zeros((template.k, 2))
         self.area_ref = np.full(template.k, np.nan)
         self.groups: list[list[int]] = []  # markers sharing a blob in the previous frame
+        self.group_area: dict[tuple[int, ...], float] = {}  # their blob's area (sorted ids)
         # offsets from the group blob's centroid, per member set (sorted tuple) ever merged
         self.offsets: dict[tuple[int, ...], np.ndarray] = {}
         self.seed_info: Seed | None = None
@@ -501,7 +505,7 @@ class Tracker:
         first = assign(pred, uv, gate)
         refined = pred + self._smoothed_displacement(pred, first, uv)
         assignment = assign(refined, uv, gate / 2)
-        split_groups = self._resolve_splits(assignment, refined, uv, areas)
+        split_groups = self._resolve_splits(assignment, refined, uv, areas, extent, pred)
         locked = {m for _, members in split_groups for m in members}
         groups = split_groups + self._merges(
             assignment,
@@ -582,23 +586,39 @@ class Tracker:
     def _join_taken(self, members: list[int], others: list[int], area: float) -> None:
         """Markers whose prediction lies in a blob a shared group already holds join the group
         when the blob's area has room for them (else they are hidden: missing)."""
-        expected = sum(self.area_ref[members]) + 0.5 * min(self.area_ref[k] for k in others)
-        if area > expected:
+        if area > self._held_area(members) + 0.5 * min(self.area_ref[k] for k in others):
             members.extend(others)
 
-    def _resolve_splits(self, assignment, pred, uv, areas) -> list[tuple[int, list[int]]]:
+    def _held_area(self, members) -> float:
+        """The area `members` cover together: their blob's last frame if they shared one, else
+        the sum of their reference areas. The sum can count a hidden marker twice (a marker seen
+        at neutral on the blob it shares with a hidden one has the pair's area as reference, the
+        hidden one a single blob's) and so refuse a neighbour that joins the pair's blob."""
+        return self.group_area.get(tuple(sorted(members)), float(sum(self.area_ref[members])))
+
+    def _resolve_splits(
+        self, assignment, pred, uv, areas, extent, raw_pred
+    ) -> list[tuple[int, list[int]]]:
         """Markers that shared a blob last frame and now take several blobs: share the blobs out
         as runs of neighbours (in order along the blobs' axis) whose summed expected area and
-        weighted centre fit each blob best. A run of one is seen; a longer run stays merged."""
-        groups = []
+        weighted centre fit each blob best. A run of one is seen; a longer run stays merged.
+        Missing markers predicted at the blobs may take part (a neighbour hidden in the group's
+        blob, which the assignment leaves out in favour of a member): else a member could take
+        the neighbour's blob as it parts. The partition may leave them out."""
+        groups: list[tuple[int, list[int]]] = []
+        claimed: set[int] = set()
         for members in self.groups:
             blobs = sorted({int(assignment[m]) for m in members if assignment[m] >= 0})
             if len(blobs) < 1 or (len(blobs) == 1 and all(assignment[m] >= 0 for m in members)):
                 continue
-            runs = self._best_partition(members, blobs, pred, uv, areas)
+            extra = []
+            if len(blobs) > 1:
+                extra = self._near_blobs(blobs, assignment, pred, raw_pred, uv, extent, claimed)
+            runs = self._best_partition(members, extra, blobs, pred, uv, areas)
             if runs is None:
                 continue
             assignment[members] = -1
+            claimed.update(m for run in runs for m in run)
             for j, run in zip(blobs_by_axis(blobs, uv), runs, strict=False):
                 if len(run) == 1:
                     assignment[run[0]] = j
@@ -606,27 +626,48 @@ class Tracker:
                     groups.append((j, run))
         return groups
 
-    def _best_partition(self, members, blobs, pred, uv, areas) -> list[list[int]] | None:
-        if len(blobs) > len(members):
-            return None
+    def _near_blobs(self, blobs, assignment, pred, raw_pred, uv, extent, claimed) -> list[int]:
+        """Unassigned markers outside last frame's groups whose prediction (with or without the
+        neighbours' correction) lies in or within the merge margin of one of `blobs`' boxes."""
+        grouped = {m for members in self.groups for m in members} | claimed
+        near = []
+        for k in np.flatnonzero(assignment < 0):
+            if k in grouped or not np.isfinite(pred[k]).all():
+                continue
+            gap = min(
+                _box_gap(uv[blobs], extent[blobs], p).min()
+                for p in (pred[k], raw_pred[k])
+                if np.isfinite(p).all()
+            )
+            if gap <= self.params.merge_margin_px:
+                near.append(int(k))
+        return near
+
+    def _best_partition(self, members, extra, blobs, pred, uv, areas) -> list[list[int]] | None:
+        """Runs of `members` plus any subset of `extra`, one run per blob in order along the
+        blobs' axis, of least summed `_run_cost` (None: more blobs than markers)."""
         ordered_blobs = blobs_by_axis(blobs, uv)
         axis = _axis(uv[ordered_blobs]) if len(blobs) > 1 else np.array([1.0, 0.0])
-        order = sorted(members, key=lambda m: float(pred[m] @ axis))
         best, best_cost = None, np.inf
-        for cuts in combinations(range(1, len(order)), len(blobs) - 1):
-            runs = [order[a:b] for a, b in zip((0, *cuts), (*cuts, len(order)), strict=False)]
-            cost = sum(
-                self._run_cost(run, j, pred, uv, areas)
-                for run, j in zip(runs, ordered_blobs, strict=False)
-            )
-            if cost < best_cost:
-                best, best_cost = runs, cost
+        for n in range(len(extra) + 1):
+            for chosen in combinations(extra, n):
+                order = sorted([*members, *chosen], key=lambda m: float(pred[m] @ axis))
+                for cuts in combinations(range(1, len(order)), len(blobs) - 1):
+                    bounds = zip((0, *cuts), (*cuts, len(order)), strict=False)
+                    runs = [order[a:b] for a, b in bounds]
+                    cost = sum(
+                        self._run_cost(run, j, pred, uv, areas)
+                        for run, j in zip(runs, ordered_blobs, strict=False)
+                    )
+                    if cost < best_cost:
+                        best, best_cost = runs, cost
         return best
 
     def _run_cost(self, run, j, pred, uv, areas) -> float:
         w = np.nan_to_num(self.area_ref[run], nan=1.0)
         centre = (pred[run] * w[:, None]).sum(0) / w.sum()
-        area_term = ((areas[j] - w.sum()) / max(float(w.mean()), 1.0)) ** 2
+        held = self._held_area(run)
+        area_term = ((areas[j] - held) / max(held / len(run), 1.0)) ** 2
         return float(area_term + ((centre - uv[j]) ** 2).sum() / self.params.merge_margin_px**2)
 
     def _lock_to_blobs(
@@ -680,6 +721,7 @@ class Tracker:
                 seen, 0.7 * self.area_ref + 0.3 * np.nan_to_num(out_area), self.area_ref
             )
         self.groups = [list(members) for _, members in groups]
+        self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
         filled = in_group & (self.params.merged == "estimate")
         status = [
             SEEN if s else FILLED if f else MISSING for s, f in zip(seen, filled, strict=True)

@@ -34,9 +34,7 @@ def lip_scale(neutral: np.ndarray, layout: MarkerLayout) -> LipScale:
     depth = {}
     for camera in sorted(set(layout.depth_from)):
         lips = [
-            i
-            for i, c in enumerate(layout.depth_from)
-            if c == camera and layout.roles[i] != "chin"
+            i for i, c in enumerate(layout.depth_from) if c == camera and layout.roles[i] != "chin"
         ]
         depth[camera] = float(np.ptp(neutral[lips, 2]))
     return LipScale(width=width, height=height, depth=depth)
