@@ -2,6 +2,7 @@
 
 Usage: .venv/bin/python bench/bench_reconstruct.py [--config config/config.yaml]
        [--results results] [--participant P01 ...] [--take TAKE ...] [--pixels truth]
+       [--status seen[,filled]] [--per-marker]
 Reads the study's tracks (results/<p>/tracks/<take>/<camera>.csv) and calibrations; stereo files
 results/<p>/calibration/stereo_front_<side>.yaml are used if present, else computed here. Truth
 from <truth_dir>/<p>/takes/<take>/markers.csv.
@@ -13,6 +14,9 @@ Metric (issue 4): per take, marker and axis, the RMSE of the lip-relative transl
 frames whose status is `seen`, as % of that marker-axis's range of motion in the truth (max - min
 over the take); reported as the median over all marker-axes of all takes, per axis. Targets:
 orthogonal <= 2 %, triangulate <= 1 % (Moore et al. 2022: 2.0 % of ROM median, DLC + Anipose).
+--status seen,filled: the same metric over the frames whose status is any of those (the tracker's
+`filled` estimates of merged blobs included). --per-marker: the metric per marker and axis (median
+over takes), to see which markers and axes carry the error.
 """
 
 from __future__ import annotations
@@ -112,19 +116,21 @@ def _truth_inputs(config, layout, participant: str, take: str):
     return tracks, rig
 
 
-def _reconstruct(config, layout, results, participant, take, stereo, mode, pixels):
+def _reconstruct(config, layout, results, participant, take, stereo, mode, pixels, domes=True):
     if pixels == "truth":
         tracks, rig = _truth_inputs(config, layout, participant, take)
         if mode == "orthogonal":
-            return orthogonal(tracks, layout, take)
-        return triangulate(tracks, layout, rig, take)
+            return orthogonal(tracks, layout, take, domes)
+        return triangulate(tracks, layout, rig, take, domes)
     cameras = config["cameras"]
     tracks = {c: results / participant / "tracks" / take / f"{c}.csv" for c in cameras}
     calibrations = {c: results / participant / "calibration" / f"{c}.yaml" for c in cameras}
-    return reconstruct_take(tracks, layout, mode, calibrations, stereo, take)
+    return reconstruct_take(tracks, layout, mode, calibrations, stereo, take, domes)
 
 
-def bench_take(config, layout, results, participant, take, stereo, pixels) -> dict[str, dict]:
+def bench_take(
+    config, layout, results, participant, take, stereo, pixels, use=("seen",)
+) -> dict[str, dict]:
     truth_rel, truth_mm = read_truth(
         Path(config["truth_dir"]) / participant / "takes" / take / "markers.csv", layout
     )
@@ -134,27 +140,34 @@ def bench_take(config, layout, results, participant, take, stereo, pixels) -> di
         result = _reconstruct(config, layout, results, participant, take, stereo, mode, pixels)
         seconds = time.perf_counter() - start
         out[mode] = {
-            "percent": rom_rmse_percent(result.relative, result.status, truth_rel),
+            "percent": rom_rmse_percent(result.relative, result.status, truth_rel, use),
             "seen": float((result.status == "seen").mean()),
+            "filled": float((result.status == "filled").mean()),
             "seconds": seconds,
             "reproj": result.extra.get("reproj_px"),
             "mm_error": _mm_error(result, truth_mm),
             "scale_gaps": result.scale_gaps,
         }
+        centroids = _reconstruct(
+            config, layout, results, participant, take, stereo, mode, pixels, domes=False
+        )
+        out[mode]["centroids"] = rom_rmse_percent(
+            centroids.relative, centroids.status, truth_rel, use
+        )
     out["triangulate"]["true_scale"] = _true_scale_percent(
-        config, layout, participant, result, truth_rel
+        config, layout, participant, result, truth_rel, use
     )
     return out
 
 
-def _true_scale_percent(config, layout, participant, result, truth_rel) -> np.ndarray:
+def _true_scale_percent(config, layout, participant, result, truth_rel, use) -> np.ndarray:
     """% of ROM of the triangulated mm translation divided by the truth's neutral lip scale:
     what is left when the scale measured on the (dome-centroid) neutral frame is not used."""
     speaker = yaml.safe_load((Path(config["truth_dir"]) / participant / "speaker.yaml").read_text())
     scale = {"width": speaker["lip_width_mm"], "height": speaker["lip_height_mm"]}
     scale.update({f"depth_{k}": v for k, v in speaker["lip_depth_mm"].items()})
     mm = np.stack([result.extra[k] for k in ("x_mm", "y_mm", "z_mm")], axis=-1)
-    return rom_rmse_percent(mm / divisor(scale, layout), result.status, truth_rel)
+    return rom_rmse_percent(mm / divisor(scale, layout), result.status, truth_rel, use)
 
 
 def _mm_error(result, truth_mm: np.ndarray) -> np.ndarray | None:
@@ -168,8 +181,22 @@ def _mm_error(result, truth_mm: np.ndarray) -> np.ndarray | None:
     return np.sqrt(np.nanmean(error**2, axis=(0, 1)))
 
 
-def report(rows: dict[str, list[dict]]) -> None:
-    print("\nlip-relative RMSE as % of ROM, median over marker-axes of all takes (seen frames)")
+def report_per_marker(rows: dict[str, list[dict]], layout) -> None:
+    """Per marker and axis: median over takes of the % of ROM, both modes side by side."""
+    print("\nper marker: % of ROM (median over takes), orthogonal x y z | triangulate x y z")
+    stacks = {m: np.stack([r["percent"] for r in rows[m]]) for m in MODES}  # (takes, n, 3)
+    with np.errstate(all="ignore"):
+        medians = {m: np.nanmedian(stacks[m], axis=0) for m in MODES}
+    for j, (marker, name) in enumerate(zip(layout.ids, layout.names, strict=True)):
+        cells = " | ".join(" ".join(f"{v:6.2f}" for v in medians[m][j]) for m in MODES)
+        print(f"{marker:3d} {name:24s} {layout.depth_from[j]:5s} {cells}")
+
+
+def report(rows: dict[str, list[dict]], use: tuple[str, ...] = ("seen",)) -> None:
+    frames = "+".join(use)
+    print(
+        f"\nlip-relative RMSE as % of ROM, median over marker-axes of all takes ({frames} frames)"
+    )
     print(f"{'axis':6s}" + "".join(f"{m:>14s}" for m in MODES) + "   targets")
     for a, axis in enumerate("xyz"):
         cells = []
@@ -184,6 +211,12 @@ def report(rows: dict[str, list[dict]]) -> None:
         "p90   " + " ".join(f"{np.nanpercentile(every[m], 90):13.2f}%" for m in MODES)
         + "   (90th percentile over all marker-axes)"
     )  # fmt: skip
+    print("without the dome-base correction (visible-region centroids taken as the markers):")
+    for mode in MODES:
+        values = np.nanmedian(np.concatenate([r["centroids"] for r in rows[mode]]), axis=0)
+        print(
+            f"  {mode:12s}" + " ".join(f"{a} {v:.2f}%" for a, v in zip("xyz", values, strict=True))
+        )
     true_scale = np.concatenate([r["true_scale"] for r in rows["triangulate"]])
     print(
         "triangulate with the truth's neutral lip scale instead of the measured one: "
@@ -199,8 +232,12 @@ def report(rows: dict[str, list[dict]]) -> None:
             print(f"{mode}: lip scale measured with neutral-frame markers missing: {listed} takes")
     for mode in MODES:
         seen = np.mean([r["seen"] for r in rows[mode]])
+        filled = np.mean([r["filled"] for r in rows[mode]])
         seconds = np.sum([r["seconds"] for r in rows[mode]])
-        print(f"{mode}: {100 * seen:.1f} % marker-frames seen, {seconds:.2f} s for all takes")
+        print(
+            f"{mode}: {100 * seen:.1f} % marker-frames seen, {100 * filled:.1f} % filled, "
+            f"{seconds:.2f} s for all takes"
+        )
     reproj = np.concatenate([r["reproj"].ravel() for r in rows["triangulate"]])
     mm = np.array([r["mm_error"] for r in rows["triangulate"]])
     print(
@@ -217,7 +254,12 @@ def main() -> None:
     parser.add_argument("--participant", action="append")
     parser.add_argument("--take", action="append")
     parser.add_argument("--pixels", choices=("tracks", "truth"), default="tracks")
+    parser.add_argument("--status", default="seen", help="statuses counted, e.g. seen,filled")
+    parser.add_argument("--per-marker", action="store_true")
     args = parser.parse_args()
+    use = tuple(s.strip() for s in args.status.split(",") if s.strip())
+    if not use or set(use) - {"seen", "filled"}:
+        parser.error("--status: a comma-separated list of seen, filled")
     config = load_config(args.config)
     layout = load_layout(resolve(config["layout"]))
     rows: dict[str, list[dict]] = {m: [] for m in MODES}
@@ -236,13 +278,15 @@ def main() -> None:
                 stereo = stereo_files(config, args.results, participant, Path(scratch))
             for take in takes:
                 result = bench_take(
-                    config, layout, args.results, participant, take, stereo, args.pixels
+                    config, layout, args.results, participant, take, stereo, args.pixels, use
                 )
                 for mode in MODES:
                     rows[mode].append(result[mode])
     if not rows["orthogonal"]:
         raise SystemExit("no takes with tracks: run the workflow first")
-    report(rows)
+    if args.per_marker:
+        report_per_marker(rows, layout)
+    report(rows, use)
 
 
 if __name__ == "__main__":

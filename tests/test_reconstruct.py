@@ -16,11 +16,14 @@ import yaml
 from vtukit.config import resolve
 from vtukit.layout import load_layout
 from vtukit.reconstruct import (
+    HALF_DISC_CENTROID,
     CameraTracks,
     ReconstructionError,
+    dome_offset_mm,
     lip_scale_nan,
     load_tracks,
     make_rig,
+    marker_normals,
     motion_targets,
     orthogonal,
     read_truth,
@@ -32,6 +35,7 @@ from vtukit.reconstruct import (
     triangulate,
     write_take,
 )
+from vtukit.render import FaceScene
 from vtukit.stereo import true_relative_pose, write_stereo
 from vtukit.track import CSV_HEADER
 from vtukit.units import lip_scale
@@ -85,7 +89,8 @@ def median_percent(result, truth_rel) -> np.ndarray:
 def test_triangulation_is_exact_on_projected_centres(tiny_study, cameras, layout, truth):
     root = tiny_study[1]
     tracks = truth_tracks(root, cameras, layout, columns=("u_proj", "v_proj"))
-    result = triangulate(tracks, layout, true_rig(root, cameras))
+    # projected centres are the dome bases already: no dome correction
+    result = triangulate(tracks, layout, true_rig(root, cameras), dome_bases=False)
     mm = np.stack([result.extra[k] for k in ("x_mm", "y_mm", "z_mm")], axis=-1)
     # the head frame's axes are the front camera's: rotate the truth into them
     R_front = cv2.Rodrigues(np.array(cameras["front"]["rvec"]))[0]
@@ -100,8 +105,9 @@ def test_orthogonal_mode_is_within_its_model_error(tiny_study, cameras, layout, 
     tracks = truth_tracks(tiny_study[1], cameras, layout)
     result = orthogonal(tracks, layout)
     x, y, z = median_percent(result, truth[0])
-    # measured 3.3 / 0.5 / 2.4 % of ROM: perspective (a 300 mm rig), centroid bias
-    assert x < 5.0 and y < 1.5 and z < 4.0, (x, y, z)
+    # measured 3.3 / 0.5 / 1.3 % of ROM: perspective (a 300 mm rig, orthographic model); on the
+    # visible-region centroids without the dome-base correction z was 2.4 %
+    assert x < 4.0 and y < 1.0 and z < 1.8, (x, y, z)
     np.testing.assert_array_equal(result.relative[0][result.status[0] != "missing"], 0.0)
 
 
@@ -110,8 +116,10 @@ def test_triangulate_mode_beats_orthogonal(tiny_study, cameras, layout, truth):
     tracks = truth_tracks(root, cameras, layout)
     tri = median_percent(triangulate(tracks, layout, true_rig(root, cameras)), truth[0])
     ortho = median_percent(orthogonal(tracks, layout), truth[0])
-    # measured 1.2 / 0.4 / 1.1 %: the dome centroid bias and the head vs front-camera axes
-    assert np.all(tri < [2.0, 1.0, 2.0]), tri
+    # measured 1.25 / 0.4 / 0.6 % (1.2 / 0.4 / 1.1 % on the uncorrected centroids): what is left
+    # is the lip scale's error (normals without the lip's vertical curvature) and the head vs
+    # front-camera axes
+    assert np.all(tri < [1.6, 0.7, 0.9]), tri
     assert np.all(tri < ortho), (tri, ortho)
 
 
@@ -250,3 +258,47 @@ def test_a_lip_scale_measured_without_all_its_markers_is_reported(tiny_study, ca
     result = orthogonal(tracks, layout)
     assert result.scale_gaps == {"depth_left": [6]}
     assert "WARNING lip depth_left measured without markers [6]" in summary(result, "T01", "x")
+
+
+def test_a_domes_centroid_offset_follows_the_half_disc_geometry():
+    normal = np.array([[0.0, 0.0, 1.0]] * 3)
+    tilt = np.radians(60.0)
+    sight = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [np.sin(tilt), 0.0, -np.cos(tilt)]])
+    offset = dome_offset_mm(normal, sight, 2.0)
+    np.testing.assert_allclose(offset[0], 0.0, atol=1e-12)  # face on: the disc is centred
+    np.testing.assert_allclose(offset[1], [0.0, 0.0, 2.0 * HALF_DISC_CENTROID])  # edge on
+    # at 60 deg: (1 - cos) of the edge-on shift, across the line of sight, towards the normal
+    expected = 2.0 * HALF_DISC_CENTROID * 0.5 * np.array([np.cos(tilt), 0.0, np.sin(tilt)])
+    np.testing.assert_allclose(offset[2], expected, atol=1e-12)
+
+
+def test_normals_from_neighbouring_markers_match_the_skin(tiny_study, layout):
+    speaker = yaml.safe_load((tiny_study[1] / "truth/T01/speaker.yaml").read_text())
+    neutral = np.array([speaker["neutral_mm"][i] for i in layout.ids])
+    skin = FaceScene(layout, neutral).marker_normals(np.zeros((layout.n, 3)))
+    estimate = marker_normals(neutral[None], layout)[0]
+    lips = [i for i, r in enumerate(layout.roles) if r != "chin"]
+    angle = np.degrees(np.arccos(np.clip(np.sum(skin * estimate, axis=1), -1, 1)))[lips]
+    # measured median 2.6 deg; up to 19 deg on the lower lip, whose vertical curvature the
+    # rows cannot give
+    assert np.median(angle) < 5.0 and angle.max() < 25.0, angle.round(1)
+
+
+def test_the_lip_scale_is_measured_on_the_dome_bases(tiny_study, cameras, layout):
+    """The bug of issue 4: the triangulated visible-region centroids of the domes lie up to
+    0.85 r in front of the skin points the truth tracks, farther at the centre (seen edge-on by
+    the side cameras) than at the commissures, so the neutral lip depth came out 4-6 % too
+    large and every z with it."""
+    root = tiny_study[1]
+    speaker = yaml.safe_load((root / "truth/T01/speaker.yaml").read_text())
+    tracks = truth_tracks(root, cameras, layout)
+    rig = true_rig(root, cameras)
+    for side in ("left", "right"):
+        true_depth = speaker["lip_depth_mm"][side]
+        corrected = triangulate(tracks, layout, rig).scale[f"depth_{side}"]
+        centroids = triangulate(tracks, layout, rig, dome_bases=False).scale[f"depth_{side}"]
+        # measured +1.8 / +0.9 % (left / right) corrected, +6.3 / +3.7 % on the centroids
+        assert abs(corrected / true_depth - 1) < 0.025, (side, corrected, true_depth)
+        assert abs(corrected - true_depth) < 0.5 * abs(centroids - true_depth), side
+    width = triangulate(tracks, layout, rig).scale["width"]
+    assert width == pytest.approx(speaker["lip_width_mm"], rel=0.005)

@@ -18,10 +18,25 @@ triangulate: the front camera at the origin, each side camera placed by its ster
 
 Either way a marker is missing in a frame when a camera it needs is missing there, and filled when
 any input it uses was filled by the tracker. Missing stays NaN, never zero.
+
+Dome bases (both modes, on by default; `dome_bases=False` takes the centroids as the markers): the
+tracker (and the simulator's pixel truth) gives each dome's visible-region centroid, but the marker
+is the skin point the dome sits on (its base, what the truth and the lip scale are defined on). A
+hemisphere of radius r seen at an angle t from its axis images as a half disc plus a half ellipse,
+whose centroid lies 4r/(3 pi) (1 - cos t) from the base's image towards the axis's image: 0 face on,
+0.85 mm edge on for r = 2 mm. The side cameras see the centre markers edge-on and the commissures
+nearly face on, so the triangulated centroids' neutral lip depth came out ~5 % too large, and every
+z with it. Each view's seen centroid (never the tracker's filled estimates) is moved back by
+that offset, with the skin normal estimated from the neighbouring markers of the lip row
+(marker_normals) and r from the layout, then the markers are reconstructed again (DOME_PASSES
+rounds). Orthogonal mode does the same with its nominal lines of sight (SIGHT) and approximate mm
+per px (mm_per_px). Not modelled: a dome partly hidden by a neighbour or the lip, and the
+lip's vertical curvature (the rows give only the along-row tangent).
 """
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -194,10 +209,20 @@ def _drop_unreferenced(relative: np.ndarray, status: np.ndarray) -> tuple[np.nda
 # ----------------------------------------------------------------------------- orthogonal
 
 
+# Line of sight (camera to marker) of each camera in the head frame, as orthogonal mode assumes.
+SIGHT = {FRONT: (0.0, 0.0, -1.0), "left": (1.0, 0.0, 0.0), "right": (-1.0, 0.0, 0.0)}
+
+
 def orthogonal(
-    tracks: dict[str, CameraTracks], layout: MarkerLayout, label: str = "take"
+    tracks: dict[str, CameraTracks],
+    layout: MarkerLayout,
+    label: str = "take",
+    dome_bases: bool = True,
 ) -> Reconstruction:
-    """The thesis's reconstruction: front x, y and a side camera's x as z (pixels)."""
+    """The thesis's reconstruction: front x, y and a side camera's x as z (pixels).
+
+    dome_bases: each camera's visible-region centroid moved back to its dome's base, as in
+    triangulate mode but with orthographic views along SIGHT (see _orthogonal_dome_bases)."""
     tracks = synchronize(tracks, label)
     front = tracks[FRONT]
     positions = np.full(front.uv.shape[:2] + (3,), np.nan)
@@ -210,10 +235,103 @@ def orthogonal(
         positions[:, j, 2] = DEPTH_SIGN[camera] * tracks[camera].uv[:, j, 0]
         statuses.append(tracks[camera].status[:, j])
     status = combine_status(front.status, np.stack(statuses, axis=1))
+    if dome_bases:
+        positions = _orthogonal_dome_bases(positions, tracks, layout)
     # each axis's scale from its own camera, before a marker is dropped for another camera
     relative, scale = relative_units(positions, layout, label, neutral=positions[0].copy())
     gaps = scale_gaps(positions[0], layout)
     return Reconstruction(*_drop_unreferenced(relative, status), scale, scale_gaps=gaps)
+
+
+def mm_per_px(positions: np.ndarray, side_y: np.ndarray, layout: MarkerLayout) -> np.ndarray:
+    """(n, 3) approximate mm per pixel of each marker's axes in orthogonal mode (NaN if unknown).
+
+    Front camera: the layout template's lip width over the neutral commissure distance in px
+    (the speaker's true width differs by a few %, so this is only good for small corrections).
+    Side camera: the front's scale times the ratio of the lip height of that camera's markers
+    in the front image to the same markers' height in the side image."""
+    neutral, neutral_side_y = positions[0], side_y[0]
+    template = lip_scale_nan(layout.neutral_mm, layout)["width"]
+    front = template / lip_scale_nan(neutral, layout)["width"]
+    out = np.full((layout.n, 3), np.nan)
+    out[:, :2] = front
+    upper, lower = set(layout.indices("upper")), set(layout.indices("lower"))
+    for camera in sorted(set(layout.depth_from)):
+        mine = [i for i, c in enumerate(layout.depth_from) if c == camera]
+        top, bottom = [i for i in mine if i in upper], [i for i in mine if i in lower]
+        if not top or not bottom:
+            continue
+        with np.errstate(invalid="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            front_h = np.nanmax(neutral[top, 1]) - np.nanmin(neutral[bottom, 1])
+            side_h = np.nanmax(neutral_side_y[top]) - np.nanmin(neutral_side_y[bottom])
+        out[mine, 2] = front * front_h / side_h if side_h > 0 else np.nan
+    return out
+
+
+def _orthogonal_dome_bases(
+    positions: np.ndarray, tracks: dict[str, CameraTracks], layout: MarkerLayout
+) -> np.ndarray:
+    """(F, n, 3) orthogonal-mode pixels (x, y front; z side) of the visible-region centroids ->
+    those of the dome bases: skin normals from the neighbouring markers in approximate mm
+    (mm_per_px, side cameras' z put on a common origin by _depth_origins), the centroid's
+    offset for each camera's nominal line of sight (SIGHT), moved back in that camera's pixels.
+    Only `seen` observations are moved: a `filled` one is the tracker's estimate of a merged
+    blob, not a visible-region centroid. Axes whose px scale is unknown are left as they are."""
+    side_y = np.stack([-tracks[c].uv[:, j, 1] for j, c in enumerate(layout.depth_from)], axis=1)
+    scale = mm_per_px(positions, side_y, layout)
+    if not np.isfinite(scale).any():
+        return positions
+    origin = _depth_origins(tracks, layout, scale[:, 2])
+    seen = np.stack(
+        [tracks[FRONT].status == "seen"] * 2
+        + [
+            np.stack([tracks[c].status[:, j] for j, c in enumerate(layout.depth_from)], 1) == "seen"
+        ],
+        axis=-1,
+    )
+    sight = {c: np.array(v) for c, v in SIGHT.items()}
+    depth_sight = np.array([sight[c] for c in layout.depth_from])  # (n, 3)
+    corrected = positions
+    for _ in range(DOME_PASSES):
+        mm = corrected * scale
+        mm[..., 2] -= origin
+        normals = marker_normals(mm, layout)
+        front = dome_offset_mm(normals, np.broadcast_to(sight[FRONT], normals.shape), 1.0)
+        side = dome_offset_mm(normals, np.broadcast_to(depth_sight, normals.shape), 1.0)
+        offset = np.concatenate([front[..., :2], side[..., 2:]], axis=-1) * layout.radius_mm
+        corrected = positions - np.nan_to_num(offset / scale) * seen
+    return corrected
+
+
+def _depth_origins(
+    tracks: dict[str, CameraTracks], layout: MarkerLayout, z_scale: np.ndarray
+) -> np.ndarray:
+    """(n,) mm to subtract from each marker's side-camera z (px x mm_per_px) so that all side
+    cameras share one origin, that of the first: from the neutral frame's markers seen by both
+    cameras (e.g. the centre markers), else from the layout template's neutral z."""
+    cameras = sorted(set(layout.depth_from))
+    origin = dict.fromkeys(cameras, 0.0)
+    mine = {c: [j for j, d in enumerate(layout.depth_from) if d == c] for c in cameras}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        for camera in cameras[1:]:
+            scale = np.nanmean(z_scale[mine[camera]])
+            both = [j for j in range(layout.n) if tracks[camera].status[0, j] != "missing"]
+            both = [j for j in both if tracks[cameras[0]].status[0, j] != "missing"]
+            ref = [DEPTH_SIGN[cameras[0]] * tracks[cameras[0]].uv[0, j, 0] for j in both]
+            own = [DEPTH_SIGN[camera] * tracks[camera].uv[0, j, 0] for j in both]
+            ref_scale = np.nanmean(z_scale[mine[cameras[0]]])
+            shift = (
+                np.nanmean(np.array(own) * scale - np.array(ref) * ref_scale) if both else np.nan
+            )
+            if not np.isfinite(shift):  # no shared marker: align both on the template
+                shift = 0.0
+                for c, sign in ((camera, 1.0), (cameras[0], -1.0)):
+                    z = DEPTH_SIGN[c] * tracks[c].uv[0, mine[c], 0] * np.nanmean(z_scale[mine[c]])
+                    shift += sign * np.nanmean(z - layout.neutral_mm[mine[c], 2])
+            origin[camera] = float(np.nan_to_num(shift))
+    return np.array([origin[c] for c in layout.depth_from])
 
 
 # ----------------------------------------------------------------------------- triangulate
@@ -324,14 +442,140 @@ def scale_neutral(neutral: np.ndarray, uv_front: np.ndarray, K_front: np.ndarray
     return out
 
 
-def triangulate(
-    tracks: dict[str, CameraTracks], layout: MarkerLayout, rig: Rig, label: str = "take"
-) -> Reconstruction:
-    tracks = synchronize(tracks, label)
+# ----------------------------------------------------------------------------- dome bases
+
+# Centroid of a half disc from its diameter, in radii: the image of a dome seen edge-on.
+HALF_DISC_CENTROID = 4.0 / (3.0 * np.pi)
+DOME_PASSES = 2
+
+
+def _rows(layout: MarkerLayout) -> list[list[int]]:
+    """The upper and lower lip rows, commissure to commissure, in the layout's x order."""
+    rows = []
+    for role in ("upper", "lower"):
+        row = layout.indices("commissure") + layout.indices(role)
+        rows.append(sorted(row, key=lambda i: layout.neutral_mm[i, 0]))
+    return [r for r in rows if len(r) >= 3]
+
+
+def _row_normals(positions: np.ndarray, layout: MarkerLayout) -> np.ndarray:
+    """(..., n, 3) head-frame positions -> unit skin normals (NaN where not estimable).
+
+    The tangent along the lip row comes from the marker's neighbours in the row (a central
+    difference; at the commissures a one-sided second-order one, averaged over both rows); the
+    tangent across the lip is taken as the head's y (the rows give no second direction). The
+    normal is their cross product, towards +z (the front camera). The chin has no row: NaN."""
+    tangent = np.zeros(positions.shape)
+    for row in _rows(layout):
+        p = positions[..., row, :]
+        t = np.empty(p.shape)
+        t[..., 1:-1, :] = p[..., 2:, :] - p[..., :-2, :]
+        t[..., 0, :] = -1.5 * p[..., 0, :] + 2.0 * p[..., 1, :] - 0.5 * p[..., 2, :]
+        t[..., -1, :] = 1.5 * p[..., -1, :] - 2.0 * p[..., -2, :] + 0.5 * p[..., -3, :]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            t /= np.linalg.norm(t, axis=-1, keepdims=True)
+        tangent[..., row, :] += t
+    normal = np.cross(tangent, np.array([0.0, 1.0, 0.0]))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        normal /= np.linalg.norm(normal, axis=-1, keepdims=True)
+    normal[~(np.linalg.norm(normal, axis=-1) > 0.5)] = np.nan
+    return normal
+
+
+def marker_normals(positions: np.ndarray, layout: MarkerLayout) -> np.ndarray:
+    """(F, n, 3) head-frame positions -> (F, n, 3) unit skin normals under each marker.
+
+    Per frame from the neighbouring markers (_row_normals); where a neighbour is missing, the
+    neutral frame's normal, else the layout template's, else +z (the chin)."""
+    normal = _row_normals(positions, layout)
+    fallbacks = (
+        _row_normals(positions[0], layout),
+        _row_normals(layout.neutral_mm, layout),
+        np.array([0.0, 0.0, 1.0]),
+    )
+    for fallback in fallbacks:
+        gap = ~np.isfinite(normal).all(axis=-1)
+        normal[gap] = np.broadcast_to(fallback, normal.shape)[gap]
+    return normal
+
+
+def dome_shift_px(
+    points: np.ndarray, normals: np.ndarray, rig: Rig, camera: str, radius: float
+) -> np.ndarray:
+    """(m, 3) dome bases and (m, 3) skin normals (front camera frame) -> (m, 2) pixels from the
+    base's projection to the dome's visible-region centroid in `camera`.
+
+    A hemisphere of radius r whose axis makes an angle t with the line of sight shows a half
+    disc (radius r) joined to a half ellipse (semi-axes r, r cos t): its centroid lies
+    4r / (3 pi) (1 - cos t) from the base's image along the axis's image (orthographic; 0 face
+    on, 0.85 r edge on)."""
+    R, T = rig.pose[camera]
+    sight = points - (-R.T @ T)
+    sight /= np.linalg.norm(sight, axis=1, keepdims=True)
+    offset = dome_offset_mm(normals, sight, radius)
+    return project(points + offset, rig, camera) - project(points, rig, camera)
+
+
+def dome_offset_mm(normals: np.ndarray, sight: np.ndarray, radius: float) -> np.ndarray:
+    """(..., 3) unit skin normals and lines of sight (camera to marker) -> (..., 3) the 3D
+    offset, across the line of sight, whose image is the visible centroid's shift from the
+    dome base's image (see dome_shift_px)."""
+    along = np.sum(normals * sight, axis=-1, keepdims=True)
+    cos = np.clip(-along, 0.0, 1.0)
+    across = normals - along * sight
+    length = np.linalg.norm(across, axis=-1, keepdims=True)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        offset = radius * HALF_DISC_CENTROID * (1.0 - cos) * across / length
+    offset[~(length[..., 0] > 1e-6)] = 0.0
+    return offset
+
+
+def _triangulate_points(tracks: dict[str, CameraTracks], rig: Rig):
     total, count, used = _pair_estimates(tracks, rig)
     with np.errstate(invalid="ignore", divide="ignore"):
         points = total / count[..., None]
     points[count == 0] = np.nan
+    return points, used
+
+
+def _dome_bases(
+    tracks: dict[str, CameraTracks], layout: MarkerLayout, rig: Rig, points: np.ndarray
+) -> tuple[dict[str, CameraTracks], np.ndarray]:
+    """Each view's visible-region centroid moved back to its dome's base (dome_shift_px, skin
+    normals from the neighbouring markers), then triangulated again; DOME_PASSES rounds. Only
+    `seen` observations are moved: a `filled` one is the tracker's estimate of a merged blob
+    (measured several px from both the centroid and the base), not a visible-region centroid."""
+    flip = np.array([1.0, -1.0, -1.0])  # head <-> front camera axes
+    corrected = tracks
+    for _ in range(DOME_PASSES):
+        normals = marker_normals(head_frame(points), layout) * flip
+        ok = np.isfinite(points).all(axis=-1)
+        corrected = {}
+        for camera, t in tracks.items():
+            uv = t.uv.copy()
+            if camera in rig.pose:
+                here = ok & (t.status == "seen")
+                uv[here] -= dome_shift_px(
+                    points[here], normals[here], rig, camera, layout.radius_mm
+                )
+            corrected[camera] = CameraTracks(uv, t.status)
+        points, _ = _triangulate_points(corrected, rig)
+    return corrected, points
+
+
+def triangulate(
+    tracks: dict[str, CameraTracks],
+    layout: MarkerLayout,
+    rig: Rig,
+    label: str = "take",
+    dome_bases: bool = True,
+) -> Reconstruction:
+    """See the module docstring. dome_bases: triangulate each dome's base (the skin point it
+    sits on) instead of its visible-region centroid (see _dome_bases)."""
+    tracks = synchronize(tracks, label)
+    points, used = _triangulate_points(tracks, rig)
+    if dome_bases:
+        tracks, points = _dome_bases(tracks, layout, rig, points)
     reproj = _reprojection(points, tracks, rig, used)
     status = _triangulated_status(tracks, used)
     positions = head_frame(points)
@@ -377,20 +621,21 @@ def reconstruct_take(
     calibrations: dict[str, str | Path] | None = None,
     stereo_paths: dict[str, str | Path] | None = None,
     label: str = "take",
+    dome_bases: bool = True,
 ) -> Reconstruction:
     """Load the take's tracks (and, to triangulate, the calibrations and stereo files) and
-    reconstruct it in `mode`."""
+    reconstruct it in `mode` (dome_bases: see orthogonal and triangulate)."""
     from .calibrate import load_calibration
     from .stereo import load_stereo
 
     tracks = {name: load_tracks(path, layout) for name, path in track_paths.items()}
     if mode == "orthogonal":
-        return orthogonal(tracks, layout, label)
+        return orthogonal(tracks, layout, label, dome_bases)
     if not calibrations or not stereo_paths:
         raise ReconstructionError(f"{label}: triangulate mode needs calibrations and stereo files")
     K = {name: load_calibration(path)[0] for name, path in calibrations.items()}
     rig = make_rig(K, {side: load_stereo(path) for side, path in stereo_paths.items()})
-    return triangulate(tracks, layout, rig, label)
+    return triangulate(tracks, layout, rig, label, dome_bases)
 
 
 def write_take(
