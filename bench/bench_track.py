@@ -10,8 +10,9 @@
 3. Merged side-view markers (4+6+8, 5+7+9 left; 8+10+12, 9+11+13 right): error of the
    estimated u displacement from neutral against the simulator's projected dome centre
    (truth u_proj minus its frame-0 value, undistorted with P=K), in px and in % of the
-   marker's u range of motion over all takes; plus, per camera, swaps and found-% of the
-   separated markers (visible, touching no other).
+   marker's u range of motion over all takes; plus, per camera, swaps, found-% and centroid
+   RMSE (against the visible region's centroid, undistorted with P=K) of the separated markers
+   (visible, touching no other).
 
 Calibration: the simulator's true K and distortion (truth cameras.yaml), so the numbers are the
 tracker's alone. Reads results/demo (read-only); writes only to a temp folder.
@@ -176,6 +177,7 @@ def accuracy(participant: str, done: list) -> dict:
     ranges: dict[tuple[str, int], list] = {}
     swaps = {c: 0 for c in CAMERAS}
     found, wanted = dict(swaps), dict(swaps)
+    centroid_errors: dict[str, list] = {c: [] for c in CAMERAS}
     for take, camera, _, tracks_csv in done:
         ids = camera_template(layout, camera).ids
         proj = truth_uv(participant, take, camera, ("u_proj", "v_proj"))
@@ -195,13 +197,16 @@ def accuracy(participant: str, done: list) -> dict:
             found[camera] += int((seen & sep[:, i]).sum())
             for f in np.flatnonzero(seen & sep[:, i]):
                 swaps[camera] += int(np.nanargmin(np.linalg.norm(vis[f] - uv[f, i], axis=1)) != i)
+            ok = seen & sep[:, i]
+            centroid_errors[camera].append(np.linalg.norm(uv[ok, i] - vis[ok, i], axis=1))
     table = {}
     for key, errors in sorted(per_marker.items()):
         err = np.concatenate(errors)
         motion = float(np.ptp(np.concatenate(ranges[key])))
         rmse = float(np.sqrt(np.mean(err**2)))
         table[key] = (len(err), rmse, float(np.max(np.abs(err))), motion, 100 * rmse / motion)
-    return {"table": table, "swaps": swaps, "found": found, "wanted": wanted}
+    rmse = {c: float(np.sqrt(np.mean(np.concatenate(e) ** 2))) for c, e in centroid_errors.items()}
+    return {"table": table, "swaps": swaps, "found": found, "wanted": wanted, "rmse": rmse}
 
 
 # ----------------------------------------------------------------------------- main
@@ -211,7 +216,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--participant", default="P02")
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--rss-take", default="w_beef_1")
+    parser.add_argument("--rss-take", default="w_map_1")
     parser.add_argument("--rss-camera", default="left")
     parser.add_argument("--skip-accuracy", action="store_true")
     args = parser.parse_args()
@@ -234,7 +239,8 @@ def main() -> None:
         for camera in CAMERAS:
             found, wanted = result["found"][camera], max(result["wanted"][camera], 1)
             print(f"  separated markers, {camera}: {result['swaps'][camera]} swaps, "
-                  f"{100 * found / wanted:.2f} % found ({found}/{wanted})")  # fmt: skip
+                  f"{100 * found / wanted:.2f} % found ({found}/{wanted}), centroid RMSE "
+                  f"{result['rmse'][camera]:.3f} px")  # fmt: skip
 
 
 if __name__ == "__main__":

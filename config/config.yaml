@@ -15,10 +15,11 @@ simulate:
   enabled: true
   seed: 2015
   script_takes: cover              # capture-script takes covering the direct words' transitions
-  direct_words:                    # test words, recorded directly (take id w_<word>_<k>)
+  # test words, recorded directly (take id w_<word>_<k>): bilabial closure (map), rounding and
+  # protrusion (wash); add beef, shoot ... for more (each adds the script takes its transitions
+  # need; the demo is kept to ~10 minutes on 2 cores)
+  direct_words:
     - {word: map}
-    - {word: beef}
-    - {word: shoot}
     - {word: wash}
     - {word: antidisestablishmentarianism, repeats: 2}   # the thesis's evaluation word + noise floor
   image_format: png

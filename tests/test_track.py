@@ -411,3 +411,26 @@ def test_a_neighbour_touching_a_merged_pair_joins_it_and_parts_without_a_swap():
             assert m in own[f], f"frame {f}: marker {tpl.ids[m]} seen on another's blob"
             np.testing.assert_allclose(r.uv[m], own[f][m], err_msg=f"frame {f}")
         assert r.status[i9] != SEEN
+
+
+def test_cli_track_writes_the_tracks_the_library_writes(tiny_study, tmp_path):
+    """`vtu track TAKE --camera C --calibration CAL --out DIR` is the stage outside Snakemake."""
+    from vtukit.cli import main
+    from vtukit.track import track_camera
+
+    config, root = tiny_study
+    config_file = tmp_path / "config.yaml"
+    config_file.write_text(yaml.safe_dump(config))
+    take = root / "raw/T01/takes/w_map_1"
+    cam = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())["front"]
+    calibration = tmp_path / "cal.yaml"
+    calibration.write_text(
+        yaml.safe_dump({"K": cam["K"], "dist": cam["dist"], "image_size": cam["size"]})
+    )
+    args = ["track", str(take), "--camera", "front", "--calibration", str(calibration)]
+    assert main([*args, "--out", str(tmp_path / "cli"), "--config", str(config_file)]) == 0
+    library = tmp_path / "library.csv"
+    track_camera(config, "", take, "front", calibration, library, tmp_path / "m", tmp_path / "q")
+    cli_csv = tmp_path / "cli/front/tracks.csv"
+    assert cli_csv.read_bytes() == library.read_bytes()
+    assert (tmp_path / "cli/front/qc/contact_sheet.png").is_file()

@@ -42,6 +42,41 @@ def _plan(args: argparse.Namespace) -> int:
     return 0
 
 
+def _track(args: argparse.Namespace) -> int:
+    from .track import track_camera
+
+    config = load_config(args.config)
+    out = args.out / args.camera
+    summary = track_camera(
+        config, args.participant, args.take_dir, args.camera, args.calibration,
+        out / "tracks.csv", out / "masks", out / "qc",
+        args.take_dir.parent.parent / "participant.yaml" if args.participant_yaml else None,
+    )  # fmt: skip
+    print(
+        f"{args.take_dir} {args.camera}: {summary.frames} frames, {len(summary.unreadable)} "
+        f"unreadable, {len(summary.wrong_blob_count)} with a wrong blob count -> {out}"
+    )
+    return 0
+
+
+def _add_track_cli(sub: argparse._SubParsersAction) -> None:
+    track = sub.add_parser(
+        "track", help="threshold, blobs and marker identities of one take folder and camera"
+    )
+    track.add_argument("take_dir", type=Path, help="a take folder: <camera>/ frames or video")
+    track.add_argument("--camera", required=True)
+    track.add_argument("--calibration", type=Path, required=True, help="the camera's YAML")
+    track.add_argument("--out", type=Path, required=True, help="writes OUT/<camera>/tracks.csv ...")
+    track.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    track.add_argument("--participant", default="", help="for its HSV override in config")
+    track.add_argument(
+        "--participant-yaml",
+        action="store_true",
+        help="apply <take_dir>/../../participant.yaml (HSV range override)",
+    )
+    track.set_defaults(func=_track)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="vtu", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -59,6 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
     from .calibrate import add_cli as add_calibrate_cli
 
     add_calibrate_cli(sub)
+    _add_track_cli(sub)
     return parser
 
 

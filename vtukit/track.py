@@ -43,7 +43,6 @@ from pathlib import Path
 from typing import Protocol
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from .fsutil import atomic_file
 from .layout import MarkerLayout
@@ -241,6 +240,8 @@ def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
     cost = np.where(d2 <= gate * gate, d2, _FAR)
     if np.isfinite(gate):
         cost = np.hstack([cost, np.full((len(pred), len(pred)), gate * gate)])
+    from scipy.optimize import linear_sum_assignment  # here: 0.7 s to import, qc jobs need none
+
     rows, cols = linear_sum_assignment(cost)
     keep = (cols < len(uv)) & (cost[rows, cols] < _FAR)
     result[rows[keep]] = cols[keep]
