@@ -4,8 +4,8 @@
         [--calibration DIR_OR_CAMERAS_YAML] [--config config/config.yaml --participant P01]
 
 TAKE_DIR holds <camera>/ frame folders (or <camera>.mp4|avi|mkv). Prints ms/frame of bare
-cv2.imread and of the chain (read + threshold + blobs + undistorted centroids, + the tracker's
-identify step when vtukit.track provides one), their ratio, and the peak RSS of iterating the take.
+cv2.imread and of the chain (read + undistort + threshold + blobs + undistorted centroids + the
+tracker's identification, a fresh tracker per repeat), their ratio, and the peak RSS.
 Each repeat times decode and chain back to back, frame by frame, so both see the same cache state.
 """
 
@@ -24,14 +24,14 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from vtukit.blobs import BlobParams, FrameChain  # noqa: E402
-from vtukit.config import load_config  # noqa: E402
+from vtukit.config import (
+    load_config,  # noqa: E402
+    resolve,  # noqa: E402
+)
 from vtukit.frames import camera_source, iter_frames, list_frames  # noqa: E402
+from vtukit.layout import load_layout  # noqa: E402
 from vtukit.threshold import Undistorter, hsv_range  # noqa: E402
-
-try:  # the identification step, when the tracker exists
-    from vtukit import track as _track
-except ImportError:  # pragma: no cover - depends on the tree
-    _track = None
+from vtukit.track import Tracker, TrackParams, camera_template  # noqa: E402
 
 
 def undistorter_for(camera: str, calibration: Path | None, config: dict, participant: str):
@@ -45,21 +45,22 @@ def undistorter_for(camera: str, calibration: Path | None, config: dict, partici
     return Undistorter(c.K, c.dist, c.size)
 
 
-def identify_step(camera: str):
-    """A per-frame identify callable from vtukit.track, if it offers one; else None."""
-    if _track is None:
-        return None
-    factory = getattr(_track, "bench_identifier", None)
-    return factory(camera) if callable(factory) else None
+def identify_step(camera: str, config: dict):
+    """A fresh tracker's per-frame identification (seeded on the first frame it is given)."""
+    template = camera_template(load_layout(resolve(config["layout"])), camera)
+    tracker = Tracker(template, TrackParams.from_config(config))
+    frame = iter(range(1 << 30))
+    return lambda blobs: tracker.step(next(frame), blobs)
 
 
 def time_camera(
-    source: Path, chain: FrameChain, identify, repeats: int
+    source: Path, chain: FrameChain, new_identify, repeats: int
 ) -> tuple[float, float, int]:
     files = list_frames(source) if source.is_dir() else []
     decode = chain_t = 0.0
     for _ in range(repeats):
         chain.lost()
+        identify = new_identify()
         t0 = time.perf_counter()
         for path in files:
             cv2.imread(str(path))
@@ -69,8 +70,7 @@ def time_camera(
                 chain.lost()
                 continue
             blobs = chain(bgr)
-            if identify is not None:
-                identify(blobs)
+            identify(blobs)
         t2 = time.perf_counter()
         decode += t1 - t0
         chain_t += t2 - t1
@@ -101,7 +101,8 @@ def main(argv: list[str] | None = None) -> int:
         source = camera_source(args.take_dir, camera)
         und = undistorter_for(camera, args.calibration, config, args.participant)
         chain = FrameChain(hsv, und, params)
-        decode, full, frames = time_camera(source, chain, identify_step(camera), args.repeats)
+        new_identify = lambda camera=camera: identify_step(camera, config)  # noqa: E731
+        decode, full, frames = time_camera(source, chain, new_identify, args.repeats)
         ratios.append(full / decode)
         print(
             f"{camera:8} {frames:6d} {decode:10.3f} {full:9.3f} {full / decode:6.3f} "
@@ -109,7 +110,6 @@ def main(argv: list[str] | None = None) -> int:
         )
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"chain / decode (mean over cameras): {np.mean(ratios):.3f}  (target <= 1.3)")
-    print(f"identify step: {'vtukit.track.bench_identifier' if identify_step('front') else 'none'}")
     print(f"peak RSS after iterating the take: {peak_mb:.1f} MB")
     return 0
 
