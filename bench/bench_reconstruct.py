@@ -147,6 +147,7 @@ def bench_take(
             "reproj": result.extra.get("reproj_px"),
             "mm_error": _mm_error(result, truth_mm),
             "scale_gaps": result.scale_gaps,
+            "scale_completed": result.scale_completed,
         }
         centroids = _reconstruct(
             config, layout, results, participant, take, stereo, mode, pixels, domes=False
@@ -224,12 +225,26 @@ def report(rows: dict[str, list[dict]], use: tuple[str, ...] = ("seen",)) -> Non
     )
     for mode in MODES:
         gaps: dict[str, int] = {}
+        completed: dict[str, int] = {}
+        uncompleted: dict[str, int] = {}
         for r in rows[mode]:
-            for key in r["scale_gaps"]:
+            for key, missing in r["scale_gaps"].items():
                 gaps[key] = gaps.get(key, 0) + 1
-        if gaps:
-            listed = ", ".join(f"{k} in {v}" for k, v in sorted(gaps.items()))
-            print(f"{mode}: lip scale measured with neutral-frame markers missing: {listed} takes")
+                if not set(missing) <= set(r["scale_completed"].get(key, ())):
+                    uncompleted[key] = uncompleted.get(key, 0) + 1
+            for key in r["scale_completed"]:
+                completed[key] = completed.get(key, 0) + 1
+        for text, counts in (
+            ("lip scale's neutral-frame markers missing", gaps),
+            (
+                "lip scale completed from the layout fit (missing or filled neutral markers)",
+                completed,
+            ),
+            ("lip scale measured without missing markers (no layout fit)", uncompleted),
+        ):
+            if counts:
+                listed = ", ".join(f"{k} in {v}" for k, v in sorted(counts.items()))
+                print(f"{mode}: {text}: {listed} takes")
     for mode in MODES:
         seen = np.mean([r["seen"] for r in rows[mode]])
         filled = np.mean([r["filled"] for r in rows[mode]])

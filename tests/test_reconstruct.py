@@ -18,7 +18,9 @@ from vtukit.layout import load_layout
 from vtukit.reconstruct import (
     HALF_DISC_CENTROID,
     CameraTracks,
+    Reconstruction,
     ReconstructionError,
+    complete_neutral,
     dome_offset_mm,
     lip_scale_nan,
     load_tracks,
@@ -257,7 +259,69 @@ def test_a_lip_scale_measured_without_all_its_markers_is_reported(tiny_study, ca
     tracks["left"].uv[0, m6] = np.nan
     result = orthogonal(tracks, layout)
     assert result.scale_gaps == {"depth_left": [6]}
-    assert "WARNING lip depth_left measured without markers [6]" in summary(result, "T01", "x")
+    # completed from the layout fit: a note, not a warning
+    assert result.scale_completed == {"depth_left": [6]}
+    text = summary(result, "T01", "x")
+    assert "NOTE lip depth_left: neutral-frame markers missing [6]" in text
+    assert "WARNING" not in text
+    # a gap the layout could not fill stays a warning
+    bare = Reconstruction(result.relative, result.status, result.scale, scale_gaps={"height": [8]})
+    assert "WARNING lip height measured without markers [8]" in summary(bare, "T01", "x")
+
+
+def test_complete_neutral_predicts_untrusted_markers_from_the_layout(layout):
+    # a speaker whose lips are the template scaled per axis and moved: the fit is exact
+    neutral = layout.neutral_mm * np.array([1.05, 0.9, 1.1]) + np.array([3.0, -2.0, 40.0])
+    full = lip_scale_nan(neutral, layout)
+    trusted = np.ones((layout.n, 3), bool)
+    m8, m10 = layout.index_of(8), layout.index_of(10)  # the front-most of each side's depth set
+    holes = neutral.copy()
+    holes[m8, 2] = np.nan  # missing
+    holes[m10, 2] += 1.5  # filled, with a wrong estimate
+    trusted[[m8, m10], 2] = False
+    assert lip_scale_nan(holes, layout)["depth_left"] < 0.97 * full["depth_left"]
+    for shared in (False, True):
+        completed, predicted = complete_neutral(holes, trusted, layout, shared_depth=shared)
+        assert predicted == {"depth_left": [8], "depth_right": [10]}
+        np.testing.assert_allclose(completed, neutral, atol=1e-9)
+        np.testing.assert_array_equal(holes[m8, 2], np.nan)  # the input is left as it was
+
+
+def test_a_depth_marker_missing_at_neutral_keeps_the_depth_scale(tiny_study, cameras, layout):
+    """Issue 4: side cameras see markers 4+6+8 (5+7+9) merged into one blob, so the neutral
+    frame may lack the front-most marker of a depth set, and its z range (the lip depth) came
+    out ~8 % short. The layout fitted to the markers present predicts it for the scale."""
+    root = tiny_study[1]
+    speaker = yaml.safe_load((root / "truth/T01/speaker.yaml").read_text())
+    rig = true_rig(root, cameras)
+    m8 = layout.index_of(8)
+    full = {
+        "orthogonal": orthogonal(truth_tracks(root, cameras, layout), layout),
+        "triangulate": triangulate(truth_tracks(root, cameras, layout), layout, rig),
+    }
+    tracks = truth_tracks(root, cameras, layout)
+    for side in ("left", "right"):  # 8 is seen by both side cameras
+        tracks[side].status[0, m8] = "missing"
+        tracks[side].uv[0, m8] = np.nan
+    holed = {
+        "orthogonal": orthogonal(tracks, layout),
+        "triangulate": triangulate(tracks, layout, rig),
+    }
+    for mode, result in holed.items():
+        assert result.scale_gaps == {"depth_left": [8]}, mode
+        assert result.scale_completed == {"depth_left": [8]}, mode
+        # measured -2.0 % (orthogonal), -4.0 % (triangulate: this speaker's marker 8 sits 0.2 mm
+        # in front of the layout's fit, its full-frame dome base another 0.25 mm); over the
+        # markers present, as before, -5.7 % and -7.9 %
+        ratio = result.scale["depth_left"] / full[mode].scale["depth_left"]
+        assert abs(ratio - 1) < 0.05, (mode, ratio)
+        # (the neighbours' dome-base normals at neutral change a little without marker 8)
+        assert result.scale["depth_right"] == pytest.approx(full[mode].scale["depth_right"], 5e-3)
+        # only the divisor: the marker stays missing in the motion
+        assert result.status[0, m8] == "missing" and np.isnan(result.relative[0, m8]).all()
+    # against the truth: measured -2.3 % (+1.8 % on the full frame)
+    true_depth = speaker["lip_depth_mm"]["left"]
+    assert abs(holed["triangulate"].scale["depth_left"] / true_depth - 1) < 0.03
 
 
 def test_a_domes_centroid_offset_follows_the_half_disc_geometry():

@@ -19,6 +19,18 @@ triangulate: the front camera at the origin, each side camera placed by its ster
 Either way a marker is missing in a frame when a camera it needs is missing there, and filled when
 any input it uses was filled by the tracker. Missing stays NaN, never zero.
 
+Neutral lip scale with markers missing (both modes; complete_neutral): the side cameras see
+markers 4+6+8 and 5+7+9 (left; 8+10+12, 9+11+13 right) along their line of sight, merged into one
+blob, so in the neutral frame some of a depth set are missing or filled (the tracker's estimate of
+the merged blob: on the demo study it made the lip depth ~6 % too large, up to 15 %). The z
+range over what is there is biased. For the scale only, each scale's markers
+without a `seen` coordinate on its axis are predicted from the layout template fitted to the
+seen lip markers by a per-axis scale and offset (z: those of the same side camera in orthogonal
+mode, every lip marker in triangulated mm); the chin joins the fit only when the lips cannot give
+one. Reconstruction.scale_gaps still lists the markers missing at neutral, scale_completed those
+predicted (missing and filled), and the summary says so; a gap no fit could fill stays a WARNING.
+The motion's missing markers stay missing: only the divisor changes.
+
 Dome bases (both modes, on by default; `dome_bases=False` takes the centroids as the markers): the
 tracker (and the simulator's pixel truth) gives each dome's visible-region centroid, but the marker
 is the skin point the dome sits on (its base, what the truth and the lip scale are defined on). A
@@ -71,6 +83,7 @@ class Reconstruction:
     scale: dict[str, float]  # width, height, depth_<camera>; px (orthogonal) or mm
     extra: dict[str, np.ndarray] = field(default_factory=dict)  # x_mm, y_mm, z_mm, reproj_px
     scale_gaps: dict[str, list[int]] = field(default_factory=dict)  # see scale_gaps()
+    scale_completed: dict[str, list[int]] = field(default_factory=dict)  # see complete_neutral()
 
 
 def reconstruct_options(config: dict[str, Any]) -> dict[str, Any]:
@@ -149,20 +162,11 @@ def lip_scale_nan(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, float]
 
 def scale_gaps(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, list[int]]:
     """Marker ids each lip scale should be measured on but the neutral frame lacks. A gap makes
-    that scale (and every translation divided by it) biased: reported, not hidden."""
-    wanted = {
-        "width": layout.indices("commissure"),
-        "height": layout.indices("upper") + layout.indices("lower"),
-    }
-    for camera in sorted(set(layout.depth_from)):
-        wanted[f"depth_{camera}"] = [
-            i for i, c in enumerate(layout.depth_from) if c == camera and layout.roles[i] != "chin"
-        ]
-    axis = {"width": 0, "height": 1}
+    that scale (and every translation divided by it) biased unless complete_neutral predicted
+    the marker from the layout: reported, not hidden."""
     gaps = {}
-    for key, rows in wanted.items():
-        column = axis.get(key, 2)
-        missing = [layout.ids[i] for i in rows if not np.isfinite(neutral[i, column])]
+    for key, (axis, rows) in _scale_rows(layout).items():
+        missing = [layout.ids[i] for i in rows if not np.isfinite(neutral[i, axis])]
         if missing:
             gaps[key] = missing
     return gaps
@@ -171,6 +175,71 @@ def scale_gaps(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, list[int]
 def _ptp(values: np.ndarray) -> float:
     values = values[np.isfinite(values)]
     return float(np.ptp(values)) if len(values) >= 2 else np.nan
+
+
+# A layout fit needs at least this many trusted markers spread over this much of the template (mm)
+FIT_MARKERS = 2
+FIT_SPREAD_MM = 2.0
+
+
+def _scale_rows(layout: MarkerLayout) -> dict[str, tuple[int, list[int]]]:
+    """Each lip scale's (axis, marker rows), as vtukit.units.lip_scale measures it."""
+    rows = {
+        "width": (0, layout.indices("commissure")),
+        "height": (1, layout.indices("upper") + layout.indices("lower")),
+    }
+    for camera in sorted(set(layout.depth_from)):
+        rows[f"depth_{camera}"] = (
+            2,
+            [
+                i
+                for i, c in enumerate(layout.depth_from)
+                if c == camera and layout.roles[i] != "chin"
+            ],
+        )
+    return rows
+
+
+def complete_neutral(
+    neutral: np.ndarray, trusted: np.ndarray, layout: MarkerLayout, shared_depth: bool
+) -> tuple[np.ndarray, dict[str, list[int]]]:
+    """The neutral frame the lip scale is measured on, with each scale's untrusted markers
+    (missing, or filled: the tracker's estimate of a merged blob) predicted from the layout.
+
+    neutral (n, 3) y-up positions, trusted (n, 3) bool (a `seen` observation behind that
+    coordinate). Per scale and axis, the layout template's neutral coordinate is fitted to the
+    trusted lip markers (the chin too only if they cannot) by a scale and an offset,
+    c = a c_layout + b (the speaker's lips are the template scaled per axis, plus a few tenths
+    of a mm), and the untrusted markers of that scale get the fit's prediction. The fit uses
+    markers in the same units: for x, y all lip markers (front camera); for z those of the same
+    depth camera, or every lip marker if `shared_depth` (triangulated mm). Without FIT_MARKERS
+    trusted markers spread over FIT_SPREAD_MM of the template, a scale keeps what the frame has.
+    Only for the divisor: the translations stay relative to the measured frame 0.
+
+    Returns the completed frame and, per scale, the marker ids whose coordinate was predicted."""
+    out = neutral.copy()
+    trusted = trusted & np.isfinite(neutral)
+    lips = [i for i, r in enumerate(layout.roles) if r != "chin"]
+    predicted: dict[str, list[int]] = {}
+    for key, (axis, rows) in _scale_rows(layout).items():
+        todo = [i for i in rows if not trusted[i, axis]]
+        if not todo:
+            continue
+        groups = [lips, list(range(layout.n))]  # the chin only if the lips cannot fit
+        if axis == 2 and not shared_depth:
+            camera = key.removeprefix("depth_")
+            groups = [[i for i in g if layout.depth_from[i] == camera] for g in groups]
+        template = layout.neutral_mm[:, axis]
+        for group in groups:
+            fit = [i for i in group if trusted[i, axis]]
+            if len(fit) >= FIT_MARKERS and np.ptp(template[fit]) >= FIT_SPREAD_MM:
+                break
+        else:
+            continue
+        a, b = np.polyfit(template[fit], neutral[fit, axis], 1)
+        out[todo, axis] = a * template[todo] + b
+        predicted[key] = [layout.ids[i] for i in todo]
+    return out, predicted
 
 
 def divisor(scale: dict[str, float], layout: MarkerLayout) -> np.ndarray:
@@ -238,9 +307,14 @@ def orthogonal(
     if dome_bases:
         positions = _orthogonal_dome_bases(positions, tracks, layout)
     # each axis's scale from its own camera, before a marker is dropped for another camera
-    relative, scale = relative_units(positions, layout, label, neutral=positions[0].copy())
+    depth_status = np.stack([tracks[c].status[0, j] for j, c in enumerate(layout.depth_from)])
+    trusted = np.stack([front.status[0] == "seen"] * 2 + [depth_status == "seen"], axis=1)
+    neutral, completed = complete_neutral(positions[0], trusted, layout, shared_depth=False)
+    relative, scale = relative_units(positions, layout, label, neutral=neutral)
     gaps = scale_gaps(positions[0], layout)
-    return Reconstruction(*_drop_unreferenced(relative, status), scale, scale_gaps=gaps)
+    return Reconstruction(
+        *_drop_unreferenced(relative, status), scale, scale_gaps=gaps, scale_completed=completed
+    )
 
 
 def mm_per_px(positions: np.ndarray, side_y: np.ndarray, layout: MarkerLayout) -> np.ndarray:
@@ -580,11 +654,14 @@ def triangulate(
     status = _triangulated_status(tracks, used)
     positions = head_frame(points)
     neutral = scale_neutral(positions[0], tracks[FRONT].uv[0], rig.K[FRONT])
-    relative, scale = relative_units(positions, layout, label, neutral=neutral)
+    # trusted: z triangulated from seen views only; x, y where the front camera saw the marker
+    trusted = np.stack([tracks[FRONT].status[0] == "seen"] * 2 + [status[0] == "seen"], axis=1)
+    completed_neutral, completed = complete_neutral(neutral, trusted, layout, shared_depth=True)
+    relative, scale = relative_units(positions, layout, label, neutral=completed_neutral)
     mm = positions - positions[0]
     extra = {"x_mm": mm[..., 0], "y_mm": mm[..., 1], "z_mm": mm[..., 2], "reproj_px": reproj}
     gaps = scale_gaps(neutral, layout)
-    return Reconstruction(*_drop_unreferenced(relative, status), scale, extra, gaps)
+    return Reconstruction(*_drop_unreferenced(relative, status), scale, extra, gaps, completed)
 
 
 # ----------------------------------------------------------------------------- output
@@ -689,9 +766,19 @@ def summary(result: Reconstruction, label: str, mode: str) -> str:
         reproj = result.extra["reproj_px"]
         text += f", reprojection median {np.nanmedian(reproj):.3f} px, max {np.nanmax(reproj):.3f}"
     for key, missing in result.scale_gaps.items():
+        if set(missing) <= set(result.scale_completed.get(key, ())):
+            continue  # reported with the completion below
         text += (
             f"\nWARNING lip {key} measured without markers {missing} (missing in the neutral"
             " frame): that axis's lip-relative values are biased"
+        )
+    for key, ids in result.scale_completed.items():
+        missing = result.scale_gaps.get(key, [])
+        filled = [m for m in ids if m not in missing]
+        parts = [f"missing {missing}"] * bool(missing) + [f"filled {filled}"] * bool(filled)
+        text += (
+            f"\nNOTE lip {key}: neutral-frame markers {', '.join(parts)}; their position for"
+            " the scale predicted from the layout fitted to the seen markers"
         )
     return text
 
