@@ -19,6 +19,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+import scipy.optimize  # noqa: F401 - the tracker imports it on first use: not in the timing
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
