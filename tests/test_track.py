@@ -434,3 +434,6 @@ def test_cli_track_writes_the_tracks_the_library_writes(tiny_study, tmp_path):
     cli_csv = tmp_path / "cli/front/tracks.csv"
     assert cli_csv.read_bytes() == library.read_bytes()
     assert (tmp_path / "cli/front/qc/contact_sheet.png").is_file()
+    assert main(["qc", str(tmp_path / "cli")]) == 0  # the take's QC summary over its cameras
+    summary = yaml.safe_load((tmp_path / "cli/summary.yaml").read_text())
+    assert list(summary["cameras"]) == ["front"]

@@ -59,6 +59,22 @@ def _track(args: argparse.Namespace) -> int:
     return 0
 
 
+def _qc(args: argparse.Namespace) -> int:
+    from .qc import summarise_take
+
+    # results/<p>/qc/<take>/<camera>/track.json, or `vtu track --out`: <out>/<camera>/qc/...
+    found = {}
+    for folder in sorted(d for d in args.qc_dir.iterdir() if d.is_dir()):
+        for candidate in (folder, folder / "qc"):
+            if (candidate / "track.json").is_file():
+                found[folder.name] = candidate
+    if not found:
+        raise FileNotFoundError(f"{args.qc_dir}: no <camera>/track.json (run `vtu track` first)")
+    summary = summarise_take(found, args.qc_dir / "summary.yaml", args.qc_dir / "summary.csv")
+    print(f"{args.qc_dir}: summary of {', '.join(summary['cameras'])} -> summary.yaml, summary.csv")
+    return 0
+
+
 def _add_track_cli(sub: argparse._SubParsersAction) -> None:
     track = sub.add_parser(
         "track", help="threshold, blobs and marker identities of one take folder and camera"
@@ -75,6 +91,10 @@ def _add_track_cli(sub: argparse._SubParsersAction) -> None:
         help="apply <take_dir>/../../participant.yaml (HSV range override)",
     )
     track.set_defaults(func=_track)
+
+    qc = sub.add_parser("qc", help="a take's QC summary from its cameras' `vtu track` QC folders")
+    qc.add_argument("qc_dir", type=Path, help="a take's QC folder, or `vtu track`'s --out folder")
+    qc.set_defaults(func=_qc)
 
 
 def build_parser() -> argparse.ArgumentParser:

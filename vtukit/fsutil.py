@@ -12,11 +12,29 @@ from pathlib import Path
 import yaml
 
 
+def clear_stale_partials(final: Path) -> None:
+    """Remove what a killed earlier attempt at `final` left: its `.<name>.*.partial` siblings.
+    Safe because one job at a time writes a given output (Snakemake's guarantee)."""
+    for stale in final.parent.glob(f".{final.name}.*.partial"):
+        if stale.is_dir() and not stale.is_symlink():
+            shutil.rmtree(stale, ignore_errors=True)
+        else:
+            stale.unlink(missing_ok=True)
+
+
+def _partial_sibling(final: Path) -> tuple[int, str]:
+    """A fresh temporary file next to `final` (same file system: the rename is atomic)."""
+    final.parent.mkdir(parents=True, exist_ok=True)
+    clear_stale_partials(final)
+    return tempfile.mkstemp(prefix=f".{final.name}.", suffix=".partial", dir=final.parent)
+
+
 @contextmanager
 def atomic_dir(final: str | Path) -> Iterator[Path]:
     """Yield a temporary sibling directory; on success it replaces `final` in one rename."""
     final = Path(final)
     final.parent.mkdir(parents=True, exist_ok=True)
+    clear_stale_partials(final)
     tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}.", suffix=".partial", dir=final.parent))
     try:
         yield tmp
@@ -31,9 +49,7 @@ def atomic_dir(final: str | Path) -> Iterator[Path]:
 @contextmanager
 def atomic_file(final: str | Path, mode: str = "w") -> Iterator:
     """Open a temporary sibling of `final` for writing; rename it into place on success."""
-    final = Path(final)
-    final.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{final.name}.", suffix=".partial", dir=final.parent)
+    fd, tmp = _partial_sibling(Path(final))
     try:
         with os.fdopen(fd, mode) as handle:
             yield handle

@@ -8,14 +8,14 @@ into place, so a file that fails its schema never exists on disk.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
 import numpy as np
 from lxml import etree
+
+from .fsutil import atomic_file
 
 SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
 MAX_BYTES = 256 * 1024 * 1024  # far above any take; a bound on what a hostile file can cost
@@ -124,15 +124,8 @@ def write_validated(path: str | Path, root: etree._Element, xsd_name: str) -> No
 
 
 def _write_atomic(path: Path, data: bytes) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".partial", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_file(path, "wb") as handle:
+        handle.write(data)
 
 
 def fmt(value: float) -> str:
