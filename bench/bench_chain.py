@@ -25,6 +25,7 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from vtukit.blobs import BlobParams, FrameChain  # noqa: E402
+from vtukit.calibrate import load_calibration  # noqa: E402
 from vtukit.config import (
     load_config,  # noqa: E402
     resolve,  # noqa: E402
@@ -39,7 +40,9 @@ def undistorter_for(camera: str, calibration: Path | None, config: dict, partici
     if calibration is not None:
         path = calibration / f"{camera}.yaml" if calibration.is_dir() else calibration
         data = yaml.safe_load(path.read_text())
-        return Undistorter.from_dict(data.get(camera, data))
+        if camera in data:  # the simulator's truth cameras.yaml
+            return Undistorter.from_dict(data[camera])
+        return Undistorter(*load_calibration(path))
     from vtukit.simulate import session
 
     c = session(config, participant).cameras[camera]

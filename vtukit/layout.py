@@ -30,6 +30,18 @@ class MarkerLayout:
     def indices(self, role: str) -> list[int]:
         return [i for i, r in enumerate(self.roles) if r == role]
 
+    @property
+    def depth_cameras(self) -> list[str]:
+        return sorted(set(self.depth_from))
+
+    def depth_rows(self, camera: str, lips_only: bool = False) -> list[int]:
+        """Rows of the markers that take their depth from `camera` (lips_only: not the chin)."""
+        return [
+            i
+            for i, c in enumerate(self.depth_from)
+            if c == camera and not (lips_only and self.roles[i] == "chin")
+        ]
+
 
 def load_layout(path: str | Path) -> MarkerLayout:
     path = Path(path)

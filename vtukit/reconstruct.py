@@ -152,11 +152,8 @@ def lip_scale_nan(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, float]
         if np.isfinite(neutral[upper, 1]).any() and np.isfinite(neutral[lower, 1]).any()
         else np.nan,
     }
-    for camera in sorted(set(layout.depth_from)):
-        lips = [
-            i for i, c in enumerate(layout.depth_from) if c == camera and layout.roles[i] != "chin"
-        ]
-        scale[f"depth_{camera}"] = _ptp(neutral[lips, 2])
+    for camera in layout.depth_cameras:
+        scale[f"depth_{camera}"] = _ptp(neutral[layout.depth_rows(camera, lips_only=True), 2])
     return scale
 
 
@@ -188,15 +185,8 @@ def _scale_rows(layout: MarkerLayout) -> dict[str, tuple[int, list[int]]]:
         "width": (0, layout.indices("commissure")),
         "height": (1, layout.indices("upper") + layout.indices("lower")),
     }
-    for camera in sorted(set(layout.depth_from)):
-        rows[f"depth_{camera}"] = (
-            2,
-            [
-                i
-                for i, c in enumerate(layout.depth_from)
-                if c == camera and layout.roles[i] != "chin"
-            ],
-        )
+    for camera in layout.depth_cameras:
+        rows[f"depth_{camera}"] = (2, layout.depth_rows(camera, lips_only=True))
     return rows
 
 
@@ -228,7 +218,8 @@ def complete_neutral(
         groups = [lips, list(range(layout.n))]  # the chin only if the lips cannot fit
         if axis == 2 and not shared_depth:
             camera = key.removeprefix("depth_")
-            groups = [[i for i in g if layout.depth_from[i] == camera] for g in groups]
+            mine = set(layout.depth_rows(camera))
+            groups = [[i for i in g if i in mine] for g in groups]
         template = layout.neutral_mm[:, axis]
         for group in groups:
             fit = [i for i in group if trusted[i, axis]]
@@ -297,23 +288,31 @@ def orthogonal(
     positions = np.full(front.uv.shape[:2] + (3,), np.nan)
     positions[..., 0] = front.uv[..., 0]
     positions[..., 1] = -front.uv[..., 1]
-    statuses = []
-    for j, camera in enumerate(layout.depth_from):
-        if camera not in tracks:
-            raise ReconstructionError(f"{label}: marker {layout.ids[j]} needs camera {camera!r}")
-        positions[:, j, 2] = DEPTH_SIGN[camera] * tracks[camera].uv[:, j, 0]
-        statuses.append(tracks[camera].status[:, j])
-    status = combine_status(front.status, np.stack(statuses, axis=1))
+    depth = depth_view(tracks, layout, label)
+    sign = np.array([DEPTH_SIGN[c] for c in layout.depth_from])
+    positions[..., 2] = sign * depth.uv[..., 0]
+    status = combine_status(front.status, depth.status)
     if dome_bases:
-        positions = _orthogonal_dome_bases(positions, tracks, layout)
+        positions = _orthogonal_dome_bases(positions, tracks, depth, layout)
     # each axis's scale from its own camera, before a marker is dropped for another camera
-    depth_status = np.stack([tracks[c].status[0, j] for j, c in enumerate(layout.depth_from)])
-    trusted = np.stack([front.status[0] == "seen"] * 2 + [depth_status == "seen"], axis=1)
+    trusted = np.stack([front.status[0] == "seen"] * 2 + [depth.status[0] == "seen"], axis=1)
     neutral, completed = complete_neutral(positions[0], trusted, layout, shared_depth=False)
     relative, scale = relative_units(positions, layout, label, neutral=neutral)
     gaps = scale_gaps(positions[0], layout)
     return Reconstruction(
         *_drop_unreferenced(relative, status), scale, scale_gaps=gaps, scale_completed=completed
+    )
+
+
+def depth_view(tracks: dict[str, CameraTracks], layout: MarkerLayout, label: str) -> CameraTracks:
+    """Each marker's track in the side camera its depth comes from (layout `depth_from`)."""
+    for j, camera in enumerate(layout.depth_from):
+        if camera not in tracks:
+            raise ReconstructionError(f"{label}: marker {layout.ids[j]} needs camera {camera!r}")
+    sources = list(enumerate(layout.depth_from))
+    return CameraTracks(
+        np.stack([tracks[c].uv[:, j] for j, c in sources], axis=1),
+        np.stack([tracks[c].status[:, j] for j, c in sources], axis=1),
     )
 
 
@@ -330,8 +329,8 @@ def mm_per_px(positions: np.ndarray, side_y: np.ndarray, layout: MarkerLayout) -
     out = np.full((layout.n, 3), np.nan)
     out[:, :2] = front
     upper, lower = set(layout.indices("upper")), set(layout.indices("lower"))
-    for camera in sorted(set(layout.depth_from)):
-        mine = [i for i, c in enumerate(layout.depth_from) if c == camera]
+    for camera in layout.depth_cameras:
+        mine = layout.depth_rows(camera)
         top, bottom = [i for i in mine if i in upper], [i for i in mine if i in lower]
         if not top or not bottom:
             continue
@@ -344,7 +343,10 @@ def mm_per_px(positions: np.ndarray, side_y: np.ndarray, layout: MarkerLayout) -
 
 
 def _orthogonal_dome_bases(
-    positions: np.ndarray, tracks: dict[str, CameraTracks], layout: MarkerLayout
+    positions: np.ndarray,
+    tracks: dict[str, CameraTracks],
+    depth: CameraTracks,
+    layout: MarkerLayout,
 ) -> np.ndarray:
     """(F, n, 3) orthogonal-mode pixels (x, y front; z side) of the visible-region centroids ->
     those of the dome bases: skin normals from the neighbouring markers in approximate mm
@@ -352,18 +354,11 @@ def _orthogonal_dome_bases(
     offset for each camera's nominal line of sight (SIGHT), moved back in that camera's pixels.
     Only `seen` observations are moved: a `filled` one is the tracker's estimate of a merged
     blob, not a visible-region centroid. Axes whose px scale is unknown are left as they are."""
-    side_y = np.stack([-tracks[c].uv[:, j, 1] for j, c in enumerate(layout.depth_from)], axis=1)
-    scale = mm_per_px(positions, side_y, layout)
+    scale = mm_per_px(positions, -depth.uv[..., 1], layout)
     if not np.isfinite(scale).any():
         return positions
     origin = _depth_origins(tracks, layout, scale[:, 2])
-    seen = np.stack(
-        [tracks[FRONT].status == "seen"] * 2
-        + [
-            np.stack([tracks[c].status[:, j] for j, c in enumerate(layout.depth_from)], 1) == "seen"
-        ],
-        axis=-1,
-    )
+    seen = np.stack([tracks[FRONT].status == "seen"] * 2 + [depth.status == "seen"], axis=-1)
     sight = {c: np.array(v) for c, v in SIGHT.items()}
     depth_sight = np.array([sight[c] for c in layout.depth_from])  # (n, 3)
     corrected = positions
@@ -384,9 +379,9 @@ def _depth_origins(
     """(n,) mm to subtract from each marker's side-camera z (px x mm_per_px) so that all side
     cameras share one origin, that of the first: from the neutral frame's markers seen by both
     cameras (e.g. the centre markers), else from the layout template's neutral z."""
-    cameras = sorted(set(layout.depth_from))
+    cameras = layout.depth_cameras
     origin = dict.fromkeys(cameras, 0.0)
-    mine = {c: [j for j, d in enumerate(layout.depth_from) if d == c] for c in cameras}
+    mine = {c: layout.depth_rows(c) for c in cameras}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         for camera in cameras[1:]:

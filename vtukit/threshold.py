@@ -53,9 +53,8 @@ class Undistorter:
 
     @classmethod
     def from_dict(cls, data: dict) -> Undistorter:
-        """From a calibration (image_size) or truth (size) record with K and dist."""
-        size = data.get("image_size") or data["size"]
-        return cls(np.array(data["K"]), np.array(data["dist"]), tuple(size))
+        """From a calibration or truth record with K, dist and size."""
+        return cls(np.array(data["K"]), np.array(data["dist"]), tuple(data["size"]))
 
     def points(self, uv_raw: np.ndarray) -> np.ndarray:
         """(m, 2) raw (distorted) pixels -> pixels of the undistorted image (new matrix K)."""

@@ -22,8 +22,7 @@ its offset from the group blob's centroid - the fitted template's offset for a g
 neutral, else the member's prediction from where it was last seen alone - so the members share
 the group's displacement; the status is "filled" (never "seen") and the QC summary counts such
 frames per marker ("merged"). With `track.merged: missing` they are missing. When a group
-splits, the blobs are shared out along the group's axis among its members and any missing
-marker predicted at them (which the partition may leave out), so ids are not swapped. Short gaps
+splits, the blobs are shared out along the group's axis, so ids are never swapped. Short gaps
 may be filled by linear interpolation after the pass (config `track.fill_gaps`), flagged
 "filled".
 
@@ -506,7 +505,7 @@ class Tracker:
         first = assign(pred, uv, gate)
         refined = pred + self._smoothed_displacement(pred, first, uv)
         assignment = assign(refined, uv, gate / 2)
-        split_groups = self._resolve_splits(assignment, refined, uv, areas, extent, pred)
+        split_groups = self._resolve_splits(assignment, refined, uv, areas)
         locked = {m for _, members in split_groups for m in members}
         groups = split_groups + self._merges(
             assignment,
@@ -597,29 +596,19 @@ class Tracker:
         hidden one a single blob's) and so refuse a neighbour that joins the pair's blob."""
         return self.group_area.get(tuple(sorted(members)), float(sum(self.area_ref[members])))
 
-    def _resolve_splits(
-        self, assignment, pred, uv, areas, extent, raw_pred
-    ) -> list[tuple[int, list[int]]]:
+    def _resolve_splits(self, assignment, pred, uv, areas) -> list[tuple[int, list[int]]]:
         """Markers that shared a blob last frame and now take several blobs: share the blobs out
         as runs of neighbours (in order along the blobs' axis) whose summed expected area and
-        weighted centre fit each blob best. A run of one is seen; a longer run stays merged.
-        Missing markers predicted at the blobs may take part (a neighbour hidden in the group's
-        blob, which the assignment leaves out in favour of a member): else a member could take
-        the neighbour's blob as it parts. The partition may leave them out."""
-        groups: list[tuple[int, list[int]]] = []
-        claimed: set[int] = set()
+        weighted centre fit each blob best. A run of one is seen; a longer run stays merged."""
+        groups = []
         for members in self.groups:
             blobs = sorted({int(assignment[m]) for m in members if assignment[m] >= 0})
             if len(blobs) < 1 or (len(blobs) == 1 and all(assignment[m] >= 0 for m in members)):
                 continue
-            extra = []
-            if len(blobs) > 1:
-                extra = self._near_blobs(blobs, assignment, pred, raw_pred, uv, extent, claimed)
-            runs = self._best_partition(members, extra, blobs, pred, uv, areas)
+            runs = self._best_partition(members, blobs, pred, uv, areas)
             if runs is None:
                 continue
             assignment[members] = -1
-            claimed.update(m for run in runs for m in run)
             for j, run in zip(blobs_by_axis(blobs, uv), runs, strict=False):
                 if len(run) == 1:
                     assignment[run[0]] = j
@@ -627,41 +616,21 @@ class Tracker:
                     groups.append((j, run))
         return groups
 
-    def _near_blobs(self, blobs, assignment, pred, raw_pred, uv, extent, claimed) -> list[int]:
-        """Unassigned markers outside last frame's groups whose prediction (with or without the
-        neighbours' correction) lies in or within the merge margin of one of `blobs`' boxes."""
-        grouped = {m for members in self.groups for m in members} | claimed
-        near = []
-        for k in np.flatnonzero(assignment < 0):
-            if k in grouped or not np.isfinite(pred[k]).all():
-                continue
-            gap = min(
-                _box_gap(uv[blobs], extent[blobs], p).min()
-                for p in (pred[k], raw_pred[k])
-                if np.isfinite(p).all()
-            )
-            if gap <= self.params.merge_margin_px:
-                near.append(int(k))
-        return near
-
-    def _best_partition(self, members, extra, blobs, pred, uv, areas) -> list[list[int]] | None:
-        """Runs of `members` plus any subset of `extra`, one run per blob in order along the
-        blobs' axis, of least summed `_run_cost` (None: more blobs than markers)."""
+    def _best_partition(self, members, blobs, pred, uv, areas) -> list[list[int]] | None:
+        if len(blobs) > len(members):
+            return None
         ordered_blobs = blobs_by_axis(blobs, uv)
         axis = _axis(uv[ordered_blobs]) if len(blobs) > 1 else np.array([1.0, 0.0])
+        order = sorted(members, key=lambda m: float(pred[m] @ axis))
         best, best_cost = None, np.inf
-        for n in range(len(extra) + 1):
-            for chosen in combinations(extra, n):
-                order = sorted([*members, *chosen], key=lambda m: float(pred[m] @ axis))
-                for cuts in combinations(range(1, len(order)), len(blobs) - 1):
-                    bounds = zip((0, *cuts), (*cuts, len(order)), strict=False)
-                    runs = [order[a:b] for a, b in bounds]
-                    cost = sum(
-                        self._run_cost(run, j, pred, uv, areas)
-                        for run, j in zip(runs, ordered_blobs, strict=False)
-                    )
-                    if cost < best_cost:
-                        best, best_cost = runs, cost
+        for cuts in combinations(range(1, len(order)), len(blobs) - 1):
+            runs = [order[a:b] for a, b in zip((0, *cuts), (*cuts, len(order)), strict=False)]
+            cost = sum(
+                self._run_cost(run, j, pred, uv, areas)
+                for run, j in zip(runs, ordered_blobs, strict=False)
+            )
+            if cost < best_cost:
+                best, best_cost = runs, cost
         return best
 
     def _run_cost(self, run, j, pred, uv, areas) -> float:

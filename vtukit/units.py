@@ -31,12 +31,10 @@ def lip_scale(neutral: np.ndarray, layout: MarkerLayout) -> LipScale:
     upper, lower = layout.indices("upper"), layout.indices("lower")
     width = float(np.ptp(neutral[commissures, 0]))
     height = float(neutral[upper, 1].max() - neutral[lower, 1].min())
-    depth = {}
-    for camera in sorted(set(layout.depth_from)):
-        lips = [
-            i for i, c in enumerate(layout.depth_from) if c == camera and layout.roles[i] != "chin"
-        ]
-        depth[camera] = float(np.ptp(neutral[lips, 2]))
+    depth = {
+        camera: float(np.ptp(neutral[layout.depth_rows(camera, lips_only=True), 2]))
+        for camera in layout.depth_cameras
+    }
     return LipScale(width=width, height=height, depth=depth)
 
 
