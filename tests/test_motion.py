@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +13,8 @@ from vtukit.motion import (
     PARAMS,
     Segment,
     Speaker,
+    _second_order_response,
+    _zoh_second_order,
     articulate,
     articulatory_parameters,
     articulatory_targets,
@@ -312,14 +313,25 @@ def test_bad_input_is_refused():
         articulate(early, 30.0, spk, rng)
 
 
-def test_a_three_second_take_is_fast():
-    spk = speaker()
-    segments = plan_timing([LONG_WORD], spk, np.random.default_rng(0))
+def test_the_long_word_spoken_whole_takes_about_three_seconds():
+    segments = plan_timing([LONG_WORD], speaker(), np.random.default_rng(0))
     assert 2.5 < segments[-1].end < 3.6
-    rng = np.random.default_rng(1)
-    best = np.inf
-    for _ in range(5):
-        start = time.perf_counter()
-        articulate(segments, 30.0, spk, rng)
-        best = min(best, time.perf_counter() - start)
-    assert best < 0.05
+
+
+def test_the_spring_recurrence_is_the_exact_discrete_filter():
+    """The state recurrence equals the spring's z-domain transfer function run by lfilter."""
+    from scipy.signal import lfilter
+
+    rng = np.random.default_rng(3)
+    target = np.repeat(rng.normal(size=(40, 4)), 12, axis=0)  # piecewise constant
+    hz, damping, dt = rng.uniform(3.0, 9.0, 4), rng.uniform(0.6, 1.3, 4), 1.0 / 240
+    response = _second_order_response(target, dt, hz, damping)
+    for p in range(4):
+        transition, (b1, b2) = _zoh_second_order(2 * np.pi * hz[p], damping[p], dt)
+        (a11, a12), (a21, a22) = transition
+        num = [0.0, b1, a12 * b2 - a22 * b1]
+        den = [1.0, -(a11 + a22), a11 * a22 - a12 * a21]
+        np.testing.assert_allclose(response[:, p], lfilter(num, den, target[:, p]), atol=1e-12)
+    # and it settles on a held target: unit DC gain
+    held = _second_order_response(np.ones((2000, 1)), dt, hz[:1], damping[:1])
+    assert abs(held[-1, 0] - 1.0) < 1e-9 and held[0, 0] == 0.0

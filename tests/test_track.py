@@ -363,6 +363,40 @@ def test_assignment_prefers_one_near_match_to_two_far_ones():
     np.testing.assert_array_equal(assign(pred, uv[:1], gate=np.inf), [-1, 0])
 
 
+@pytest.mark.parametrize("gate", [np.inf, 6.0, 15.0])
+def test_assignment_is_the_optimal_one_whether_obvious_or_not(gate):
+    """assign's short cut (each marker's own strict nearest option) must give exactly what the
+    full linear_sum_assignment formulation gives, on random frames with NaN predictions and
+    more or fewer blobs than markers."""
+    from scipy.optimize import linear_sum_assignment
+
+    from vtukit.track import _FAR, _obvious_assignment, assign
+
+    def by_lsap(pred, uv):
+        d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
+        cost = np.where(d2 <= gate * gate, d2, _FAR)
+        if np.isfinite(gate):
+            cost = np.hstack([cost, np.full((len(pred), len(pred)), gate * gate)])
+        rows, cols = linear_sum_assignment(cost)
+        keep = (cols < len(uv)) & (cost[rows, cols] < _FAR)
+        out = np.full(len(pred), -1)
+        out[rows[keep]] = cols[keep]
+        return out
+
+    rng = np.random.default_rng(11)
+    obvious = 0
+    for _ in range(3000):
+        pred = rng.random((rng.integers(1, 9), 2)) * 40.0
+        pred[rng.random(len(pred)) < 0.1] = np.nan
+        uv = rng.random((rng.integers(1, 9), 2)) * 40.0
+        np.testing.assert_array_equal(assign(pred, uv, gate), by_lsap(pred, uv))
+        d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
+        cost = np.where(d2 <= gate * gate, d2, _FAR)
+        unassigned = gate * gate if np.isfinite(gate) else None
+        obvious += _obvious_assignment(cost, unassigned) is not None
+    assert 100 < obvious < 2900  # both paths were exercised
+
+
 def lower_lip_blobs(tpl, uv, groups, p5, touching):
     """Left view: 4+6+8 one blob; 7 with 9 hidden behind it (a blob too small for two at
     neutral, so 7 is seen on it and 9 missing); 5 alone, or one blob with 7+9 when touching."""

@@ -34,7 +34,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import expm
-from scipy.signal import lfilter
 
 from .layout import MarkerLayout
 
@@ -428,25 +427,29 @@ def _power(x: np.ndarray, exponent: float) -> np.ndarray:
 def _second_order_response(
     target: np.ndarray, dt: float, hz: np.ndarray, damping: np.ndarray
 ) -> np.ndarray:
-    """x'' = w^2 (target - x) - 2 zeta w x', from rest, exact for piecewise-constant input."""
+    """x'' = w^2 (target - x) - 2 zeta w x', from rest, exact for piecewise-constant input.
+    The exact discrete step is run as a recurrence over time, all parameters at once (the
+    same result as a direct-form filter, without importing scipy.signal: 0.5-1 s per job)."""
+    steps = [_zoh_second_order(2.0 * np.pi * w, z, dt) for w, z in zip(hz, damping, strict=True)]
+    transition = np.stack([a for a, _ in steps])  # (p, 2, 2)
+    gain = np.stack([b for _, b in steps])  # (p, 2)
     out = np.empty_like(target)
-    for p in range(target.shape[1]):
-        num, den = _zoh_second_order(2.0 * np.pi * hz[p], damping[p], dt)
-        out[:, p] = lfilter(num, den, target[:, p])
+    state = np.zeros((target.shape[1], 2))
+    out[0] = 0.0
+    for k in range(1, len(target)):
+        state = np.einsum("pij,pj->pi", transition, state) + gain * target[k - 1, :, None]
+        out[k] = state[:, 0]
     return out
 
 
 def _zoh_second_order(w: float, zeta: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """Discrete transfer function (num, den) of the spring, state [x, x'], zero-order hold."""
+    """Exact discrete step of the spring, state [x, x'], zero-order hold on the target:
+    state' = transition @ state + gain * target."""
     augmented = np.zeros((3, 3))
     augmented[:2, :2] = [[0.0, 1.0], [-w * w, -2.0 * zeta * w]]
     augmented[1, 2] = w * w
     step = expm(augmented * dt)
-    (a11, a12), (a21, a22) = step[:2, :2]
-    b1, b2 = step[:2, 2]
-    num = np.array([0.0, b1, a12 * b2 - a22 * b1])
-    den = np.array([1.0, -(a11 + a22), a11 * a22 - a12 * a21])
-    return num, den
+    return step[:2, :2], step[:2, 2]
 
 
 def _validate(segments: list[Segment], fps: float, neutral_frames: int) -> None:

@@ -237,14 +237,46 @@ def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
         return result
     d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
     cost = np.where(d2 <= gate * gate, d2, _FAR)
-    if np.isfinite(gate):
-        cost = np.hstack([cost, np.full((len(pred), len(pred)), gate * gate)])
-    from scipy.optimize import linear_sum_assignment  # here: 0.7 s to import, qc jobs need none
+    unassigned = gate * gate if np.isfinite(gate) else None
+    obvious = _obvious_assignment(cost, unassigned)
+    if obvious is not None:
+        return obvious
+    if unassigned is not None:
+        cost = np.hstack([cost, np.full((len(pred), len(pred)), unassigned)])
+    from scipy.optimize import linear_sum_assignment  # 0.3-0.7 s to import: only when needed
 
     rows, cols = linear_sum_assignment(cost)
     keep = (cols < len(uv)) & (cost[rows, cols] < _FAR)
     result[rows[keep]] = cols[keep]
     return result
+
+
+def _obvious_assignment(cost: np.ndarray, unassigned: float | None) -> np.ndarray | None:
+    """The optimal assignment when it is the obvious one, else None. Obvious: every marker's
+    cheapest option (its nearest blob, or staying unassigned at cost `unassigned`) is strictly
+    cheaper than its others, and no two markers want the same blob; that choice meets the lower
+    bound of any assignment, the sum of the row minima. Without `unassigned` every marker is
+    matched while blobs last (more markers than blobs: the same test by blob). Most frames
+    are obvious, so most jobs never import scipy.optimize."""
+    markers, blobs = cost.shape
+    if unassigned is None and markers > blobs:
+        by_blob = _obvious_assignment(cost.T, None)
+        if by_blob is None:
+            return None
+        result = np.full(markers, -1)
+        result[by_blob] = np.arange(blobs)
+        return result
+    options = cost if unassigned is None else np.hstack([cost, np.full((markers, 1), unassigned)])
+    if options.shape[1] > 1:
+        lowest, runner_up = np.partition(options, 1, axis=1)[:, :2].T
+        if not (lowest < runner_up).all():
+            return None
+    best = np.argmin(options, axis=1)
+    matched = best < blobs
+    shared = len(np.unique(best[matched])) < matched.sum()
+    if shared or (cost[matched, best[matched]] >= _FAR).any():
+        return None
+    return np.where(matched, best, -1)
 
 
 def fit_template(
