@@ -189,9 +189,14 @@ def accuracy(participant: str, done: list) -> dict:
             true_du = proj[:, i, 0] - proj[0, i, 0]
             ranges.setdefault((camera, m), []).append(true_du)
             est = (status[:, i] == "filled") & (camera in SIDE)
-            if est.any():
-                est_du = uv[:, i, 0] - uv[0, i, 0]
-                per_marker.setdefault((camera, m), []).append(est_du[est] - true_du[est])
+            located = np.flatnonzero(np.isfinite(uv[:, i, 0]))
+            if est.any() and len(located):
+                # displacement from the first frame that locates the marker (frame 0, unless
+                # the marker is missing there)
+                ref = located[0]
+                est_du = uv[:, i, 0] - uv[ref, i, 0]
+                ref_du = proj[:, i, 0] - proj[ref, i, 0]
+                per_marker.setdefault((camera, m), []).append(est_du[est] - ref_du[est])
             seen = status[:, i] == "seen"
             wanted[camera] += int(sep[:, i].sum())
             found[camera] += int((seen & sep[:, i]).sum())

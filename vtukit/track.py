@@ -964,24 +964,6 @@ class QcParams:
         )
 
 
-def load_calibration(path: Path) -> dict:
-    """K (3x3), dist (5) and image_size (width, height) of a calibration YAML."""
-    import yaml
-
-    data = yaml.safe_load(Path(path).read_text()) or {}
-    try:
-        size = data.get("image_size") or data["size"]
-        return {
-            "K": np.array(data["K"], float).reshape(3, 3),
-            "dist": np.array(data["dist"], float).ravel(),
-            "size": (int(size[0]), int(size[1])),
-        }
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ValueError(
-            f"{path}: calibration needs K (3x3), dist and image_size ({exc!r})"
-        ) from None
-
-
 def track_camera(
     config: dict,
     participant: str,
@@ -998,13 +980,13 @@ def track_camera(
     frames.csv and track.json (qc_dir)."""
     from . import frames as frames_mod
     from .blobs import BlobParams, FrameChain
+    from .calibrate import load_calibration
     from .config import resolve
     from .layout import load_layout
     from .qc import ContactSheet, FrameLog, draw_overlay, write_png
     from .threshold import MaskWriter, Undistorter, hsv_range
 
-    cal = load_calibration(calibration)
-    undistorter = Undistorter(cal["K"], cal["dist"], cal["size"])
+    undistorter = Undistorter(*load_calibration(calibration))
     chain = FrameChain(
         hsv_range(config, participant, participant_yaml),
         undistorter,
