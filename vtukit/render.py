@@ -500,6 +500,7 @@ class FaceScene:
         self.appearance = {**DEFAULT_APPEARANCE, **(appearance or {})}
         self.shape = _FaceShape(layout, self.neutral)
         self.deformer = _Deformer(layout, self.neutral)
+        self._backdrops: dict[tuple[int, int], np.ndarray] = {}
         self._build_mesh()
         self._build_marker_frames()
 
@@ -692,8 +693,17 @@ class FaceScene:
             image[lips] = colour * shade[lips, None]
         mouth = np.flatnonzero(material == _MOUTH)
         image[mouth] = _tint(shade[mouth], _colour(app, "mouth_bgr"))
-        image[material == _BACKGROUND] = _colour(app, "background_bgr")
-        return image.reshape(camera.height, camera.width, 3)
+        image = image.reshape(camera.height, camera.width, 3)
+        background = (raster.ids < 0).view(np.uint8)  # patch -1 is the only background patch
+        cv2.copyTo(self._backdrop(camera.size), background, image)  # 3x a boolean-mask store
+        return image
+
+    def _backdrop(self, size: tuple[int, int]) -> np.ndarray:
+        """A whole image of the background colour, kept per image size."""
+        if size not in self._backdrops:
+            colour = _colour(self.appearance, "background_bgr")
+            self._backdrops[size] = np.broadcast_to(colour, (size[1], size[0], 3)).copy()
+        return self._backdrops[size]
 
     def _patch_planes(self, uv: np.ndarray, values: np.ndarray) -> np.ndarray:
         """(patches + 1, 3, k) image-affine coefficients per patch, a zero row last."""
