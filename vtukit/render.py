@@ -394,7 +394,8 @@ def _sample_rays(
 
 @dataclass
 class _Raster:
-    ids: np.ndarray  # (H, W) int32 triangle index, -1 = background
+    ids: np.ndarray  # (H, W) int32 index into codes of the patch drawn there, -1 = background
+    codes: np.ndarray  # patch of each drawn polygon: triangle t, or 2 * n_quads + quad q
     vertices: np.ndarray  # (nv, 3) world, mean pose
     cam_vertices: np.ndarray  # (nv, 3) camera frame
     uv: np.ndarray  # (nv, 2) distorted pixels
@@ -645,7 +646,9 @@ class FaceScene:
     def _rasterise(self, camera: Camera, vertices: np.ndarray) -> _Raster:
         """Patch-id buffer, front faces drawn far to near (painter's algorithm). A grid cell is
         drawn as one quad (patch 2 * n_quads + q) when its image is convex, else as its two
-        triangles (patches q and n_quads + q); this halves the fill calls."""
+        triangles (patches q and n_quads + q); this halves the fill calls. The buffer holds
+        the index of the drawn polygon (into raster.codes), so that per-patch tables need only
+        the drawn quarter of the mesh."""
         cam = camera.to_camera(vertices)
         uv = camera.project(vertices)
         ok_vertex = (cam[:, 2] > 1.0) & (np.abs(cam[:, :2]).max(1) < 0.8 * cam[:, 2])
@@ -666,8 +669,8 @@ class FaceScene:
         shapes = list(fixed[0]) + list(fixed[1])
         ids = np.full((camera.height, camera.width), -1, np.int32)
         for k in order.tolist():
-            cv2.fillConvexPoly(ids, shapes[k], int(codes[k]), cv2.LINE_8, 4)
-        return _Raster(ids=ids, vertices=vertices, cam_vertices=cam, uv=uv)
+            cv2.fillConvexPoly(ids, shapes[k], k, cv2.LINE_8, 4)
+        return _Raster(ids=ids, codes=codes, vertices=vertices, cam_vertices=cam, uv=uv)
 
     def _vertex_shading(self, camera: Camera, vertices: np.ndarray) -> np.ndarray:
         normals = self._surface_normals(vertices, self.neutral_normals) @ camera.R.T
@@ -676,26 +679,33 @@ class FaceScene:
         return self.appearance["ambient"] + lambert
 
     def _shade_face(self, camera: Camera, raster: _Raster) -> np.ndarray:
-        """Per pixel: interpolated shading and neutral coordinates -> skin / lip / mouth colour."""
+        """Per pixel: interpolated shading and neutral coordinates -> skin / lip / mouth colour.
+        Computed over the face's bounding box only; the rest is background."""
         app = self.appearance
-        ids = raster.ids.ravel()
-        u, v = _pixel_coords(camera.width, camera.height)
+        image = self._backdrop(camera.size).copy()
+        x, y, w, h = cv2.boundingRect((raster.ids >= 0).view(np.uint8))
+        if w == 0 or h == 0:
+            return image
+        box = (slice(y, y + h), slice(x, x + w))
+        ids = raster.ids[box].ravel()
+        u, v = (
+            c.reshape(camera.height, camera.width)[box].ravel() for c in _pixel_coords(*camera.size)
+        )
         shade = self._vertex_shading(camera, raster.vertices)
-        planes = self._patch_planes(raster.uv, np.column_stack([shade, self.p0[:, :2]]))
+        planes = self._patch_planes(raster, np.column_stack([shade, self.p0[:, :2]]))
         # patch -1 (background) takes the last row: a zero plane, and material "background"
         g = np.take(planes[:, :, 0], ids, axis=0)
         shade = u * g[:, 0] + v * g[:, 1] + g[:, 2]
-        image = _tint(shade, _colour(app, "skin_bgr"))
-        material = np.take(self.patch_material, ids)
+        face = _tint(shade, _colour(app, "skin_bgr"))
+        material = np.take(self.patch_material[np.r_[raster.codes, -1]], ids)
         lips = np.flatnonzero(material == _LIPS)
         if len(lips):
             colour = self._lip_colour(planes[:, :, 1:], ids[lips], u[lips], v[lips])
-            image[lips] = colour * shade[lips, None]
+            face[lips] = colour * shade[lips, None]
         mouth = np.flatnonzero(material == _MOUTH)
-        image[mouth] = _tint(shade[mouth], _colour(app, "mouth_bgr"))
-        image = image.reshape(camera.height, camera.width, 3)
-        background = (raster.ids < 0).view(np.uint8)  # patch -1 is the only background patch
-        cv2.copyTo(self._backdrop(camera.size), background, image)  # 3x a boolean-mask store
+        face[mouth] = _tint(shade[mouth], _colour(app, "mouth_bgr"))
+        drawn = (raster.ids[box] >= 0).view(np.uint8)
+        cv2.copyTo(face.reshape(h, w, 3), drawn, image[box])  # 3x a boolean-mask store
         return image
 
     def _backdrop(self, size: tuple[int, int]) -> np.ndarray:
@@ -705,12 +715,18 @@ class FaceScene:
             self._backdrops[size] = np.broadcast_to(colour, (size[1], size[0], 3)).copy()
         return self._backdrops[size]
 
-    def _patch_planes(self, uv: np.ndarray, values: np.ndarray) -> np.ndarray:
-        """(patches + 1, 3, k) image-affine coefficients per patch, a zero row last."""
-        triangles = _plane_coefficients(uv, self.triangles, values)
-        n_quads = len(self.quads)
-        quads = 0.5 * (triangles[:n_quads] + triangles[n_quads:])  # exact up to the cell's twist
-        return np.concatenate([triangles, quads, np.zeros((1, *quads.shape[1:]), np.float32)])
+    def _patch_planes(self, raster: _Raster, values: np.ndarray) -> np.ndarray:
+        """(drawn polygons + 1, 3, k) image-affine coefficients per drawn patch, a zero row last.
+        A quad's plane is the mean of its two triangles' (exact up to the cell's twist); a
+        triangle's is the mean of itself with itself, which is exact."""
+        n_tri = len(self.triangles)
+        quad = raster.codes - n_tri  # quads are coded from 2 * n_quads = n_tri on
+        is_quad = quad >= 0
+        first = np.where(is_quad, quad, raster.codes)
+        second = np.where(is_quad, quad + len(self.quads), raster.codes)
+        a = _plane_coefficients(raster.uv, self.triangles[first], values)
+        b = _plane_coefficients(raster.uv, self.triangles[second], values)
+        return np.concatenate([0.5 * (a + b), np.zeros((1, *a.shape[1:]), np.float32)])
 
     def _lip_colour(
         self, planes: np.ndarray, patch: np.ndarray, u: np.ndarray, v: np.ndarray
@@ -858,17 +874,17 @@ class _MarkerCaster:
         self.n_cells = cells
         return smp
 
-    def _cell_patches(self, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _cell_patches(self, raster: _Raster) -> tuple[np.ndarray, np.ndarray]:
         """Distinct face patches under the windows, and each cell's index into them (-1)."""
         parts = []
         for i in self.cell_start:
             u0, u1, v0, v1 = self.windows[i]
-            parts.append(ids[v0:v1, u0:u1].ravel())
-        patch = np.concatenate(parts)
-        used, compact = np.unique(patch, return_inverse=True)
+            parts.append(raster.ids[v0:v1, u0:u1].ravel())
+        drawn = np.concatenate(parts)
+        used, compact = np.unique(drawn, return_inverse=True)
         if len(used) and used[0] < 0:
-            return used[1:], compact - 1
-        return used, compact
+            return raster.codes[used[1:]], compact - 1
+        return raster.codes[used], compact
 
     def _face_planes(self, cam_vertices: np.ndarray, patches: np.ndarray) -> np.ndarray:
         """(10, len(patches)): plane normal (3), offset (1), bounding box widened by 0.5 mm
@@ -970,7 +986,7 @@ class _MarkerCaster:
 
     def _cast_all(self, raster: _Raster, displacement: np.ndarray) -> None:
         smp = self._samples()
-        patches, self.cell_compact = self._cell_patches(raster.ids)
+        patches, self.cell_compact = self._cell_patches(raster)
         n = self.scene.layout.n
         count = np.zeros(self.n_cells)
         colour = np.zeros((self.n_cells, 3))
