@@ -257,7 +257,7 @@ def _obvious_assignment(cost: np.ndarray, unassigned: float | None) -> np.ndarra
     cheaper than its others, and no two markers want the same blob; that choice meets the lower
     bound of any assignment, the sum of the row minima. Without `unassigned` every marker is
     matched while blobs last (more markers than blobs: the same test by blob). Most frames
-    are obvious, so most jobs never import scipy.optimize."""
+    are obvious; front-camera jobs (no merged markers) never import scipy.optimize."""
     markers, blobs = cost.shape
     if unassigned is None and markers > blobs:
         by_blob = _obvious_assignment(cost.T, None)
