@@ -26,10 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from vtukit.blobs import BlobParams, FrameChain  # noqa: E402
 from vtukit.calibrate import load_calibration  # noqa: E402
-from vtukit.config import (
-    load_config,  # noqa: E402
-    resolve,  # noqa: E402
-)
+from vtukit.config import load_config, resolve  # noqa: E402
 from vtukit.frames import camera_source, iter_frames, list_frames  # noqa: E402
 from vtukit.layout import load_layout  # noqa: E402
 from vtukit.threshold import Undistorter, hsv_range  # noqa: E402
@@ -37,12 +34,10 @@ from vtukit.track import Tracker, TrackParams, camera_template  # noqa: E402
 
 
 def undistorter_for(camera: str, calibration: Path | None, config: dict, participant: str):
-    if calibration is not None:
-        path = calibration / f"{camera}.yaml" if calibration.is_dir() else calibration
-        data = yaml.safe_load(path.read_text())
-        if camera in data:  # the simulator's truth cameras.yaml
-            return Undistorter.from_dict(data[camera])
-        return Undistorter(*load_calibration(path))
+    if calibration is not None and calibration.is_dir():  # results/<p>/calibration
+        return Undistorter(*load_calibration(calibration / f"{camera}.yaml"))
+    if calibration is not None:  # the simulator's truth cameras.yaml
+        return Undistorter.from_dict(yaml.safe_load(calibration.read_text())[camera])
     from vtukit.simulate import session
 
     c = session(config, participant).cameras[camera]

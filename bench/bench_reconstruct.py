@@ -34,13 +34,12 @@ from vtukit.layout import load_layout
 from vtukit.reconstruct import (
     FRONT,
     divisor,
+    load_take,
     make_rig,
-    orthogonal,
     read_truth,
-    reconstruct_take,
+    reconstruct,
     rom_rmse_percent,
     tracks_from_truth_pixels,
-    triangulate,
 )
 from vtukit.stereo import (
     Intrinsics,
@@ -116,16 +115,14 @@ def _truth_inputs(config, layout, participant: str, take: str):
     return tracks, rig
 
 
-def _reconstruct(config, layout, results, participant, take, stereo, mode, pixels, domes=True):
+def _take_inputs(config, layout, results, participant, take, stereo, pixels):
+    """(tracks, rig) of a take: the tracker's output and calibrations, or the pixel truth."""
     if pixels == "truth":
-        tracks, rig = _truth_inputs(config, layout, participant, take)
-        if mode == "orthogonal":
-            return orthogonal(tracks, layout, take, domes)
-        return triangulate(tracks, layout, rig, take, domes)
+        return _truth_inputs(config, layout, participant, take)
     cameras = config["cameras"]
     tracks = {c: results / participant / "tracks" / take / f"{c}.csv" for c in cameras}
     calibrations = {c: results / participant / "calibration" / f"{c}.yaml" for c in cameras}
-    return reconstruct_take(tracks, layout, mode, calibrations, stereo, take, domes)
+    return load_take(tracks, layout, calibrations, stereo)
 
 
 def bench_take(
@@ -134,10 +131,11 @@ def bench_take(
     truth_rel, truth_mm = read_truth(
         Path(config["truth_dir"]) / participant / "takes" / take / "markers.csv", layout
     )
+    tracks, rig = _take_inputs(config, layout, results, participant, take, stereo, pixels)
     out = {}
     for mode in MODES:
         start = time.perf_counter()
-        result = _reconstruct(config, layout, results, participant, take, stereo, mode, pixels)
+        result = reconstruct(tracks, layout, mode, rig, take)
         seconds = time.perf_counter() - start
         out[mode] = {
             "percent": rom_rmse_percent(result.relative, result.status, truth_rel, use),
@@ -149,9 +147,7 @@ def bench_take(
             "scale_gaps": result.scale_gaps,
             "scale_completed": result.scale_completed,
         }
-        centroids = _reconstruct(
-            config, layout, results, participant, take, stereo, mode, pixels, domes=False
-        )
+        centroids = reconstruct(tracks, layout, mode, rig, take, dome_bases=False)
         out[mode]["centroids"] = rom_rmse_percent(
             centroids.relative, centroids.status, truth_rel, use
         )
@@ -251,7 +247,7 @@ def report(rows: dict[str, list[dict]], use: tuple[str, ...] = ("seen",)) -> Non
         seconds = np.sum([r["seconds"] for r in rows[mode]])
         print(
             f"{mode}: {100 * seen:.1f} % marker-frames seen, {100 * filled:.1f} % filled, "
-            f"{seconds:.2f} s for all takes"
+            f"{seconds:.2f} s to reconstruct all takes (loading aside)"
         )
     reproj = np.concatenate([r["reproj"].ravel() for r in rows["triangulate"]])
     mm = np.array([r["mm_error"] for r in rows["triangulate"]])

@@ -202,6 +202,12 @@ def test_missing_inputs_name_the_paths(tmp_path):
 # ----------------------------------------------------------------------------- accuracy
 
 
+def truth_calibration(cam: dict, path: Path) -> Path:
+    """A calibration file (vtukit.calibrate's format) holding a camera's true K and dist."""
+    path.write_text(yaml.safe_dump({"K": cam["K"], "dist": cam["dist"], "image_size": cam["size"]}))
+    return path
+
+
 def truth_pixels(root: Path, take: str, camera: str):
     cams = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
     rows = list(csv.DictReader((root / f"truth/T01/takes/{take}/pixels_{camera}.csv").open()))
@@ -235,10 +241,7 @@ def test_tiny_study_accuracy(tiny_study, tmp_path, camera):
     from vtukit.track import read_tracks, track_camera
 
     truth, area, cam = truth_pixels(root, "w_map_1", camera)
-    calibration = tmp_path / "cal.yaml"
-    calibration.write_text(
-        yaml.safe_dump({"K": cam["K"], "dist": cam["dist"], "image_size": cam["size"]})
-    )
+    calibration = truth_calibration(cam, tmp_path / "cal.yaml")
     out = tmp_path / "tracks.csv"
     track_camera(
         config,
@@ -457,10 +460,7 @@ def test_cli_track_writes_the_tracks_the_library_writes(tiny_study, tmp_path):
     config_file.write_text(yaml.safe_dump(config))
     take = root / "raw/T01/takes/w_map_1"
     cam = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())["front"]
-    calibration = tmp_path / "cal.yaml"
-    calibration.write_text(
-        yaml.safe_dump({"K": cam["K"], "dist": cam["dist"], "image_size": cam["size"]})
-    )
+    calibration = truth_calibration(cam, tmp_path / "cal.yaml")
     args = ["track", str(take), "--camera", "front", "--calibration", str(calibration)]
     assert main([*args, "--out", str(tmp_path / "cli"), "--config", str(config_file)]) == 0
     library = tmp_path / "library.csv"

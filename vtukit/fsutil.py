@@ -22,20 +22,19 @@ def clear_stale_partials(final: Path) -> None:
             stale.unlink(missing_ok=True)
 
 
-def _partial_sibling(final: Path) -> tuple[int, str]:
-    """A fresh temporary file next to `final` (same file system: the rename is atomic)."""
+def _partial_sibling(final: Path) -> dict[str, str | Path]:
+    """tempfile.mkstemp / mkdtemp arguments for a fresh temporary next to `final` (same file
+    system, so the rename into place is atomic), after clearing a killed attempt's leftovers."""
     final.parent.mkdir(parents=True, exist_ok=True)
     clear_stale_partials(final)
-    return tempfile.mkstemp(prefix=f".{final.name}.", suffix=".partial", dir=final.parent)
+    return {"prefix": f".{final.name}.", "suffix": ".partial", "dir": final.parent}
 
 
 @contextmanager
 def atomic_dir(final: str | Path) -> Iterator[Path]:
     """Yield a temporary sibling directory; on success it replaces `final` in one rename."""
     final = Path(final)
-    final.parent.mkdir(parents=True, exist_ok=True)
-    clear_stale_partials(final)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}.", suffix=".partial", dir=final.parent))
+    tmp = Path(tempfile.mkdtemp(**_partial_sibling(final)))
     try:
         yield tmp
         if final.exists():
@@ -49,7 +48,7 @@ def atomic_dir(final: str | Path) -> Iterator[Path]:
 @contextmanager
 def atomic_file(final: str | Path, mode: str = "w") -> Iterator:
     """Open a temporary sibling of `final` for writing; rename it into place on success."""
-    fd, tmp = _partial_sibling(Path(final))
+    fd, tmp = tempfile.mkstemp(**_partial_sibling(Path(final)))
     try:
         with os.fdopen(fd, mode) as handle:
             yield handle

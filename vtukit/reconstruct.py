@@ -295,13 +295,19 @@ def orthogonal(
     if dome_bases:
         positions = _orthogonal_dome_bases(positions, tracks, depth, layout)
     # each axis's scale from its own camera, before a marker is dropped for another camera
-    trusted = np.stack([front.status[0] == "seen"] * 2 + [depth.status[0] == "seen"], axis=1)
+    trusted = _seen_axes(front.status[0], depth.status[0])
     neutral, completed = complete_neutral(positions[0], trusted, layout, shared_depth=False)
     relative, scale = relative_units(positions, layout, label, neutral=neutral)
     gaps = scale_gaps(positions[0], layout)
     return Reconstruction(
         *_drop_unreferenced(relative, status), scale, scale_gaps=gaps, scale_completed=completed
     )
+
+
+def _seen_axes(xy_status: np.ndarray, z_status: np.ndarray) -> np.ndarray:
+    """(..., n, 3) bool: a `seen` observation behind each axis (x, y from the front camera's
+    status, z from `z_status`), i.e. not missing and not the tracker's filled estimate."""
+    return np.stack([xy_status == "seen"] * 2 + [z_status == "seen"], axis=-1)
 
 
 def depth_view(tracks: dict[str, CameraTracks], layout: MarkerLayout, label: str) -> CameraTracks:
@@ -358,7 +364,7 @@ def _orthogonal_dome_bases(
     if not np.isfinite(scale).any():
         return positions
     origin = _depth_origins(tracks, layout, scale[:, 2])
-    seen = np.stack([tracks[FRONT].status == "seen"] * 2 + [depth.status == "seen"], axis=-1)
+    seen = _seen_axes(tracks[FRONT].status, depth.status)
     sight = {c: np.array(v) for c, v in SIGHT.items()}
     depth_sight = np.array([sight[c] for c in layout.depth_from])  # (n, 3)
     corrected = positions
@@ -380,25 +386,26 @@ def _depth_origins(
     cameras share one origin, that of the first: from the neutral frame's markers seen by both
     cameras (e.g. the centre markers), else from the layout template's neutral z."""
     cameras = layout.depth_cameras
-    origin = dict.fromkeys(cameras, 0.0)
     mine = {c: layout.depth_rows(c) for c in cameras}
+    origin = dict.fromkeys(cameras, 0.0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
+        # every marker's neutral z (mm) as each side camera sees it, at that camera's scale
+        z_mm = {
+            c: DEPTH_SIGN[c] * tracks[c].uv[0, :, 0] * np.nanmean(z_scale[mine[c]]) for c in cameras
+        }
+        reference = cameras[0]
         for camera in cameras[1:]:
-            scale = np.nanmean(z_scale[mine[camera]])
-            both = [j for j in range(layout.n) if tracks[camera].status[0, j] != "missing"]
-            both = [j for j in both if tracks[cameras[0]].status[0, j] != "missing"]
-            ref = [DEPTH_SIGN[cameras[0]] * tracks[cameras[0]].uv[0, j, 0] for j in both]
-            own = [DEPTH_SIGN[camera] * tracks[camera].uv[0, j, 0] for j in both]
-            ref_scale = np.nanmean(z_scale[mine[cameras[0]]])
-            shift = (
-                np.nanmean(np.array(own) * scale - np.array(ref) * ref_scale) if both else np.nan
-            )
+            both = [
+                j
+                for j in range(layout.n)
+                if "missing" not in (tracks[camera].status[0, j], tracks[reference].status[0, j])
+            ]
+            shift = np.nanmean(z_mm[camera][both] - z_mm[reference][both]) if both else np.nan
             if not np.isfinite(shift):  # no shared marker: align both on the template
                 shift = 0.0
-                for c, sign in ((camera, 1.0), (cameras[0], -1.0)):
-                    z = DEPTH_SIGN[c] * tracks[c].uv[0, mine[c], 0] * np.nanmean(z_scale[mine[c]])
-                    shift += sign * np.nanmean(z - layout.neutral_mm[mine[c], 2])
+                for c, sign in ((camera, 1.0), (reference, -1.0)):
+                    shift += sign * np.nanmean(z_mm[c][mine[c]] - layout.neutral_mm[mine[c], 2])
             origin[camera] = float(np.nan_to_num(shift))
     return np.array([origin[c] for c in layout.depth_from])
 
@@ -650,7 +657,7 @@ def triangulate(
     positions = head_frame(points)
     neutral = scale_neutral(positions[0], tracks[FRONT].uv[0], rig.K[FRONT])
     # trusted: z triangulated from seen views only; x, y where the front camera saw the marker
-    trusted = np.stack([tracks[FRONT].status[0] == "seen"] * 2 + [status[0] == "seen"], axis=1)
+    trusted = _seen_axes(tracks[FRONT].status[0], status[0])
     completed_neutral, completed = complete_neutral(neutral, trusted, layout, shared_depth=True)
     relative, scale = relative_units(positions, layout, label, neutral=completed_neutral)
     mm = positions - positions[0]
@@ -686,6 +693,39 @@ def to_motion(
     )
 
 
+def load_take(
+    track_paths: dict[str, str | Path],
+    layout: MarkerLayout,
+    calibrations: dict[str, str | Path] | None = None,
+    stereo_paths: dict[str, str | Path] | None = None,
+) -> tuple[dict[str, CameraTracks], Rig | None]:
+    """The take's tracks, and the rig when calibrations and stereo files are given."""
+    from .calibrate import load_calibration
+    from .stereo import load_stereo
+
+    tracks = {name: load_tracks(path, layout) for name, path in track_paths.items()}
+    if not calibrations or not stereo_paths:
+        return tracks, None
+    K = {name: load_calibration(path)[0] for name, path in calibrations.items()}
+    return tracks, make_rig(K, {side: load_stereo(path) for side, path in stereo_paths.items()})
+
+
+def reconstruct(
+    tracks: dict[str, CameraTracks],
+    layout: MarkerLayout,
+    mode: str,
+    rig: Rig | None = None,
+    label: str = "take",
+    dome_bases: bool = True,
+) -> Reconstruction:
+    """Reconstruct loaded tracks in `mode` (triangulate needs the rig)."""
+    if mode == "orthogonal":
+        return orthogonal(tracks, layout, label, dome_bases)
+    if rig is None:
+        raise ReconstructionError(f"{label}: triangulate mode needs calibrations and stereo files")
+    return triangulate(tracks, layout, rig, label, dome_bases)
+
+
 def reconstruct_take(
     track_paths: dict[str, str | Path],
     layout: MarkerLayout,
@@ -697,17 +737,10 @@ def reconstruct_take(
 ) -> Reconstruction:
     """Load the take's tracks (and, to triangulate, the calibrations and stereo files) and
     reconstruct it in `mode` (dome_bases: see orthogonal and triangulate)."""
-    from .calibrate import load_calibration
-    from .stereo import load_stereo
-
-    tracks = {name: load_tracks(path, layout) for name, path in track_paths.items()}
     if mode == "orthogonal":
-        return orthogonal(tracks, layout, label, dome_bases)
-    if not calibrations or not stereo_paths:
-        raise ReconstructionError(f"{label}: triangulate mode needs calibrations and stereo files")
-    K = {name: load_calibration(path)[0] for name, path in calibrations.items()}
-    rig = make_rig(K, {side: load_stereo(path) for side, path in stereo_paths.items()})
-    return triangulate(tracks, layout, rig, label, dome_bases)
+        calibrations = stereo_paths = None  # not read: orthogonal mode needs none
+    tracks, rig = load_take(track_paths, layout, calibrations, stereo_paths)
+    return reconstruct(tracks, layout, mode, rig, label, dome_bases)
 
 
 def write_take(

@@ -683,7 +683,8 @@ class FaceScene:
         Computed over the face's bounding box only; the rest is background."""
         app = self.appearance
         image = self._backdrop(camera.size).copy()
-        x, y, w, h = cv2.boundingRect((raster.ids >= 0).view(np.uint8))
+        drawn = (raster.ids >= 0).view(np.uint8)
+        x, y, w, h = cv2.boundingRect(drawn)
         if w == 0 or h == 0:
             return image
         box = (slice(y, y + h), slice(x, x + w))
@@ -704,8 +705,7 @@ class FaceScene:
             face[lips] = colour * shade[lips, None]
         mouth = np.flatnonzero(material == _MOUTH)
         face[mouth] = _tint(shade[mouth], _colour(app, "mouth_bgr"))
-        drawn = (raster.ids[box] >= 0).view(np.uint8)
-        cv2.copyTo(face.reshape(h, w, 3), drawn, image[box])  # 3x a boolean-mask store
+        cv2.copyTo(face.reshape(h, w, 3), drawn[box], image[box])  # 3x a boolean-mask store
         return image
 
     def _backdrop(self, size: tuple[int, int]) -> np.ndarray:
