@@ -14,9 +14,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from vtukit.calibrate import calibrate_folder, calibration_options
-from vtukit.config import load_config
-from vtukit.simulate import simulate_calibration
+from vtukit.capture.calibrate import calibrate_folder, calibration_options
+from vtukit.core.config import load_config
+from vtukit.sim.simulate import simulate_calibration
 
 
 def _paths(config: dict, participant: str, root: Path | None) -> tuple[Path, Path]:

@@ -24,13 +24,13 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from vtukit.blobs import BlobParams, FrameChain  # noqa: E402
-from vtukit.calibrate import load_calibration  # noqa: E402
-from vtukit.config import load_config, resolve  # noqa: E402
-from vtukit.frames import camera_source, iter_frames, list_frames  # noqa: E402
-from vtukit.layout import load_layout  # noqa: E402
-from vtukit.threshold import Undistorter, hsv_range  # noqa: E402
-from vtukit.track import Tracker, TrackParams, camera_template  # noqa: E402
+from vtukit.capture.blobs import BlobParams, FrameChain  # noqa: E402
+from vtukit.capture.calibrate import load_calibration  # noqa: E402
+from vtukit.capture.frames import camera_source, iter_frames, list_frames  # noqa: E402
+from vtukit.capture.threshold import Undistorter, hsv_range  # noqa: E402
+from vtukit.capture.tracker import Tracker, TrackParams, camera_template  # noqa: E402
+from vtukit.core.config import load_config, resolve  # noqa: E402
+from vtukit.core.layout import load_layout  # noqa: E402
 
 
 def undistorter_for(camera: str, calibration: Path | None, config: dict, participant: str):
@@ -38,7 +38,7 @@ def undistorter_for(camera: str, calibration: Path | None, config: dict, partici
         return Undistorter(*load_calibration(calibration / f"{camera}.yaml"))
     if calibration is not None:  # the simulator's truth cameras.yaml
         return Undistorter.from_dict(yaml.safe_load(calibration.read_text())[camera])
-    from vtukit.simulate import session
+    from vtukit.sim.simulate import session
 
     c = session(config, participant).cameras[camera]
     return Undistorter(c.K, c.dist, c.size)

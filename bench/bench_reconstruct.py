@@ -29,26 +29,25 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from vtukit.config import load_config, resolve
-from vtukit.layout import load_layout
-from vtukit.reconstruct import (
-    FRONT,
-    divisor,
-    load_take,
-    make_rig,
-    read_truth,
-    reconstruct,
-    rom_rmse_percent,
-    tracks_from_truth_pixels,
-)
-from vtukit.stereo import (
+from vtukit.capture.stereo import (
     Intrinsics,
     load_stereo,
-    pose_error,
     stereo_calibrate,
     stereo_options,
-    true_relative_pose,
     write_stereo,
+)
+from vtukit.core.config import load_config, resolve
+from vtukit.core.layout import load_layout
+from vtukit.motion3d.camera_tracks import FRONT
+from vtukit.motion3d.neutral import divisor
+from vtukit.motion3d.reconstruct import load_take, reconstruct
+from vtukit.motion3d.triangulate import make_rig
+from vtukit.sim.truth import (
+    pose_error,
+    read_truth,
+    rom_rmse_percent,
+    tracks_from_truth_pixels,
+    true_relative_pose,
 )
 
 MODES = ("orthogonal", "triangulate")

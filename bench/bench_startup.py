@@ -15,17 +15,17 @@ import sys
 
 FLOOR = "numpy, cv2, yaml"
 STAGES = {  # rule(s) -> the module its script imports
-    "simulate_calibration, simulate_take": "vtukit.simulate",
-    "calibrate": "vtukit.calibrate",
-    "stereo": "vtukit.stereo",
-    "track": "vtukit.track",
-    "qc_take": "vtukit.qc",
-    "reconstruct": "vtukit.reconstruct",
-    "segment": "vtukit.segment",
-    "speaker_bank, loso_bank, merged_bank": "vtukit.bank",
+    "simulate_calibration, simulate_take": "vtukit.sim.simulate",
+    "calibrate": "vtukit.capture.calibrate",
+    "stereo": "vtukit.capture.stereo",
+    "track": "vtukit.capture.track",
+    "qc_take": "vtukit.capture.qc",
+    "reconstruct": "vtukit.motion3d.reconstruct",
+    "segment": "vtukit.vtu.segment",
+    "speaker_bank, loso_bank, merged_bank": "vtukit.vtu.bank",
 }
 # what a track job imports on its first non-obvious assignment (side cameras, merged markers)
-LAZY = {"track + scipy.optimize": "vtukit.track, scipy.optimize"}
+LAZY = {"track + scipy.optimize": "vtukit.capture.track, scipy.optimize"}
 
 
 def import_seconds(modules: str) -> float:

@@ -36,9 +36,11 @@ import yaml
 PROJECT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(PROJECT))
 
-from vtukit.config import load_config  # noqa: E402
-from vtukit.layout import load_layout  # noqa: E402
-from vtukit.track import camera_template, read_tracks, track_camera  # noqa: E402
+from vtukit.capture.track import track_camera  # noqa: E402
+from vtukit.capture.tracker import camera_template  # noqa: E402
+from vtukit.capture.tracks import read_tracks  # noqa: E402
+from vtukit.core.config import load_config  # noqa: E402
+from vtukit.core.layout import load_layout  # noqa: E402
 
 DEMO = PROJECT / "results" / "demo"
 CAMERAS = ("front", "left", "right")

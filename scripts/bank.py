@@ -1,7 +1,7 @@
-"""Rules speaker_bank, merged_bank, loso_bank: thin entry point (logic in vtukit.bank)."""
+"""Rules speaker_bank, merged_bank, loso_bank: thin entry point (logic in vtukit.vtu.bank)."""
 
-from vtukit.bank import build_speaker_bank, merge_banks, read_bank, write_bank
-from vtukit.logs import job_log
+from vtukit.core.logs import job_log
+from vtukit.vtu.bank import build_speaker_bank, merge_banks, read_bank, write_bank
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:

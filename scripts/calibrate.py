@@ -1,9 +1,9 @@
-"""Rule calibrate: thin entry point (logic in vtukit.calibrate)."""
+"""Rule calibrate: thin entry point (logic in vtukit.capture.calibrate)."""
 
 from pathlib import Path
 
-from vtukit.calibrate import calibrate_folder, calibration_options, write_calibration
-from vtukit.logs import job_log
+from vtukit.capture.calibrate import calibrate_folder, calibration_options, write_calibration
+from vtukit.core.logs import job_log
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:

@@ -1,9 +1,9 @@
-"""Rule qc_take: thin entry point (logic in vtukit.qc)."""
+"""Rule qc_take: thin entry point (logic in vtukit.capture.qc)."""
 
 from pathlib import Path
 
-from vtukit.logs import job_log
-from vtukit.qc import summarise_take
+from vtukit.capture.qc import summarise_take
+from vtukit.core.logs import job_log
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]):

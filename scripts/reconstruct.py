@@ -1,7 +1,7 @@
-"""Rule reconstruct: thin entry point (logic in vtukit.reconstruct)."""
+"""Rule reconstruct: thin entry point (logic in vtukit.motion3d.reconstruct)."""
 
-from vtukit.logs import job_log
-from vtukit.reconstruct import write_take
+from vtukit.core.logs import job_log
+from vtukit.motion3d.reconstruct import write_take
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:

@@ -1,8 +1,8 @@
-"""Rule segment: thin entry point (logic in vtukit.segment)."""
+"""Rule segment: thin entry point (logic in vtukit.vtu.segment)."""
 
-from vtukit.logs import job_log
-from vtukit.segment import segment_participant
-from vtukit.study import viseme_map
+from vtukit.core.logs import job_log
+from vtukit.speech.study import viseme_map
+from vtukit.vtu.segment import segment_participant
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:

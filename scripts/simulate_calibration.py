@@ -1,9 +1,9 @@
-"""Rule simulate_calibration: thin entry point (logic in vtukit.simulate)."""
+"""Rule simulate_calibration: thin entry point (logic in vtukit.sim.simulate)."""
 
 from pathlib import Path
 
-from vtukit.logs import job_log
-from vtukit.simulate import simulate_calibration, write_participant_yaml
+from vtukit.core.logs import job_log
+from vtukit.sim.simulate import simulate_calibration, write_participant_yaml
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]):

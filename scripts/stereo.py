@@ -1,9 +1,9 @@
-"""Rule stereo: thin entry point (logic in vtukit.stereo)."""
+"""Rule stereo: thin entry point (logic in vtukit.capture.stereo)."""
 
 from pathlib import Path
 
-from vtukit.logs import job_log
-from vtukit.stereo import Intrinsics, stereo_calibrate, stereo_options, write_stereo
+from vtukit.capture.stereo import Intrinsics, stereo_calibrate, stereo_options, write_stereo
+from vtukit.core.logs import job_log
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:

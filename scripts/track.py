@@ -1,9 +1,9 @@
-"""Rule track: thin entry point (logic in vtukit.track)."""
+"""Rule track: thin entry point (logic in vtukit.capture.track)."""
 
 from pathlib import Path
 
-from vtukit.logs import job_log
-from vtukit.track import track_camera
+from vtukit.capture.track import track_camera
+from vtukit.core.logs import job_log
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]):

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from vtukit.config import PROJECT_DIR, validate_config
+from vtukit.core.config import PROJECT_DIR, validate_config
 
 TINY = PROJECT_DIR / "tests" / "data" / "tiny.yaml"
 
@@ -22,8 +22,8 @@ def tiny_config(**simulate) -> dict:
 @pytest.fixture(scope="session")
 def tiny_study(tmp_path_factory) -> tuple[dict, Path]:
     """The tiny study's calibration and its direct take of "map", simulated with the library."""
-    from vtukit.simulate import simulate_calibration, simulate_take
-    from vtukit.study import take_spec
+    from vtukit.sim.simulate import simulate_calibration, simulate_take
+    from vtukit.speech.study import take_spec
 
     root = tmp_path_factory.mktemp("tiny")
     config = tiny_config()

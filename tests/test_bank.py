@@ -10,7 +10,11 @@ import numpy as np
 import pytest
 import yaml
 
-from vtukit.bank import (
+from vtukit.core.config import PROJECT_DIR
+from vtukit.core.motionxml import Motion, XsdError, write_motion
+from vtukit.speech.capture_script import script_transitions
+from vtukit.speech.study import script_entries, viseme_map
+from vtukit.vtu.bank import (
     LOST_TO_QC,
     NOT_IN_SCRIPT,
     NOT_RECORDED,
@@ -27,10 +31,6 @@ from vtukit.bank import (
     speaker_banks,
     write_bank,
 )
-from vtukit.config import PROJECT_DIR
-from vtukit.script import script_transitions
-from vtukit.study import script_entries, viseme_map
-from vtukit.xmlio import Motion, XsdError, write_motion
 
 from .conftest import TINY, snakemake_bin, tiny_config
 
@@ -230,7 +230,7 @@ def workflow_snakefile(tmp_path: Path) -> Path:
     text = text.replace(
         "        track_outputs(),", "        track_outputs(),\n        bank_targets(config),"
     )
-    header = "from vtukit.bank import bank_targets\n"
+    header = "from vtukit.vtu.bank import bank_targets\n"
     path = tmp_path / "Snakefile"
     path.write_text(header + text)
     return path

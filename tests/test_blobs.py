@@ -9,9 +9,9 @@ import cv2
 import numpy as np
 import pytest
 
-from vtukit.blobs import BlobParams, FrameChain, detect_blobs, process_frame
-from vtukit.frames import iter_frames
-from vtukit.threshold import HsvRange, Undistorter, hsv_range
+from vtukit.capture.blobs import BlobParams, FrameChain, detect_blobs, process_frame
+from vtukit.capture.frames import iter_frames
+from vtukit.capture.threshold import HsvRange, Undistorter, hsv_range
 
 HSV = HsvRange((89, 90, 40), (160, 255, 255))
 
@@ -98,8 +98,8 @@ def _check(errors: np.ndarray, total: int, tolerance_px: float = 0.25) -> None:
 @pytest.fixture(scope="module")
 def tiny_take(tmp_path_factory):
     """The tiny study's (320x240) take of "map", all cameras; the take alone, no calibration."""
-    from vtukit.simulate import session, simulate_take
-    from vtukit.study import take_spec
+    from vtukit.sim.simulate import session, simulate_take
+    from vtukit.speech.study import take_spec
 
     from .conftest import tiny_config
 
@@ -124,9 +124,9 @@ def test_tiny_study_centroids_match_truth(tiny_take):
 @pytest.fixture(scope="module")
 def demo_take(tmp_path_factory):
     """A short take at the demo resolution (640x480), front and left cameras."""
-    from vtukit.config import load_config
-    from vtukit.simulate import session, simulate_take
-    from vtukit.study import take_spec
+    from vtukit.core.config import load_config
+    from vtukit.sim.simulate import session, simulate_take
+    from vtukit.speech.study import take_spec
 
     root = tmp_path_factory.mktemp("demo640")
     config = load_config("config/config.yaml")

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from vtukit.calibrate import (
+from vtukit.capture.calibrate import (
     CalibrationError,
     add_cli,
     calibrate_folder,
@@ -19,7 +19,7 @@ from vtukit.calibrate import (
     read_gray,
     write_calibration,
 )
-from vtukit.frames import list_frames, write_frame
+from vtukit.capture.frames import list_frames, write_frame
 
 CAMERAS = ("front", "left", "right")
 
@@ -63,8 +63,8 @@ def test_intrinsics_agree_with_truth_within_the_fits_own_uncertainty(tiny_study,
 @pytest.fixture(scope="module")
 def demo_resolution(tmp_path_factory):
     """A demo participant's (640x480) front and left chessboard views, calibrated."""
-    from vtukit.config import load_config
-    from vtukit.simulate import simulate_calibration
+    from vtukit.core.config import load_config
+    from vtukit.sim.simulate import simulate_calibration
 
     root = tmp_path_factory.mktemp("calib640")
     config = load_config("config/config.yaml")

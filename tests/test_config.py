@@ -7,7 +7,7 @@ import copy
 import pytest
 import yaml
 
-from vtukit.config import PROJECT_DIR, ConfigError, load_config, validate_config
+from vtukit.core.config import PROJECT_DIR, ConfigError, load_config, validate_config
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 import pytest
 
-from vtukit.frames import (
+from vtukit.capture.frames import (
     FrameError,
     camera_source,
     iter_frames,

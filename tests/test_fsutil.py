@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from vtukit.fsutil import atomic_dir, atomic_file
+from vtukit.core.fsutil import atomic_dir, atomic_file
 
 
 def test_a_failed_write_leaves_neither_the_file_nor_its_temporary(tmp_path):

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import yaml
 
-from vtukit.layout import load_layout
-from vtukit.optics import AIM_POINT_MM, Camera, build_rig
+from vtukit.core.layout import load_layout
+from vtukit.sim.optics import AIM_POINT_MM, Camera, build_rig
 
 LAYOUT = Path(__file__).resolve().parents[1] / "config" / "markers.yaml"
 STRONG_LENSES = [

@@ -7,8 +7,8 @@ import json
 import numpy as np
 import yaml
 
-from vtukit.qc import ContactSheet, FrameLog, draw_overlay, marker_colours, summarise_take
-from vtukit.track import FrameResult
+from vtukit.capture.qc import ContactSheet, FrameLog, draw_overlay, marker_colours, summarise_take
+from vtukit.capture.tracks import FrameResult
 
 
 def test_colours_run_red_to_violet_then_white_then_black():

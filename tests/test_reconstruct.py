@@ -13,35 +13,36 @@ import numpy as np
 import pytest
 import yaml
 
-from vtukit.config import resolve
-from vtukit.layout import load_layout
-from vtukit.reconstruct import (
-    HALF_DISC_CENTROID,
+from vtukit.capture.stereo import write_stereo
+from vtukit.capture.tracks import CSV_HEADER
+from vtukit.core.config import resolve
+from vtukit.core.layout import load_layout
+from vtukit.core.lipscale import lip_scale
+from vtukit.core.motionxml import read_motion
+from vtukit.motion3d.camera_tracks import (
     CameraTracks,
     Reconstruction,
     ReconstructionError,
-    complete_neutral,
-    dome_offset_mm,
-    lip_scale_nan,
     load_tracks,
-    make_rig,
-    marker_normals,
+)
+from vtukit.motion3d.dome import HALF_DISC_CENTROID, dome_offset_mm, marker_normals
+from vtukit.motion3d.neutral import complete_neutral, lip_scale_nan
+from vtukit.motion3d.orthogonal import orthogonal
+from vtukit.motion3d.reconstruct import (
     motion_targets,
-    orthogonal,
-    read_truth,
     reconstruct_options,
     reconstruct_take,
-    rom_rmse_percent,
     summary,
-    tracks_from_truth_pixels,
-    triangulate,
     write_take,
 )
-from vtukit.render import FaceScene
-from vtukit.stereo import true_relative_pose, write_stereo
-from vtukit.track import CSV_HEADER
-from vtukit.units import lip_scale
-from vtukit.xmlio import read_motion
+from vtukit.motion3d.triangulate import make_rig, triangulate
+from vtukit.sim.render import FaceScene
+from vtukit.sim.truth import (
+    read_truth,
+    rom_rmse_percent,
+    tracks_from_truth_pixels,
+    true_relative_pose,
+)
 
 TAKE = "w_map_1"
 CAMERAS = ("front", "left", "right")

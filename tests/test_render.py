@@ -10,9 +10,9 @@ import cv2
 import numpy as np
 import pytest
 
-from vtukit.layout import MarkerLayout, load_layout
-from vtukit.optics import Camera, build_rig
-from vtukit.render import (
+from vtukit.core.layout import MarkerLayout, load_layout
+from vtukit.sim.optics import Camera, build_rig
+from vtukit.sim.render import (
     BLURRED_VIEW_SIGMA_PX,
     MAX_BOARD_TILT_DEG,
     MIN_VISIBLE_AREA_PX,

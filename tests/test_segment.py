@@ -7,16 +7,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from vtukit.segment import (
+from vtukit.core.motionxml import Motion, read_motion, write_motion
+from vtukit.speech.study import viseme_map
+from vtukit.speech.textgrid import TextGridError
+from vtukit.vtu.segment import (
     Cut,
     SegmentError,
     find_alignment,
     segment_participant,
     take_cuts,
 )
-from vtukit.study import viseme_map
-from vtukit.textgrid import TextGridError
-from vtukit.xmlio import Motion, read_motion, write_motion
 
 from .conftest import tiny_config
 

@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 import yaml
 
-from vtukit.layout import load_layout
-from vtukit.simulate import rng_for, simulate_take
-from vtukit.study import planned_takes, take_spec
-from vtukit.textgrid import read_textgrid
-from vtukit.visemes import load_map
+from vtukit.core.layout import load_layout
+from vtukit.sim.simulate import rng_for, simulate_take
+from vtukit.speech.study import planned_takes, take_spec
+from vtukit.speech.textgrid import read_textgrid
+from vtukit.speech.visemes import load_map
 
 from .conftest import tiny_config
 
@@ -173,7 +173,7 @@ def test_truth_units_are_lip_relative(tiny_study):
 
 
 def test_demo_plan_covers_the_direct_words():
-    from vtukit.config import load_config
+    from vtukit.core.config import load_config
 
     config = load_config("config/config.yaml")
     specs = planned_takes(config)

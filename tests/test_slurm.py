@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from vtukit.config import PROJECT_DIR
+from vtukit.core.config import PROJECT_DIR
 
 from .workflow_runs import (
     differing_files,

@@ -9,18 +9,17 @@ import numpy as np
 import pytest
 import yaml
 
-from vtukit.calibrate import calibrate_folder, calibration_options, write_calibration
-from vtukit.optics import Camera
-from vtukit.stereo import (
+from vtukit.capture.calibrate import calibrate_folder, calibration_options, write_calibration
+from vtukit.capture.stereo import (
     Intrinsics,
     StereoError,
     load_stereo,
-    pose_error,
     stereo_calibrate,
-    true_relative_pose,
     upright_order,
     write_stereo,
 )
+from vtukit.sim.optics import Camera
+from vtukit.sim.truth import pose_error, true_relative_pose
 
 
 @pytest.fixture(scope="module")

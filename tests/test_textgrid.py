@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from vtukit.textgrid import (
+from vtukit.speech.textgrid import (
     Interval,
     TextGridError,
     format_textgrid,

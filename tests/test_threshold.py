@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from vtukit.threshold import (
+from vtukit.capture.threshold import (
     HsvRange,
     MaskWriter,
     Undistorter,

@@ -11,24 +11,20 @@ import numpy as np
 import pytest
 import yaml
 
-from vtukit.config import PROJECT_DIR
-from vtukit.layout import load_layout
-from vtukit.track import (
-    FILLED,
-    MISSING,
-    SEEN,
+from vtukit.capture.track import missing_inputs, track_stream
+from vtukit.capture.tracker import (
     GapFiller,
     Tracker,
     TrackError,
     TrackParams,
     blob_extent,
     camera_template,
-    csv_rows,
-    missing_inputs,
     seed,
     sort_rule,
-    track_stream,
 )
+from vtukit.capture.tracks import FILLED, MISSING, SEEN, csv_rows
+from vtukit.core.config import PROJECT_DIR
+from vtukit.core.layout import load_layout
 
 LAYOUT = load_layout(PROJECT_DIR / "config" / "markers.yaml")
 
@@ -203,7 +199,7 @@ def test_missing_inputs_name_the_paths(tmp_path):
 
 
 def truth_calibration(cam: dict, path: Path) -> Path:
-    """A calibration file (vtukit.calibrate's format) holding a camera's true K and dist."""
+    """A calibration file (vtukit.capture.calibrate's format) holding a camera's true K and dist."""
     path.write_text(yaml.safe_dump({"K": cam["K"], "dist": cam["dist"], "image_size": cam["size"]}))
     return path
 
@@ -238,7 +234,8 @@ def separated(uv: np.ndarray, area: np.ndarray) -> np.ndarray:
 @pytest.mark.parametrize("camera", ["front", "left", "right"])
 def test_tiny_study_accuracy(tiny_study, tmp_path, camera):
     config, root = tiny_study
-    from vtukit.track import read_tracks, track_camera
+    from vtukit.capture.track import track_camera
+    from vtukit.capture.tracks import read_tracks
 
     truth, area, cam = truth_pixels(root, "w_map_1", camera)
     calibration = truth_calibration(cam, tmp_path / "cal.yaml")
@@ -358,7 +355,7 @@ def test_merged_mode_is_validated():
 
 def test_assignment_prefers_one_near_match_to_two_far_ones():
     """A (a merged member, say) must not take B's blob and push B onto a stray blob."""
-    from vtukit.track import assign
+    from vtukit.capture.tracker import assign
 
     pred = np.array([[0.0, 0.0], [30.0, 0.0]])
     uv = np.array([[29.0, 0.0], [65.0, 0.0]])
@@ -373,7 +370,7 @@ def test_assignment_is_the_optimal_one_whether_obvious_or_not(gate):
     more or fewer blobs than markers."""
     from scipy.optimize import linear_sum_assignment
 
-    from vtukit.track import _FAR, _obvious_assignment, assign
+    from vtukit.capture.tracker import _FAR, _obvious_assignment, assign
 
     def by_lsap(pred, uv):
         d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
@@ -452,8 +449,8 @@ def test_a_neighbour_touching_a_merged_pair_joins_it_and_parts_without_a_swap():
 
 def test_cli_track_writes_the_tracks_the_library_writes(tiny_study, tmp_path):
     """`vtu track TAKE --camera C --calibration CAL --out DIR` is the stage outside Snakemake."""
+    from vtukit.capture.track import track_camera
     from vtukit.cli import main
-    from vtukit.track import track_camera
 
     config, root = tiny_study
     config_file = tmp_path / "config.yaml"

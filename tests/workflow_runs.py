@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import yaml
 
-from vtukit.config import PROJECT_DIR
+from vtukit.core.config import PROJECT_DIR
 
 from .conftest import TINY, snakemake_bin
 

@@ -6,12 +6,12 @@ import argparse
 import sys
 from pathlib import Path
 
-from .config import ConfigError, load_config
+from vtukit.core.config import ConfigError, load_config
 
 
 def _simulate(args: argparse.Namespace) -> int:
-    from .simulate import simulate_calibration, simulate_take, write_participant_yaml
-    from .study import participant_takes, take_spec
+    from vtukit.sim.simulate import simulate_calibration, simulate_take, write_participant_yaml
+    from vtukit.speech.study import participant_takes, take_spec
 
     config = load_config(args.config)
     config["simulate"]["enabled"] = True
@@ -31,7 +31,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _plan(args: argparse.Namespace) -> int:
-    from .study import participant_takes, take_spec
+    from vtukit.speech.study import participant_takes, take_spec
 
     config = load_config(args.config)
     for p in config["participants"]:
@@ -43,7 +43,7 @@ def _plan(args: argparse.Namespace) -> int:
 
 
 def _track(args: argparse.Namespace) -> int:
-    from .track import track_camera
+    from vtukit.capture.track import track_camera
 
     config = load_config(args.config)
     out = args.out / args.camera
@@ -60,7 +60,7 @@ def _track(args: argparse.Namespace) -> int:
 
 
 def _qc(args: argparse.Namespace) -> int:
-    from .qc import summarise_take
+    from vtukit.capture.qc import summarise_take
 
     # results/<p>/qc/<take>/<camera>/track.json, or `vtu track --out`: <out>/<camera>/qc/...
     found = {}
@@ -111,7 +111,7 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--config", type=Path, default=Path("config/config.yaml"))
     plan.set_defaults(func=_plan)
 
-    from .calibrate import add_cli as add_calibrate_cli
+    from vtukit.capture.calibrate import add_cli as add_calibrate_cli
 
     add_calibrate_cli(sub)
     _add_track_cli(sub)

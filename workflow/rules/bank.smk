@@ -1,8 +1,8 @@
-# Issue 4: speaker banks, the merged bank and leave-one-speaker-out banks (logic in vtukit.bank).
+# Issue 4: speaker banks, the merged bank and leave-one-speaker-out banks (logic in vtukit.vtu.bank).
 # merged/loso read only the speaker banks, so a new participant reruns its own chain and these.
 
 
-from vtukit.bank import MERGED_BANK, bank_settings, speaker_banks
+from vtukit.vtu.bank import MERGED_BANK, bank_settings, speaker_banks
 
 
 rule speaker_bank:

@@ -4,11 +4,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(workflow.basedir)))
 
-from vtukit.config import ID_PATTERN
-from vtukit.study import participant_takes, take_spec
-from vtukit.track import missing_inputs
-from vtukit.reconstruct import motion_targets
-from vtukit.bank import bank_targets
+from vtukit.core.config import ID_PATTERN
+from vtukit.speech.study import participant_takes, take_spec
+from vtukit.capture.track import missing_inputs
+from vtukit.motion3d.reconstruct import motion_targets
+from vtukit.vtu.bank import bank_targets
 
 DATA = config["data_dir"]
 TRUTH = config["truth_dir"]

@@ -1,6 +1,6 @@
-# Issue 4, A: stereo extrinsics per camera pair, and 3D reconstruction per take (vtukit.stereo,
-# vtukit.reconstruct). Mode from config `reconstruct: {mode: orthogonal | triangulate}`.
-from vtukit.reconstruct import reconstruct_options, stereo_inputs
+# Issue 4, A: stereo extrinsics per camera pair, and 3D reconstruction per take (vtukit.capture.stereo,
+# vtukit.motion3d.reconstruct). Mode from config `reconstruct: {mode: orthogonal | triangulate}`.
+from vtukit.motion3d.reconstruct import reconstruct_options, stereo_inputs
 
 RECONSTRUCT = reconstruct_options(config)
 

@@ -1,8 +1,8 @@
-# Issue 4: cut each participant's takes into Viseme Transition Units (logic in vtukit.segment).
+# Issue 4: cut each participant's takes into Viseme Transition Units (logic in vtukit.vtu.segment).
 # One job per participant: the set of VTU files is only known once the alignments are read.
 
 
-from vtukit.segment import segment_inputs
+from vtukit.vtu.segment import segment_inputs
 
 
 rule segment:

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .layout import MarkerLayout
+from vtukit.core.layout import MarkerLayout
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ import cv2
 import numpy as np
 import yaml
 
-from .fsutil import atomic_file
+from vtukit.core.fsutil import atomic_file
 
 OPEN_KERNEL = cv2.getStructuringElement(cv2.MORPH_RECT, (3, 3))
 # undistortPoints' default stops after 5 iterations, which leaves up to ~0.1 px with the

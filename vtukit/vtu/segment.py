@@ -21,11 +21,11 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from . import textgrid
-from .fsutil import atomic_dir
-from .study import participant_takes
-from .visemes import UnknownPhoneError, VisemeMap, normalise_phone
-from .xmlio import Motion, read_motion, write_motion
+from vtukit.core.fsutil import atomic_dir
+from vtukit.core.motionxml import Motion, read_motion, write_motion
+from vtukit.speech import textgrid
+from vtukit.speech.study import participant_takes
+from vtukit.speech.visemes import UnknownPhoneError, VisemeMap, normalise_phone
 
 PHONE_TIER = "phones"
 ALIGNMENT_NAMES = ("alignment.TextGrid", "alignment.yaml")

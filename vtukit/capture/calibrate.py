@@ -15,8 +15,8 @@ when such a view is further blurred by a Gaussian of sigma ~1.3 px (measured on 
 and 640x480 boards). The window is 0.35 of a square wide on each side, so strong blur saturates
 the measure near 2.6 px - still well above the threshold.
 
-Images are read by vtukit.frames.read_frame (PNG/JPEG through OpenCV; TIFF, EXR and DPX through
-OpenImageIO, scaled to 8 bits as documented there), then cv2.COLOR_BGR2GRAY.
+Images are read by vtukit.capture.frames.read_frame (PNG/JPEG through OpenCV; TIFF, EXR and DPX
+through OpenImageIO, scaled to 8 bits as documented there), then cv2.COLOR_BGR2GRAY.
 
 The distortion model is OpenCV's five coefficients (k1, k2, p1, p2, k3). Output floats are rounded
 so that the same views give a byte-identical YAML file.
@@ -37,8 +37,8 @@ import cv2
 import numpy as np
 import yaml
 
-from .frames import FrameError, list_frames, read_frame
-from .fsutil import write_yaml
+from vtukit.capture.frames import FrameError, list_frames, read_frame
+from vtukit.core.fsutil import write_yaml
 
 FIND_FLAGS = cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE
 SUBPIX_CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 50, 1e-4)
@@ -83,7 +83,7 @@ def parse_board(text: str) -> tuple[int, int]:
 
 
 def read_gray(path: str | Path) -> np.ndarray:
-    """An image file as 8-bit grey, through vtukit.frames.read_frame; FrameError if unreadable."""
+    """An image file as 8-bit grey, through frames.read_frame; FrameError if unreadable."""
     return cv2.cvtColor(read_frame(Path(path)), cv2.COLOR_BGR2GRAY)
 
 

@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from vtukit.layout import load_layout
-from vtukit.motion import (
+from vtukit.core.layout import load_layout
+from vtukit.sim.articulation import (
     COMPRESSION_MM,
     PARAMS,
     Segment,

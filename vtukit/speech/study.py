@@ -7,9 +7,9 @@ from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 
-from .config import ConfigError, resolve
-from .script import covering_takes, load_script, pronounce
-from .visemes import load_map
+from vtukit.core.config import ConfigError, resolve
+from vtukit.speech.capture_script import covering_takes, load_script, pronounce
+from vtukit.speech.visemes import load_map
 
 
 @dataclass(frozen=True)

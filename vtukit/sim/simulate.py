@@ -27,16 +27,16 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from .config import resolve
-from .frames import write_frame
-from .fsutil import atomic_dir, write_yaml
-from .layout import MarkerLayout, load_layout
-from .motion import Speaker, articulate, make_speaker, plan_timing
-from .optics import Camera, build_rig
-from .render import FaceScene, board_corners_px, chessboard_poses, render_chessboard
-from .study import TakeSpec
-from .textgrid import write_textgrid
-from .units import lip_scale, to_lip_relative
+from vtukit.capture.frames import write_frame
+from vtukit.core.config import resolve
+from vtukit.core.fsutil import atomic_dir, write_yaml
+from vtukit.core.layout import MarkerLayout, load_layout
+from vtukit.core.lipscale import lip_scale, to_lip_relative
+from vtukit.sim.articulation import Speaker, articulate, make_speaker, plan_timing
+from vtukit.sim.optics import Camera, build_rig
+from vtukit.sim.render import FaceScene, board_corners_px, chessboard_poses, render_chessboard
+from vtukit.speech.study import TakeSpec
+from vtukit.speech.textgrid import write_textgrid
 
 EXTRINSIC_PAIRS = (("front", "left"), ("front", "right"))
 

@@ -24,9 +24,9 @@ import cv2
 import numpy as np
 import yaml
 
-from .calibrate import Board, find_corners, load_calibration, read_gray
-from .frames import FrameError, list_frames
-from .fsutil import write_yaml
+from vtukit.capture.calibrate import Board, find_corners, load_calibration, read_gray
+from vtukit.capture.frames import FrameError, list_frames
+from vtukit.core.fsutil import write_yaml
 
 STEREO_CRITERIA = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-9)
 DEFAULT_OUTLIER_FACTOR = 3.0
@@ -190,31 +190,9 @@ def load_stereo(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(f"{path}: not a stereo calibration file ({exc!r})") from exc
 
 
-def true_relative_pose(cameras_yaml: str | Path, a: str, b: str) -> tuple[np.ndarray, np.ndarray]:
-    """Truth (R, T) from the simulator's cameras.yaml (world->camera rvec/tvec per camera)."""
-    data = yaml.safe_load(Path(cameras_yaml).read_text())
-    Ra = cv2.Rodrigues(np.array(data[a]["rvec"], float))[0]
-    Rb = cv2.Rodrigues(np.array(data[b]["rvec"], float))[0]
-    ta, tb = np.array(data[a]["tvec"], float), np.array(data[b]["tvec"], float)
-    R = Rb @ Ra.T
-    return R, tb - R @ ta
-
-
-def pose_error(R: np.ndarray, T: np.ndarray, R_true: np.ndarray, T_true: np.ndarray) -> dict:
-    """Rotation error (deg, angle of R R_true^T) and translation error (mm and % of baseline)."""
-    cos = (np.trace(R @ R_true.T) - 1.0) / 2.0
-    angle = float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
-    t_err = float(np.linalg.norm(T - T_true))
-    return {
-        "rotation_deg": angle,
-        "translation_mm": t_err,
-        "translation_pct": 100.0 * t_err / float(np.linalg.norm(T_true)),
-    }
-
-
 def stereo_options(section: dict[str, Any]) -> dict[str, Any]:
     """stereo_calibrate keyword arguments from config["calibration"]."""
-    from .calibrate import parse_board
+    from vtukit.capture.calibrate import parse_board
 
     return {
         "board": parse_board(str(section.get("board", "9x6"))),

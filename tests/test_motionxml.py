@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from lxml import etree
 
-from vtukit.xmlio import (
+from vtukit.core.motionxml import (
     HostileXmlError,
     Motion,
     XmlError,

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from vtukit.script import (
+from vtukit.speech.capture_script import (
     TAKE_ID,
     ScriptEntry,
     ScriptError,
@@ -18,7 +18,7 @@ from vtukit.script import (
     script_transitions,
     take_transitions,
 )
-from vtukit.visemes import load_map
+from vtukit.speech.visemes import load_map
 
 ROOT = Path(__file__).resolve().parents[1]
 # Entries per Table 4.3 group, counted in the thesis: 12 CVC words for each vowel viseme 1-10

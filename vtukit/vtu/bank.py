@@ -31,10 +31,7 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
-from .script import script_transitions
-from .study import script_entries, viseme_map
-from .visemes import VisemeMap
-from .xmlio import (
+from vtukit.core.motionxml import (
     Motion,
     XmlError,
     fmt,
@@ -45,6 +42,9 @@ from .xmlio import (
     validate,
     write_validated,
 )
+from vtukit.speech.capture_script import script_transitions
+from vtukit.speech.study import script_entries, viseme_map
+from vtukit.speech.visemes import VisemeMap
 
 Transition = tuple[int, int]
 REPRESENTATIVES = ("medoid", "mean")

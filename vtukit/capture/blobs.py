@@ -21,7 +21,14 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from .threshold import OPEN_KERNEL, HsvRange, Roi, Undistorter, clip_roi, hsv_patch_mask
+from vtukit.capture.threshold import (
+    OPEN_KERNEL,
+    HsvRange,
+    Roi,
+    Undistorter,
+    clip_roi,
+    hsv_patch_mask,
+)
 
 
 @dataclass(frozen=True)

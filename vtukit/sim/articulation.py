@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.linalg import expm
 
-from .layout import MarkerLayout
+from vtukit.core.layout import MarkerLayout
 
 PARAMS = ("jaw", "spread", "protrusion", "upper_raise", "lower_tuck", "closure")
 JAW, SPREAD, PROTRUSION, UPPER_RAISE, LOWER_TUCK, CLOSURE = range(len(PARAMS))

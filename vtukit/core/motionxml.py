@@ -15,9 +15,9 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
-from .fsutil import atomic_file
+from vtukit.core.fsutil import atomic_file
 
-SCHEMA_DIR = Path(__file__).resolve().parent.parent / "schemas"
+SCHEMA_DIR = Path(__file__).resolve().parents[2] / "schemas"
 MAX_BYTES = 256 * 1024 * 1024  # far above any take; a bound on what a hostile file can cost
 STATUSES = ("seen", "missing", "filled")
 MOTION_ATTRS = (

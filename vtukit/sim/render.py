@@ -34,8 +34,8 @@ import cv2
 import numpy as np
 from scipy.interpolate import PchipInterpolator
 
-from .layout import MarkerLayout
-from .optics import Camera
+from vtukit.core.layout import MarkerLayout
+from vtukit.sim.optics import Camera
 
 MIN_VISIBLE_AREA_PX = 6.0
 MAX_BOARD_TILT_DEG = 50.0

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import yaml
 
-PROJECT_DIR = Path(__file__).resolve().parent.parent
+PROJECT_DIR = Path(__file__).resolve().parents[2]
 SCHEMA = PROJECT_DIR / "schemas" / "config.schema.yaml"
 ID_PATTERN = r"[A-Za-z0-9][A-Za-z0-9_-]*"
 

@@ -15,8 +15,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from .fsutil import atomic_file, write_yaml
-from .track import FILLED, MISSING, SEEN, FrameResult
+from vtukit.capture.tracks import FILLED, MISSING, SEEN, FrameResult
+from vtukit.core.fsutil import atomic_file, write_yaml
 
 VIOLET_HUE = 140  # OpenCV hue (0-180) of violet; 0 is red
 

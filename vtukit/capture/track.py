@@ -1,0 +1,270 @@
+"""The tracking stage: one take and camera, frames -> blobs -> identities (vtukit.capture.tracker),
+written as the tracks CSV, the compact masks and the QC overlays, contact sheet and summary."""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from vtukit.capture.tracker import (
+    BlobSet,
+    GapFiller,
+    Seed,
+    Template,
+    Tracker,
+    TrackError,
+    TrackParams,
+    camera_template,
+)
+from vtukit.capture.tracks import CSV_HEADER, FILLED, MISSING, SEEN, FrameResult, csv_rows
+from vtukit.core.fsutil import atomic_file
+
+log = logging.getLogger("vtukit.capture.track")
+
+Frame = tuple[int, str, "np.ndarray | None", "str | None"]
+FrameHook = Callable[[FrameResult, "np.ndarray | None"], None]
+
+
+@dataclass
+class TrackSummary:
+    """Per camera and take: what the QC summary needs (small; lists only problem frames)."""
+
+    camera: str
+    markers: tuple[int, ...]
+    frames: int = 0
+    seen: dict[int, int] = field(default_factory=dict)
+    missing: dict[int, int] = field(default_factory=dict)
+    filled: dict[int, int] = field(default_factory=dict)
+    merged: dict[int, int] = field(default_factory=dict)  # frames a marker shared a blob
+    wrong_blob_count: list[dict] = field(default_factory=list)
+    unreadable: list[dict] = field(default_factory=list)
+    merges: int = 0
+    seed: dict = field(default_factory=dict)
+
+    def count(self, result: FrameResult) -> None:
+        self.frames += 1
+        for marker, status in zip(self.markers, result.status, strict=False):
+            table = {SEEN: self.seen, MISSING: self.missing, FILLED: self.filled}[status]
+            table[marker] = table.get(marker, 0) + 1
+        for group in result.merged:
+            for marker in group:
+                self.merged[marker] = self.merged.get(marker, 0) + 1
+
+    def to_dict(self) -> dict:
+        return {
+            "camera": self.camera,
+            "markers": list(self.markers),
+            "frames": self.frames,
+            "seen": self.seen,
+            "missing": self.missing,
+            "filled": self.filled,
+            "merged": self.merged,
+            "merged_blobs": self.merges,
+            "wrong_blob_count": self.wrong_blob_count,
+            "unreadable": self.unreadable,
+            "seed": self.seed,
+        }
+
+
+def track_stream(
+    frames: Iterable[Frame],
+    detect: Callable[[np.ndarray], BlobSet],
+    template: Template,
+    params: TrackParams,
+    write_row: Callable[[str], None],
+    on_frame: FrameHook | None = None,
+    on_final: Callable[[FrameResult], None] | None = None,
+) -> TrackSummary:
+    """Run the tracker over a stream of frames; rows go to `write_row` in frame order.
+    `on_frame(result, bgr)` sees each frame as it is tracked (QC overlays), `on_final(result)`
+    each frame once gap filling has decided its statuses."""
+    tracker = Tracker(template, params)
+    filler = GapFiller(template.k, params.fill_gaps)
+    summary = TrackSummary(template.camera, template.ids)
+
+    def emit(done: list[FrameResult]) -> None:
+        for result in done:
+            summary.count(result)
+            for row in csv_rows(result, template.ids):
+                write_row(row)
+            if on_final is not None:
+                on_final(result)
+
+    for index, name, bgr, error in frames:
+        result = _track_frame(tracker, detect, index, name, bgr, error, params, summary)
+        if on_frame is not None:
+            on_frame(result, bgr)
+        emit(filler.push(result))
+    emit(filler.flush())
+    if tracker.seed_info is None:
+        raise TrackError(f"camera {template.camera}: no readable frame to seed the markers on")
+    summary.seed = _seed_report(tracker.seed_info, template)
+    return summary
+
+
+def _track_frame(tracker, detect, index, name, bgr, error, params, summary) -> FrameResult:
+    if bgr is None:
+        message = error or f"frame {index} ({name}): unreadable"
+        if params.on_bad_frame == "fail":
+            raise TrackError(f"camera {tracker.template.camera}: {message}")
+        log.warning("camera %s: %s - all markers missing", tracker.template.camera, message)
+        summary.unreadable.append({"frame": int(index), "name": str(name), "error": message})
+        return tracker.step(index, None, message)
+    result = tracker.step(index, detect(bgr))
+    if result.n_blobs != tracker.template.k:
+        summary.wrong_blob_count.append(
+            {"frame": int(index), "blobs": int(result.n_blobs), "expected": tracker.template.k}
+        )
+    summary.merges += len(result.merged)
+    return result
+
+
+def _seed_report(info: Seed, template: Template) -> dict:
+    grouped = {m for _, members in info.groups for m in members}
+    return {
+        "method": info.method,
+        "blobs": info.n_blobs,
+        "expected": template.k,
+        "fit_rms_px": round(float(info.rms_px), 3) if np.isfinite(info.rms_px) else None,
+        "sort_rule_agrees": info.sort_rule_agrees,
+        "unidentified": [
+            template.ids[m] for m in np.flatnonzero(info.assignment < 0) if m not in grouped
+        ],
+        "merged_groups": [[template.ids[m] for m in members] for _, members in info.groups],
+        "notes": info.notes,
+    }
+
+
+def write_summary_json(path: Path, summary: TrackSummary) -> None:
+    with atomic_file(path) as handle:
+        json.dump(summary.to_dict(), handle, indent=1, sort_keys=False)
+        handle.write("\n")
+
+
+# ----------------------------------------------------------------------------- the job
+
+
+@dataclass(frozen=True)
+class QcParams:
+    every: int = 10  # an overlay every Nth frame (0 = none)
+    masks: str = "every:10"  # threshold masks kept: all, every:N, none
+
+    @classmethod
+    def from_config(cls, config: dict) -> QcParams:
+        track = config.get("track") or {}
+        return cls(
+            every=int(track.get("qc_every", cls.every)), masks=str(track.get("masks", cls.masks))
+        )
+
+
+def track_camera(
+    config: dict,
+    participant: str,
+    take_dir: Path,
+    camera: str,
+    calibration: Path,
+    tracks_csv: Path,
+    masks_dir: Path,
+    qc_dir: Path,
+    participant_yaml: Path | None = None,
+) -> TrackSummary:
+    """The per-frame chain of one take and camera: frames -> blobs -> identities; writes the
+    tracks CSV, the compact masks (masks_dir/masks.npz), the QC overlays, contact sheet,
+    frames.csv and track.json (qc_dir)."""
+    from vtukit.capture import frames as frames_mod
+    from vtukit.capture.blobs import BlobParams, FrameChain
+    from vtukit.capture.calibrate import load_calibration
+    from vtukit.capture.qc import ContactSheet, FrameLog, draw_overlay, write_png
+    from vtukit.capture.threshold import MaskWriter, Undistorter, hsv_range
+    from vtukit.core.config import resolve
+    from vtukit.core.layout import load_layout
+
+    undistorter = Undistorter(*load_calibration(calibration))
+    chain = FrameChain(
+        hsv_range(config, participant, participant_yaml),
+        undistorter,
+        BlobParams.from_config(config),
+    )
+    layout = load_layout(resolve(config["layout"]))
+    template = camera_template(layout, camera)
+    params, qc = TrackParams.from_config(config), QcParams.from_config(config)
+    source = frames_mod.camera_source(Path(take_dir), camera)
+    masks_dir, qc_dir = Path(masks_dir), Path(qc_dir)
+    masks_dir.mkdir(parents=True, exist_ok=True)
+    (qc_dir / "overlays").mkdir(parents=True, exist_ok=True)
+    sheet = ContactSheet()
+
+    def detect(bgr: np.ndarray) -> BlobSet:
+        blobs = chain(bgr)
+        writer.add(frame_index[0], blobs.mask)
+        return blobs
+
+    def on_frame(result: FrameResult, bgr: np.ndarray | None) -> None:
+        if bgr is None:
+            chain.lost()
+        if bgr is None or qc.every <= 0 or result.frame % qc.every:
+            return
+        overlay = draw_overlay(undistorter.image(bgr), result, template.ids, layout.ids)
+        write_png(qc_dir / "overlays" / f"{result.frame:06d}.png", overlay)
+        sheet.offer(overlay)
+
+    def numbered(stream):
+        for item in stream:
+            frame_index[0] = item[0]
+            yield item
+
+    frame_index = [0]
+    with (
+        MaskWriter(masks_dir / "masks.npz", qc.masks) as writer,
+        atomic_file(tracks_csv) as out,
+        atomic_file(qc_dir / "frames.csv") as frame_csv,
+    ):
+        out.write(CSV_HEADER + "\n")
+        frame_log = FrameLog(frame_csv, template.ids)
+        summary = track_stream(
+            numbered(frames_mod.iter_frames(source)),
+            detect,
+            template,
+            params,
+            lambda row: out.write(row + "\n"),
+            on_frame,
+            frame_log.add,
+        )
+    contact = sheet.image()
+    if contact is not None:
+        write_png(qc_dir / "contact_sheet.png", contact)
+    write_summary_json(qc_dir / "track.json", summary)
+    log.info(
+        "%s %s: %d frames, %d unreadable, %d with a wrong blob count",
+        take_dir,
+        camera,
+        summary.frames,
+        len(summary.unreadable),
+        len(summary.wrong_blob_count),
+    )
+    return summary
+
+
+def missing_inputs(
+    data_dir: str | Path, participant: str, takes: Iterable[str], cameras: Iterable[str]
+) -> list[str]:
+    """Paths a real study lacks: each take folder, and each camera's frame folder or video."""
+    from vtukit.capture.frames import VIDEO_SUFFIXES
+
+    missing = []
+    cameras = list(cameras)
+    for take in takes:
+        take_dir = Path(data_dir) / participant / "takes" / take
+        if not take_dir.is_dir():
+            missing.append(f"{take_dir} (take folder)")
+            continue
+        for camera in cameras:
+            videos = [take_dir / f"{camera}{s}" for s in VIDEO_SUFFIXES]
+            if not (take_dir / camera).is_dir() and not any(v.is_file() for v in videos):
+                missing.append(f"{take_dir / camera} (camera folder, or {camera}.mp4|avi|mkv)")
+    return missing

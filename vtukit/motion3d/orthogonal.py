@@ -1,0 +1,166 @@
+"""Orthogonal mode (the thesis, 4.2.5): x, y from the front camera, z from a side camera."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from vtukit.core.layout import MarkerLayout
+from vtukit.motion3d.camera_tracks import (
+    DEPTH_SIGN,
+    FRONT,
+    CameraTracks,
+    Reconstruction,
+    ReconstructionError,
+    combine_status,
+    synchronize,
+)
+from vtukit.motion3d.dome import DOME_PASSES, dome_offset_mm, marker_normals
+from vtukit.motion3d.neutral import (
+    complete_neutral,
+    drop_unreferenced,
+    lip_scale_nan,
+    relative_units,
+    scale_gaps,
+)
+
+# Line of sight (camera to marker) of each camera in the head frame, as orthogonal mode assumes.
+SIGHT = {FRONT: (0.0, 0.0, -1.0), "left": (1.0, 0.0, 0.0), "right": (-1.0, 0.0, 0.0)}
+
+
+def orthogonal(
+    tracks: dict[str, CameraTracks],
+    layout: MarkerLayout,
+    label: str = "take",
+    dome_bases: bool = True,
+) -> Reconstruction:
+    """The thesis's reconstruction: front x, y and a side camera's x as z (pixels).
+
+    dome_bases: each camera's visible-region centroid moved back to its dome's base, as in
+    triangulate mode but with orthographic views along SIGHT (see _orthogonal_dome_bases)."""
+    tracks = synchronize(tracks, label)
+    front = tracks[FRONT]
+    positions = np.full(front.uv.shape[:2] + (3,), np.nan)
+    positions[..., 0] = front.uv[..., 0]
+    positions[..., 1] = -front.uv[..., 1]
+    depth = depth_view(tracks, layout, label)
+    sign = np.array([DEPTH_SIGN[c] for c in layout.depth_from])
+    positions[..., 2] = sign * depth.uv[..., 0]
+    status = combine_status(front.status, depth.status)
+    if dome_bases:
+        positions = _orthogonal_dome_bases(positions, tracks, depth, layout)
+    # each axis's scale from its own camera, before a marker is dropped for another camera
+    trusted = seen_axes(front.status[0], depth.status[0])
+    neutral, completed = complete_neutral(positions[0], trusted, layout, shared_depth=False)
+    relative, scale = relative_units(positions, layout, label, neutral=neutral)
+    gaps = scale_gaps(positions[0], layout)
+    return Reconstruction(
+        *drop_unreferenced(relative, status), scale, scale_gaps=gaps, scale_completed=completed
+    )
+
+
+def seen_axes(xy_status: np.ndarray, z_status: np.ndarray) -> np.ndarray:
+    """(..., n, 3) bool: a `seen` observation behind each axis (x, y from the front camera's
+    status, z from `z_status`), i.e. not missing and not the tracker's filled estimate."""
+    return np.stack([xy_status == "seen"] * 2 + [z_status == "seen"], axis=-1)
+
+
+def depth_view(tracks: dict[str, CameraTracks], layout: MarkerLayout, label: str) -> CameraTracks:
+    """Each marker's track in the side camera its depth comes from (layout `depth_from`)."""
+    for j, camera in enumerate(layout.depth_from):
+        if camera not in tracks:
+            raise ReconstructionError(f"{label}: marker {layout.ids[j]} needs camera {camera!r}")
+    sources = list(enumerate(layout.depth_from))
+    return CameraTracks(
+        np.stack([tracks[c].uv[:, j] for j, c in sources], axis=1),
+        np.stack([tracks[c].status[:, j] for j, c in sources], axis=1),
+    )
+
+
+def mm_per_px(positions: np.ndarray, side_y: np.ndarray, layout: MarkerLayout) -> np.ndarray:
+    """(n, 3) approximate mm per pixel of each marker's axes in orthogonal mode (NaN if unknown).
+
+    Front camera: the layout template's lip width over the neutral commissure distance in px
+    (the speaker's true width differs by a few %, so this is only good for small corrections).
+    Side camera: the front's scale times the ratio of the lip height of that camera's markers
+    in the front image to the same markers' height in the side image."""
+    neutral, neutral_side_y = positions[0], side_y[0]
+    template = lip_scale_nan(layout.neutral_mm, layout)["width"]
+    front = template / lip_scale_nan(neutral, layout)["width"]
+    out = np.full((layout.n, 3), np.nan)
+    out[:, :2] = front
+    upper, lower = set(layout.indices("upper")), set(layout.indices("lower"))
+    for camera in layout.depth_cameras:
+        mine = layout.depth_rows(camera)
+        top, bottom = [i for i in mine if i in upper], [i for i in mine if i in lower]
+        if not top or not bottom:
+            continue
+        with np.errstate(invalid="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            front_h = np.nanmax(neutral[top, 1]) - np.nanmin(neutral[bottom, 1])
+            side_h = np.nanmax(neutral_side_y[top]) - np.nanmin(neutral_side_y[bottom])
+        out[mine, 2] = front * front_h / side_h if side_h > 0 else np.nan
+    return out
+
+
+def _orthogonal_dome_bases(
+    positions: np.ndarray,
+    tracks: dict[str, CameraTracks],
+    depth: CameraTracks,
+    layout: MarkerLayout,
+) -> np.ndarray:
+    """(F, n, 3) orthogonal-mode pixels (x, y front; z side) of the visible-region centroids ->
+    those of the dome bases: skin normals from the neighbouring markers in approximate mm
+    (mm_per_px, side cameras' z put on a common origin by _depth_origins), the centroid's
+    offset for each camera's nominal line of sight (SIGHT), moved back in that camera's pixels.
+    Only `seen` observations are moved: a `filled` one is the tracker's estimate of a merged
+    blob, not a visible-region centroid. Axes whose px scale is unknown are left as they are."""
+    scale = mm_per_px(positions, -depth.uv[..., 1], layout)
+    if not np.isfinite(scale).any():
+        return positions
+    origin = _depth_origins(tracks, layout, scale[:, 2])
+    seen = seen_axes(tracks[FRONT].status, depth.status)
+    sight = {c: np.array(v) for c, v in SIGHT.items()}
+    depth_sight = np.array([sight[c] for c in layout.depth_from])  # (n, 3)
+    corrected = positions
+    for _ in range(DOME_PASSES):
+        mm = corrected * scale
+        mm[..., 2] -= origin
+        normals = marker_normals(mm, layout)
+        front = dome_offset_mm(normals, np.broadcast_to(sight[FRONT], normals.shape), 1.0)
+        side = dome_offset_mm(normals, np.broadcast_to(depth_sight, normals.shape), 1.0)
+        offset = np.concatenate([front[..., :2], side[..., 2:]], axis=-1) * layout.radius_mm
+        corrected = positions - np.nan_to_num(offset / scale) * seen
+    return corrected
+
+
+def _depth_origins(
+    tracks: dict[str, CameraTracks], layout: MarkerLayout, z_scale: np.ndarray
+) -> np.ndarray:
+    """(n,) mm to subtract from each marker's side-camera z (px x mm_per_px) so that all side
+    cameras share one origin, that of the first: from the neutral frame's markers seen by both
+    cameras (e.g. the centre markers), else from the layout template's neutral z."""
+    cameras = layout.depth_cameras
+    mine = {c: layout.depth_rows(c) for c in cameras}
+    origin = dict.fromkeys(cameras, 0.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        # every marker's neutral z (mm) as each side camera sees it, at that camera's scale
+        z_mm = {
+            c: DEPTH_SIGN[c] * tracks[c].uv[0, :, 0] * np.nanmean(z_scale[mine[c]]) for c in cameras
+        }
+        reference = cameras[0]
+        for camera in cameras[1:]:
+            both = [
+                j
+                for j in range(layout.n)
+                if "missing" not in (tracks[camera].status[0, j], tracks[reference].status[0, j])
+            ]
+            shift = np.nanmean(z_mm[camera][both] - z_mm[reference][both]) if both else np.nan
+            if not np.isfinite(shift):  # no shared marker: align both on the template
+                shift = 0.0
+                for c, sign in ((camera, 1.0), (reference, -1.0)):
+                    shift += sign * np.nanmean(z_mm[c][mine[c]] - layout.neutral_mm[mine[c], 2])
+            origin[camera] = float(np.nan_to_num(shift))
+    return np.array([origin[c] for c in layout.depth_from])

@@ -1,0 +1,255 @@
+"""3D marker motion of a take from its three tracks (thesis 4.2.5), in lip-relative units.
+
+Two modes (config `reconstruct: {mode: orthogonal | triangulate}`, default orthogonal):
+
+orthogonal (the thesis): x, y from the front camera's undistorted pixels (image y flipped to
+    y-up); z of each marker from the image x of the side camera named by its `depth_from` in the
+    layout. The left camera looks along +x, so its image right is +z; the right camera looks along
+    -x, its image right is -z. Each axis is taken relative to the neutral (first) frame and divided
+    by the neutral lip width / height / depth measured in the same camera's pixels.
+
+triangulate: the front camera at the origin, each side camera placed by its stereo extrinsics
+    (results/<p>/calibration/stereo_front_<side>.yaml); cv2.triangulatePoints on undistorted
+    normalised points for every marker seen by the front and a side camera. A marker seen by both
+    side cameras is the mean of its two pair estimates. Reprojection error (px, RMS over the views
+    used) per marker and frame. The head frame's axes are the front camera's image right, image
+    up and towards-camera; the same lip-relative units come from the triangulated neutral frame,
+    and the neutral-relative translation is written in millimetres too.
+
+Either way a marker is missing in a frame when a camera it needs is missing there, and filled when
+any input it uses was filled by the tracker. Missing stays NaN, never zero.
+
+Neutral lip scale with markers missing (both modes; complete_neutral): the side cameras see
+markers 4+6+8 and 5+7+9 (left; 8+10+12, 9+11+13 right) along their line of sight, merged into one
+blob, so in the neutral frame some of a depth set are missing or filled (the tracker's estimate of
+the merged blob: on the demo study it made the lip depth ~6 % too large, up to 15 %). The z
+range over what is there is biased. For the scale only, each scale's markers
+without a `seen` coordinate on its axis are predicted from the layout template fitted to the
+seen lip markers by a per-axis scale and offset (z: those of the same side camera in orthogonal
+mode, every lip marker in triangulated mm); the chin joins the fit only when the lips cannot give
+one. Reconstruction.scale_gaps still lists the markers missing at neutral, scale_completed those
+predicted (missing and filled), and the summary says so; a gap no fit could fill stays a WARNING.
+The motion's missing markers stay missing: only the divisor changes.
+
+Dome bases (both modes, on by default; `dome_bases=False` takes the centroids as the markers): the
+tracker (and the simulator's pixel truth) gives each dome's visible-region centroid, but the marker
+is the skin point the dome sits on (its base, what the truth and the lip scale are defined on). A
+hemisphere of radius r seen at an angle t from its axis images as a half disc plus a half ellipse,
+whose centroid lies 4r/(3 pi) (1 - cos t) from the base's image towards the axis's image: 0 face on,
+0.85 mm edge on for r = 2 mm. The side cameras see the centre markers edge-on and the commissures
+nearly face on, so the triangulated centroids' neutral lip depth came out ~5 % too large, and every
+z with it. Each view's seen centroid (never the tracker's filled estimates) is moved back by
+that offset, with the skin normal estimated from the neighbouring markers of the lip row
+(marker_normals) and r from the layout, then the markers are reconstructed again (DOME_PASSES
+rounds). Orthogonal mode does the same with its nominal lines of sight (SIGHT) and approximate mm
+per px (mm_per_px). Not modelled: a dome partly hidden by a neighbour or the lip, and the
+lip's vertical curvature (the rows give only the along-row tangent).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from vtukit.core.layout import MarkerLayout
+from vtukit.core.motionxml import Motion
+from vtukit.motion3d.camera_tracks import (
+    FRONT,
+    CameraTracks,
+    Reconstruction,
+    ReconstructionError,
+    load_tracks,
+)
+from vtukit.motion3d.orthogonal import orthogonal
+from vtukit.motion3d.triangulate import Rig, make_rig, triangulate
+
+MODES = ("orthogonal", "triangulate")
+
+
+def reconstruct_options(config: dict[str, Any]) -> dict[str, Any]:
+    """The `reconstruct` config section with defaults (mode orthogonal)."""
+    section = config.get("reconstruct") or {}
+    mode = str(section.get("mode", "orthogonal"))
+    if mode not in MODES:
+        raise ValueError(f"reconstruct.mode: {mode!r} is not one of {', '.join(MODES)}")
+    return {"mode": mode}
+
+
+def to_motion(
+    result: Reconstruction,
+    layout: MarkerLayout,
+    attrs: dict[str, str],
+    mode: str,
+) -> Motion:
+    """The take's Motion (schemas/vtu.xsd); mm scale only in triangulate mode."""
+    n_frames = len(result.status)
+    scale = {}
+    if mode == "triangulate":
+        scale = {"width_mm": result.scale["width"], "height_mm": result.scale["height"]}
+        scale.update({f"{k}_mm": v for k, v in result.scale.items() if k.startswith("depth_")})
+    frames = np.where((result.status == "missing")[..., None], np.nan, result.relative)
+    return Motion(
+        attrs={**attrs, "kind": "take", "mode": mode, "units": "lip-relative"},
+        ids=layout.ids,
+        frames=frames,
+        status=result.status.copy(),
+        source=np.arange(n_frames),
+        extra={k: np.where(result.status == "missing", np.nan, v) for k, v in result.extra.items()},
+        scale=scale,
+    )
+
+
+def load_take(
+    track_paths: dict[str, str | Path],
+    layout: MarkerLayout,
+    calibrations: dict[str, str | Path] | None = None,
+    stereo_paths: dict[str, str | Path] | None = None,
+) -> tuple[dict[str, CameraTracks], Rig | None]:
+    """The take's tracks, and the rig when calibrations and stereo files are given."""
+    from vtukit.capture.calibrate import load_calibration
+    from vtukit.capture.stereo import load_stereo
+
+    tracks = {name: load_tracks(path, layout) for name, path in track_paths.items()}
+    if not calibrations or not stereo_paths:
+        return tracks, None
+    K = {name: load_calibration(path)[0] for name, path in calibrations.items()}
+    return tracks, make_rig(K, {side: load_stereo(path) for side, path in stereo_paths.items()})
+
+
+def reconstruct(
+    tracks: dict[str, CameraTracks],
+    layout: MarkerLayout,
+    mode: str,
+    rig: Rig | None = None,
+    label: str = "take",
+    dome_bases: bool = True,
+) -> Reconstruction:
+    """Reconstruct loaded tracks in `mode` (triangulate needs the rig)."""
+    if mode == "orthogonal":
+        return orthogonal(tracks, layout, label, dome_bases)
+    if rig is None:
+        raise ReconstructionError(f"{label}: triangulate mode needs calibrations and stereo files")
+    return triangulate(tracks, layout, rig, label, dome_bases)
+
+
+def reconstruct_take(
+    track_paths: dict[str, str | Path],
+    layout: MarkerLayout,
+    mode: str,
+    calibrations: dict[str, str | Path] | None = None,
+    stereo_paths: dict[str, str | Path] | None = None,
+    label: str = "take",
+    dome_bases: bool = True,
+) -> Reconstruction:
+    """Load the take's tracks (and, to triangulate, the calibrations and stereo files) and
+    reconstruct it in `mode` (dome_bases: see orthogonal and triangulate)."""
+    if mode == "orthogonal":
+        calibrations = stereo_paths = None  # not read: orthogonal mode needs none
+    tracks, rig = load_take(track_paths, layout, calibrations, stereo_paths)
+    return reconstruct(tracks, layout, mode, rig, label, dome_bases)
+
+
+def write_take(
+    config: dict[str, Any],
+    participant: str,
+    take: str,
+    track_paths: list[str | Path],
+    calibration_paths: list[str | Path],
+    stereo_paths: list[str | Path],
+    out: str | Path,
+    participant_yaml: str | Path | None = None,
+) -> str:
+    """The rule's job: reconstruct a take and write results/<p>/motion/<take>.xml. Files are
+    matched to cameras by name (<camera>.csv, <camera>.yaml, stereo_front_<side>.yaml)."""
+    from vtukit.core.config import resolve
+    from vtukit.core.layout import load_layout
+    from vtukit.core.motionxml import write_motion
+    from vtukit.speech.study import viseme_map
+
+    mode = reconstruct_options(config)["mode"]
+    layout = load_layout(resolve(config["layout"]))
+    label = f"{participant}/{take}"
+    result = reconstruct_take(
+        {Path(p).stem: p for p in track_paths}, layout, mode,
+        {Path(p).stem: p for p in calibration_paths},
+        {Path(p).stem.split("_")[-1]: p for p in stereo_paths}, label,
+    )  # fmt: skip
+    attrs = {
+        "participant": participant, "take": take, "fps": f"{take_fps(config, participant_yaml):g}",
+        "map": viseme_map(config).name, "study": str(config.get("study", "")),
+    }  # fmt: skip
+    write_motion(out, to_motion(result, layout, attrs, mode))
+    return summary(result, label, mode)
+
+
+def take_fps(config: dict[str, Any], participant_yaml: str | Path | None) -> float:
+    """fps from the participant's participant.yaml if it states one, else the study's."""
+    import yaml
+
+    if participant_yaml and Path(participant_yaml).is_file():
+        data = yaml.safe_load(Path(participant_yaml).read_text()) or {}
+        if "fps" in data:
+            return float(data["fps"])
+    return float(config["fps"])
+
+
+def summary(result: Reconstruction, label: str, mode: str) -> str:
+    counts = {s: int((result.status == s).sum()) for s in ("seen", "filled", "missing")}
+    text = f"{label}: {mode}, {len(result.status)} frames, marker-frames {counts}"
+    if "reproj_px" in result.extra and np.isfinite(result.extra["reproj_px"]).any():
+        reproj = result.extra["reproj_px"]
+        text += f", reprojection median {np.nanmedian(reproj):.3f} px, max {np.nanmax(reproj):.3f}"
+    for key, missing in result.scale_gaps.items():
+        if set(missing) <= set(result.scale_completed.get(key, ())):
+            continue  # reported with the completion below
+        text += (
+            f"\nWARNING lip {key} measured without markers {missing} (missing in the neutral"
+            " frame): that axis's lip-relative values are biased"
+        )
+    for key, ids in result.scale_completed.items():
+        missing = result.scale_gaps.get(key, [])
+        filled = [m for m in ids if m not in missing]
+        parts = [f"missing {missing}"] * bool(missing) + [f"filled {filled}"] * bool(filled)
+        text += (
+            f"\nNOTE lip {key}: neutral-frame markers {', '.join(parts)}; their position for"
+            " the scale predicted from the layout fitted to the seen markers"
+        )
+    return text
+
+
+def stereo_inputs(config: dict[str, Any], participant: str, results: str = "results") -> list[str]:
+    """The stereo files a take's reconstruction needs (none in orthogonal mode)."""
+    if reconstruct_options(config)["mode"] != "triangulate":
+        return []
+    sides = [c for c in config["cameras"] if c != FRONT]
+    return [f"{results}/{participant}/calibration/stereo_{FRONT}_{s}.yaml" for s in sides]
+
+
+def motion_targets(
+    config: dict[str, Any],
+    participants: list[str],
+    takes: dict[str, list[str]],
+    results: str = "results",
+) -> list[str]:
+    """For rule all: every take's motion XML, and the stereo files where they can be made (in
+    orthogonal mode too, as the rig's calibration record, if the participant has extrinsic
+    views: simulated ones, or a calibration/extrinsics folder in data_dir)."""
+    sides = [c for c in config["cameras"] if c != FRONT]
+    outputs = []
+    for p in participants:
+        if _has_extrinsics(config, p):
+            outputs += [f"{results}/{p}/calibration/stereo_{FRONT}_{s}.yaml" for s in sides]
+        outputs += [f"{results}/{p}/motion/{t}.xml" for t in takes[p]]
+    return outputs
+
+
+def _has_extrinsics(config: dict[str, Any], participant: str) -> bool:
+    if reconstruct_options(config)["mode"] == "triangulate":
+        return True  # needed: a missing folder must fail the DAG, naming it
+    simulate = config.get("simulate") or {}
+    if simulate.get("enabled"):
+        return int((simulate.get("calibration") or {}).get("extrinsic_views", 1)) > 0
+    folder = Path(config.get("data_dir", "")) / participant / "calibration" / "extrinsics"
+    return folder.is_dir()

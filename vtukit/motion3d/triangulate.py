@@ -1,0 +1,203 @@
+"""Triangulated mode: the front camera at the origin, the side cameras placed by their stereo
+extrinsics, cv2.triangulatePoints on undistorted normalised points."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from vtukit.core.layout import MarkerLayout
+from vtukit.motion3d.camera_tracks import (
+    FRONT,
+    CameraTracks,
+    Reconstruction,
+    combine_status,
+    synchronize,
+)
+from vtukit.motion3d.dome import DOME_PASSES, dome_offset_mm, marker_normals
+from vtukit.motion3d.neutral import complete_neutral, drop_unreferenced, relative_units, scale_gaps
+from vtukit.motion3d.orthogonal import seen_axes
+
+
+@dataclass(frozen=True)
+class Rig:
+    """Cameras in the front camera's frame: K (undistorted pixels) and [R | T] per camera."""
+
+    K: dict[str, np.ndarray]
+    pose: dict[str, tuple[np.ndarray, np.ndarray]]  # x_cam = R x_front + T
+
+    def projection(self, camera: str) -> np.ndarray:
+        R, T = self.pose[camera]
+        return np.hstack([R, T.reshape(3, 1)])
+
+
+def make_rig(K: dict[str, np.ndarray], stereo: dict[str, tuple[np.ndarray, np.ndarray]]) -> Rig:
+    pose = {FRONT: (np.eye(3), np.zeros(3))}
+    pose.update(
+        {side: (np.asarray(R, float), np.asarray(T, float)) for side, (R, T) in stereo.items()}
+    )
+    return Rig({c: np.asarray(k, float) for c, k in K.items()}, pose)
+
+
+def normalised(uv: np.ndarray, K: np.ndarray) -> np.ndarray:
+    """(m, 2) undistorted pixels -> (m, 2) normalised image coordinates."""
+    return (uv - K[:2, 2]) / np.array([K[0, 0], K[1, 1]]) if len(uv) else uv
+
+
+def project(points: np.ndarray, rig: Rig, camera: str) -> np.ndarray:
+    """(m, 3) front-camera points -> (m, 2) undistorted pixels of `camera`."""
+    R, T = rig.pose[camera]
+    cam = points @ R.T + T
+    ideal = cam[:, :2] / cam[:, 2:3]
+    K = rig.K[camera]
+    return ideal * np.array([K[0, 0], K[1, 1]]) + K[:2, 2]
+
+
+def triangulate_pair(uv_front: np.ndarray, uv_side: np.ndarray, rig: Rig, side: str) -> np.ndarray:
+    """(m, 2) + (m, 2) pixels -> (m, 3) points in the front camera's frame (mm)."""
+    if not len(uv_front):
+        return np.zeros((0, 3))
+    a = normalised(uv_front, rig.K[FRONT]).T
+    b = normalised(uv_side, rig.K[side]).T
+    homogeneous = cv2.triangulatePoints(rig.projection(FRONT), rig.projection(side), a, b)
+    return (homogeneous[:3] / homogeneous[3]).T
+
+
+def _pair_estimates(
+    tracks: dict[str, CameraTracks], rig: Rig
+) -> tuple[np.ndarray, np.ndarray, list[tuple[str, np.ndarray]]]:
+    """Per side camera triangulations summed: (sum of points, count, usable mask per side)."""
+    front = tracks[FRONT]
+    shape = front.status.shape
+    total, count, used = np.zeros(shape + (3,)), np.zeros(shape), []
+    for side in rig.pose:
+        if side == FRONT or side not in tracks:
+            continue
+        ok = (front.status != "missing") & (tracks[side].status != "missing")
+        points = triangulate_pair(front.uv[ok], tracks[side].uv[ok], rig, side)
+        total[ok] += points
+        count[ok] += 1
+        used.append((side, ok))
+    return total, count, used
+
+
+def _reprojection(
+    points: np.ndarray, tracks: dict[str, CameraTracks], rig: Rig, used
+) -> np.ndarray:
+    """RMS pixel distance between each point's projections and its observations, per view used."""
+    sq, views = np.zeros(points.shape[:2]), np.zeros(points.shape[:2])
+    front_ok = np.any([ok for _, ok in used], axis=0) if used else np.zeros(sq.shape, bool)
+    for camera, ok in [(FRONT, front_ok), *used]:
+        sq[ok] += np.sum((project(points[ok], rig, camera) - tracks[camera].uv[ok]) ** 2, axis=1)
+        views[ok] += 1
+    out = np.full(sq.shape, np.nan)
+    out[views > 0] = np.sqrt(sq[views > 0] / views[views > 0])
+    return out
+
+
+def _triangulated_status(tracks: dict[str, CameraTracks], used) -> np.ndarray:
+    status = np.full(tracks[FRONT].status.shape, "missing", dtype="<U7")
+    for side, ok in used:
+        pair = combine_status(tracks[FRONT].status, tracks[side].status)
+        better = ok & ((status == "missing") | (pair == "filled"))
+        status[better] = pair[better]
+    return status
+
+
+def head_frame(points_front: np.ndarray) -> np.ndarray:
+    """Front camera axes (x right, y down, z forward) -> head axes (x right, y up, z to camera)."""
+    return points_front * np.array([1.0, -1.0, -1.0])
+
+
+def scale_neutral(neutral: np.ndarray, uv_front: np.ndarray, K_front: np.ndarray) -> np.ndarray:
+    """The neutral frame for the lip width and height: a marker that was not triangulated but is
+    seen by the front camera is put on its front ray at the mean depth of the triangulated ones
+    (an error of ~depth spread x ray angle, < 0.1 mm at 300 mm). Its z stays unknown."""
+    out = neutral.copy()
+    known = np.isfinite(neutral).all(axis=1)
+    rays = np.isfinite(uv_front).all(axis=1) & ~known
+    if not known.any() or not rays.any():
+        return out
+    depth = -float(neutral[known, 2].mean())  # head z = -camera z
+    xy = normalised(uv_front[rays], K_front) * depth
+    out[rays, 0], out[rays, 1], out[rays, 2] = xy[:, 0], -xy[:, 1], np.nan
+    return out
+
+
+def dome_shift_px(
+    points: np.ndarray, normals: np.ndarray, rig: Rig, camera: str, radius: float
+) -> np.ndarray:
+    """(m, 3) dome bases and (m, 3) skin normals (front camera frame) -> (m, 2) pixels from the
+    base's projection to the dome's visible-region centroid in `camera`.
+
+    A hemisphere of radius r whose axis makes an angle t with the line of sight shows a half
+    disc (radius r) joined to a half ellipse (semi-axes r, r cos t): its centroid lies
+    4r / (3 pi) (1 - cos t) from the base's image along the axis's image (orthographic; 0 face
+    on, 0.85 r edge on)."""
+    R, T = rig.pose[camera]
+    sight = points - (-R.T @ T)
+    sight /= np.linalg.norm(sight, axis=1, keepdims=True)
+    offset = dome_offset_mm(normals, sight, radius)
+    return project(points + offset, rig, camera) - project(points, rig, camera)
+
+
+def _triangulate_points(tracks: dict[str, CameraTracks], rig: Rig):
+    total, count, used = _pair_estimates(tracks, rig)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        points = total / count[..., None]
+    points[count == 0] = np.nan
+    return points, used
+
+
+def _dome_bases(
+    tracks: dict[str, CameraTracks], layout: MarkerLayout, rig: Rig, points: np.ndarray
+) -> tuple[dict[str, CameraTracks], np.ndarray]:
+    """Each view's visible-region centroid moved back to its dome's base (dome_shift_px, skin
+    normals from the neighbouring markers), then triangulated again; DOME_PASSES rounds. Only
+    `seen` observations are moved: a `filled` one is the tracker's estimate of a merged blob
+    (measured several px from both the centroid and the base), not a visible-region centroid."""
+    flip = np.array([1.0, -1.0, -1.0])  # head <-> front camera axes
+    corrected = tracks
+    for _ in range(DOME_PASSES):
+        normals = marker_normals(head_frame(points), layout) * flip
+        ok = np.isfinite(points).all(axis=-1)
+        corrected = {}
+        for camera, t in tracks.items():
+            uv = t.uv.copy()
+            if camera in rig.pose:
+                here = ok & (t.status == "seen")
+                uv[here] -= dome_shift_px(
+                    points[here], normals[here], rig, camera, layout.radius_mm
+                )
+            corrected[camera] = CameraTracks(uv, t.status)
+        points, _ = _triangulate_points(corrected, rig)
+    return corrected, points
+
+
+def triangulate(
+    tracks: dict[str, CameraTracks],
+    layout: MarkerLayout,
+    rig: Rig,
+    label: str = "take",
+    dome_bases: bool = True,
+) -> Reconstruction:
+    """See the module docstring. dome_bases: triangulate each dome's base (the skin point it
+    sits on) instead of its visible-region centroid (see _dome_bases)."""
+    tracks = synchronize(tracks, label)
+    points, used = _triangulate_points(tracks, rig)
+    if dome_bases:
+        tracks, points = _dome_bases(tracks, layout, rig, points)
+    reproj = _reprojection(points, tracks, rig, used)
+    status = _triangulated_status(tracks, used)
+    positions = head_frame(points)
+    neutral = scale_neutral(positions[0], tracks[FRONT].uv[0], rig.K[FRONT])
+    # trusted: z triangulated from seen views only; x, y where the front camera saw the marker
+    trusted = seen_axes(tracks[FRONT].status[0], status[0])
+    completed_neutral, completed = complete_neutral(neutral, trusted, layout, shared_depth=True)
+    relative, scale = relative_units(positions, layout, label, neutral=completed_neutral)
+    mm = positions - positions[0]
+    extra = {"x_mm": mm[..., 0], "y_mm": mm[..., 1], "z_mm": mm[..., 2], "reproj_px": reproj}
+    gaps = scale_gaps(neutral, layout)
+    return Reconstruction(*drop_unreferenced(relative, status), scale, extra, gaps, completed)
