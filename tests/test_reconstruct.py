@@ -26,7 +26,7 @@ from vtukit.motion3d.camera_tracks import (
     load_tracks,
 )
 from vtukit.motion3d.dome import HALF_DISC_CENTROID, dome_offset_mm, marker_normals
-from vtukit.motion3d.neutral import complete_neutral, lip_scale_nan
+from vtukit.motion3d.neutral import complete_neutral
 from vtukit.motion3d.orthogonal import orthogonal
 from vtukit.motion3d.reconstruct import (
     motion_targets,
@@ -155,13 +155,18 @@ def test_missing_stays_missing_and_filled_is_carried(tiny_study, cameras, layout
     assert tri.status[5, m8] == "seen" and np.isfinite(tri.extra["reproj_px"][5, m8])
 
 
-def test_nan_aware_lip_scale_equals_the_units_definition(layout):
+def test_lip_scale_skips_markers_missing_at_neutral(layout):
     neutral = layout.neutral_mm
-    scale, reference = lip_scale_nan(neutral, layout), lip_scale(neutral, layout)
-    assert scale["width"] == pytest.approx(reference.width)
-    assert scale["height"] == pytest.approx(reference.height)
-    assert scale["depth_left"] == pytest.approx(reference.depth["left"])
-    assert scale["depth_right"] == pytest.approx(reference.depth["right"])
+    full = lip_scale(neutral, layout)
+    assert full.width == pytest.approx(np.ptp(neutral[layout.indices("commissure"), 0]))
+    holes = neutral.copy()
+    centre = [layout.index_of(m) for m in (8, 9)]  # the centre column: top and bottom of the lips
+    holes[centre] = np.nan
+    partial = lip_scale(holes, layout)
+    assert np.isfinite(partial.height) and partial.height <= full.height
+    assert partial.width == full.width  # the commissures are there
+    holes[layout.indices("commissure")[0]] = np.nan
+    assert np.isnan(lip_scale(holes, layout).width)  # one commissure cannot give a width
 
 
 def test_cameras_of_different_length_are_refused(tiny_study, cameras, layout):
@@ -273,14 +278,14 @@ def test_a_lip_scale_measured_without_all_its_markers_is_reported(tiny_study, ca
 def test_complete_neutral_predicts_untrusted_markers_from_the_layout(layout):
     # a speaker whose lips are the template scaled per axis and moved: the fit is exact
     neutral = layout.neutral_mm * np.array([1.05, 0.9, 1.1]) + np.array([3.0, -2.0, 40.0])
-    full = lip_scale_nan(neutral, layout)
+    full = lip_scale(neutral, layout).as_dict()
     trusted = np.ones((layout.n, 3), bool)
     m8, m10 = layout.index_of(8), layout.index_of(10)  # the front-most of each side's depth set
     holes = neutral.copy()
     holes[m8, 2] = np.nan  # missing
     holes[m10, 2] += 1.5  # filled, with a wrong estimate
     trusted[[m8, m10], 2] = False
-    assert lip_scale_nan(holes, layout)["depth_left"] < 0.97 * full["depth_left"]
+    assert lip_scale(holes, layout).depth["left"] < 0.97 * full["depth_left"]
     for shared in (False, True):
         completed, predicted = complete_neutral(holes, trusted, layout, shared_depth=shared)
         assert predicted == {"depth_left": [8], "depth_right": [10]}

@@ -156,7 +156,7 @@ def test_dropped_blob_is_missing_then_reacquired_and_filled():
     np.testing.assert_allclose(done[5].uv[i5], uv[i5] + 5 * drift, atol=1e-9)
     rows = list(csv_rows(done[5], tpl.ids))
     u, v = uv[i5] + 5 * drift
-    assert rows[i5] == f"5,5,{u:.4f},{v:.4f},,filled"  # interpolated: no area
+    assert rows[i5] == ["5", "5", f"{u:.4f}", f"{v:.4f}", "", "filled"]  # interpolated: no area
 
 
 def test_gap_longer_than_allowed_stays_missing():
@@ -176,10 +176,10 @@ def test_unreadable_frame_is_reported_or_fails_by_config():
         (1, "000001", None, "000001.png: truncated PNG"),
         (2, "000002", uv, None),
     ]
-    rows: list[str] = []
+    rows: list[list[str]] = []
     summary = track_stream(frames, blobs, tpl, TrackParams(), rows.append)
-    frame1 = [r for r in rows if r.startswith("1,")]
-    assert len(frame1) == tpl.k and all(r.endswith(",,,,missing") for r in frame1)
+    frame1 = [r for r in rows if r[0] == "1"]
+    assert len(frame1) == tpl.k and all(r[2:] == ["", "", "", "missing"] for r in frame1)
     assert summary.unreadable[0]["frame"] == 1 and "truncated" in summary.unreadable[0]["error"]
     with pytest.raises(TrackError, match="truncated"):
         track_stream(frames, blobs, tpl, TrackParams(on_bad_frame="fail"), rows.append)
@@ -337,14 +337,14 @@ def test_merged_members_share_the_group_displacement_then_split_without_swapping
             assert np.abs(shift).max() < (1e-6 if f < 10 else 2.0)
         assert r.status[i4] == (FILLED if f < 10 else SEEN)
     np.testing.assert_allclose(results[-1].uv[i4], truth[-1][i4])
-    rows: list[str] = []
+    rows: list[list[str]] = []
     summary = track_stream(
         [(f, str(f), b, None) for f, b in enumerate(frames)],
         lambda b: b, tpl, TrackParams(), rows.append,
     )  # fmt: skip
     assert summary.merged[4] == 10 and summary.merged[6] == summary.merged[9] == 16
     assert summary.filled[4] == 10 and summary.seed["merged_groups"] == [[4, 6, 8], [5, 7, 9]]
-    assert all(",filled" not in r or r.split(",")[4] == "" for r in rows)  # no area invented
+    assert all(r[5] != "filled" or r[4] == "" for r in rows)  # no area invented
 
 
 def test_merged_mode_is_validated():

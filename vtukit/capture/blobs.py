@@ -29,15 +29,20 @@ from vtukit.capture.threshold import (
     clip_roi,
     hsv_patch_mask,
 )
+from vtukit.core.config import section_defaults
+
+DEFAULTS = section_defaults("blobs")
 
 
 @dataclass(frozen=True)
 class BlobParams:
-    min_area: float = 6.0  # px; the simulator calls a marker visible from 6 px on
-    max_area: float = 5000.0
-    min_distance: float = 4.0  # px between centroids (double-detection rule)
-    open_px: int = 1  # 3x3 morphological open iterations
-    roi_margin: int = 32  # px around the previous frame's blobs
+    """config `blobs` (defaults: schemas/config.schema.yaml)."""
+
+    min_area: float = DEFAULTS["min_area"]  # px
+    max_area: float = DEFAULTS["max_area"]
+    min_distance: float = DEFAULTS["min_distance"]  # px between centroids (double-detection rule)
+    open_px: int = DEFAULTS["open_px"]  # 3x3 morphological open iterations
+    roi_margin: int = DEFAULTS["roi_margin"]  # px around the previous frame's blobs
 
     @classmethod
     def from_config(cls, config: dict) -> BlobParams:

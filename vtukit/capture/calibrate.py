@@ -35,16 +35,15 @@ from typing import Any
 
 import cv2
 import numpy as np
-import yaml
 
 from vtukit.capture.frames import FrameError, list_frames, read_frame
+from vtukit.core.config import section_defaults
 from vtukit.core.fsutil import write_yaml
+from vtukit.core.yamlio import read_yaml
 
 FIND_FLAGS = cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE
 SUBPIX_CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 50, 1e-4)
-DEFAULT_MAX_BLUR_PX = 1.5
-DEFAULT_OUTLIER_FACTOR = 3.0
-DEFAULT_OUTLIER_FLOOR_PX = 0.5
+DEFAULTS = section_defaults("calibration")  # schemas/config.schema.yaml
 
 
 class CalibrationError(ValueError):
@@ -140,13 +139,13 @@ class _View:
 
 def calibrate_views(
     image_paths: Sequence[str | Path],
-    board: tuple[int, int] = (9, 6),
-    square_mm: float = 10.0,
-    min_views: int = 8,
+    board: tuple[int, int] | None = None,
+    square_mm: float = DEFAULTS["square_mm"],
+    min_views: int = DEFAULTS["min_views"],
     camera: str | None = None,
-    max_blur_px: float = DEFAULT_MAX_BLUR_PX,
-    outlier_factor: float = DEFAULT_OUTLIER_FACTOR,
-    outlier_floor_px: float = DEFAULT_OUTLIER_FLOOR_PX,
+    max_blur_px: float = DEFAULTS["max_blur_px"],
+    outlier_factor: float = DEFAULTS["outlier_factor"],
+    outlier_floor_px: float = DEFAULTS["outlier_floor_px"],
 ) -> dict[str, Any]:
     """Calibrate one camera from its chessboard views; see the module docstring for rejection.
 
@@ -156,6 +155,7 @@ def calibrate_views(
     source = _source_label(paths)
     if not paths:
         raise CalibrationError(f"{source}: no calibration images")
+    board = board or parse_board(DEFAULTS["board"])
     spec = Board(int(board[0]), int(board[1]), float(square_mm))
     views, rejected, size = _detect_all(paths, spec, max_blur_px)
     if not views:
@@ -305,7 +305,7 @@ def write_calibration(path: str | Path, result: dict[str, Any]) -> None:
 
 def load_calibration(path: str | Path) -> tuple[np.ndarray, np.ndarray, tuple[int, int]]:
     """(K 3x3, dist (5,), (width, height)) from a file written by write_calibration."""
-    data = yaml.safe_load(Path(path).read_text())
+    data = read_yaml(path)
     try:
         K = np.array(data["K"], dtype=float).reshape(3, 3)
         dist = np.array(data["dist"], dtype=float).reshape(5)
@@ -356,27 +356,31 @@ def add_cli(subparsers: argparse._SubParsersAction) -> None:
     """Register `calibrate --board 9x6 --square S IMAGE... --out FILE [--min-views N]`."""
     cal = subparsers.add_parser("calibrate", help="camera intrinsics from chessboard images")
     cal.add_argument("images", nargs="+", type=Path, metavar="IMAGE", help="images or folders")
-    cal.add_argument("--board", default="9x6", help="inner corners COLSxROWS (default 9x6)")
+    board, views = DEFAULTS["board"], DEFAULTS["min_views"]
+    cal.add_argument("--board", default=board, help=f"inner corners COLSxROWS (default {board})")
     cal.add_argument("--square", type=float, required=True, help="square size, mm")
     cal.add_argument("--out", type=Path, required=True, help="calibration YAML to write")
-    cal.add_argument("--min-views", type=int, default=8, help="usable views needed (default 8)")
+    cal.add_argument(
+        "--min-views", type=int, default=views, help=f"usable views needed (default {views})"
+    )
     cal.add_argument("--camera", help="camera name in the output (default: the folder's name)")
     cal.add_argument(
         "--max-blur",
         type=float,
-        default=DEFAULT_MAX_BLUR_PX,
-        help=f"reject views with edge blur above this, px (default {DEFAULT_MAX_BLUR_PX})",
+        default=DEFAULTS["max_blur_px"],
+        help=f"reject views with edge blur above this, px (default {DEFAULTS['max_blur_px']})",
     )
     cal.set_defaults(func=_run_cli)
 
 
 def calibration_options(section: dict[str, Any]) -> dict[str, Any]:
     """calibrate_views keyword arguments from config["calibration"] (defaults for absent keys)."""
+    section = {**DEFAULTS, **section}
     return {
-        "board": parse_board(str(section.get("board", "9x6"))),
-        "square_mm": float(section.get("square_mm", 10.0)),
-        "min_views": int(section.get("min_views", 8)),
-        "max_blur_px": float(section.get("max_blur_px", DEFAULT_MAX_BLUR_PX)),
-        "outlier_factor": float(section.get("outlier_factor", DEFAULT_OUTLIER_FACTOR)),
-        "outlier_floor_px": float(section.get("outlier_floor_px", DEFAULT_OUTLIER_FLOOR_PX)),
+        "board": parse_board(str(section["board"])),
+        "square_mm": float(section["square_mm"]),
+        "min_views": int(section["min_views"]),
+        "max_blur_px": float(section["max_blur_px"]),
+        "outlier_factor": float(section["outlier_factor"]),
+        "outlier_floor_px": float(section["outlier_floor_px"]),
     }

@@ -22,15 +22,15 @@ from typing import Any
 
 import cv2
 import numpy as np
-import yaml
 
-from vtukit.capture.calibrate import Board, find_corners, load_calibration, read_gray
+from vtukit.capture.calibrate import Board, find_corners, load_calibration, parse_board, read_gray
 from vtukit.capture.frames import FrameError, list_frames
+from vtukit.core.config import section_defaults
 from vtukit.core.fsutil import write_yaml
+from vtukit.core.yamlio import read_yaml
 
 STEREO_CRITERIA = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-9)
-DEFAULT_OUTLIER_FACTOR = 3.0
-DEFAULT_OUTLIER_FLOOR_PX = 1.0
+DEFAULTS = section_defaults("calibration")  # schemas/config.schema.yaml
 
 
 class StereoError(ValueError):
@@ -125,13 +125,14 @@ def stereo_calibrate(
     intrinsics_a: Intrinsics,
     intrinsics_b: Intrinsics,
     names: tuple[str, str],
-    board: tuple[int, int] = (9, 6),
-    square_mm: float = 10.0,
-    outlier_factor: float = DEFAULT_OUTLIER_FACTOR,
-    outlier_floor_px: float = DEFAULT_OUTLIER_FLOOR_PX,
+    board: tuple[int, int] | None = None,
+    square_mm: float = DEFAULTS["square_mm"],
+    outlier_factor: float = DEFAULTS["outlier_factor"],
+    outlier_floor_px: float = DEFAULTS["outlier_floor_px"],
 ) -> dict[str, Any]:
     """R, T (x_b = R x_a + T), rms and the views used/rejected for cameras a, b."""
     folder_a, folder_b = Path(folder_a), Path(folder_b)
+    board = board or parse_board(DEFAULTS["board"])
     spec = Board(int(board[0]), int(board[1]), float(square_mm))
     pairs, rejected = detect_pairs(folder_a, folder_b, names, spec)
     if not pairs:
@@ -183,7 +184,7 @@ def write_stereo(path: str | Path, result: dict[str, Any]) -> None:
 
 def load_stereo(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     """(R 3x3, T (3,)) of a stereo YAML: x_b = R x_a + T."""
-    data = yaml.safe_load(Path(path).read_text())
+    data = read_yaml(path)
     try:
         return np.array(data["R"], float).reshape(3, 3), np.array(data["T_mm"], float).reshape(3)
     except (KeyError, TypeError, ValueError) as exc:
@@ -192,13 +193,12 @@ def load_stereo(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
 
 def stereo_options(section: dict[str, Any]) -> dict[str, Any]:
     """stereo_calibrate keyword arguments from config["calibration"]."""
-    from vtukit.capture.calibrate import parse_board
-
+    section = {**DEFAULTS, **section}
     return {
-        "board": parse_board(str(section.get("board", "9x6"))),
-        "square_mm": float(section.get("square_mm", 10.0)),
-        "outlier_factor": float(section.get("outlier_factor", DEFAULT_OUTLIER_FACTOR)),
-        "outlier_floor_px": float(section.get("outlier_floor_px", DEFAULT_OUTLIER_FLOOR_PX)),
+        "board": parse_board(str(section["board"])),
+        "square_mm": float(section["square_mm"]),
+        "outlier_factor": float(section["outlier_factor"]),
+        "outlier_floor_px": float(section["outlier_floor_px"]),
     }
 
 

@@ -21,8 +21,8 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-import yaml
 
+from vtukit.core.config import load_participant, schema_default
 from vtukit.core.fsutil import atomic_file
 
 OPEN_KERNEL = cv2.getStructuringElement(cv2.MORPH_RECT, (3, 3))
@@ -87,7 +87,8 @@ def hsv_range(
 ) -> HsvRange:
     """The participant's range: config "hsv", then config participants[p]["hsv"], then
     participant.yaml "hsv" (each given bound replaces the one before; the last wins)."""
-    low, high = [89, 90, 40], [160, 255, 255]
+    default = schema_default("hsv")
+    low, high = default["low"], default["high"]
     layers = [
         config.get("hsv"),
         (config.get("participants", {}).get(participant) or {}).get("hsv"),
@@ -105,10 +106,7 @@ def _participant_hsv(participant_yaml: dict | Path | None) -> dict | None:
         return None
     if isinstance(participant_yaml, dict):
         return participant_yaml.get("hsv")
-    path = Path(participant_yaml)
-    if not path.is_file():
-        return None
-    return (yaml.safe_load(path.read_text()) or {}).get("hsv")
+    return load_participant(participant_yaml).get("hsv")
 
 
 def _bound(values: list, which: str) -> tuple[int, int, int]:

@@ -21,7 +21,9 @@ from vtukit.capture.tracker import (
     TrackParams,
     camera_template,
 )
-from vtukit.capture.tracks import CSV_HEADER, FILLED, MISSING, SEEN, FrameResult, csv_rows
+from vtukit.capture.tracks import COLUMNS, FILLED, MISSING, SEEN, FrameResult, csv_rows
+from vtukit.core import csvio
+from vtukit.core.config import section_defaults
 from vtukit.core.fsutil import atomic_file
 
 log = logging.getLogger("vtukit.capture.track")
@@ -76,7 +78,7 @@ def track_stream(
     detect: Callable[[np.ndarray], BlobSet],
     template: Template,
     params: TrackParams,
-    write_row: Callable[[str], None],
+    write_row: Callable[[list[str]], None],
     on_frame: FrameHook | None = None,
     on_final: Callable[[FrameResult], None] | None = None,
 ) -> TrackSummary:
@@ -148,11 +150,13 @@ def write_summary_json(path: Path, summary: TrackSummary) -> None:
 
 # ----------------------------------------------------------------------------- the job
 
+TRACK_DEFAULTS = section_defaults("track")
+
 
 @dataclass(frozen=True)
 class QcParams:
-    every: int = 10  # an overlay every Nth frame (0 = none)
-    masks: str = "every:10"  # threshold masks kept: all, every:N, none
+    every: int = TRACK_DEFAULTS["qc_every"]  # an overlay every Nth frame (0 = none)
+    masks: str = TRACK_DEFAULTS["masks"]  # threshold masks kept: all, every:N, none
 
     @classmethod
     def from_config(cls, config: dict) -> QcParams:
@@ -224,14 +228,15 @@ def track_camera(
         atomic_file(tracks_csv) as out,
         atomic_file(qc_dir / "frames.csv") as frame_csv,
     ):
-        out.write(CSV_HEADER + "\n")
+        rows = csvio.writer(out)
+        rows.writerow(COLUMNS)
         frame_log = FrameLog(frame_csv, template.ids)
         summary = track_stream(
             numbered(frames_mod.iter_frames(source)),
             detect,
             template,
             params,
-            lambda row: out.write(row + "\n"),
+            rows.writerow,
             on_frame,
             frame_log.add,
         )

@@ -41,6 +41,7 @@ from typing import Protocol
 import numpy as np
 
 from vtukit.capture.tracks import FILLED, MISSING, SEEN, FrameResult
+from vtukit.core.config import section_defaults
 from vtukit.core.layout import MarkerLayout
 
 log = logging.getLogger("vtukit.capture.tracker")
@@ -60,14 +61,19 @@ class BlobSet(Protocol):
     bboxes: np.ndarray  # (m, 4) x, y, w, h
 
 
+DEFAULTS = section_defaults("track")
+
+
 @dataclass(frozen=True)
 class TrackParams:
-    gate_px: float = 40.0
-    damping: float = 0.5
-    merge_margin_px: float = 2.0
-    fill_gaps: int = 0
-    on_bad_frame: str = "missing"
-    merged: str = "estimate"  # markers sharing a blob: estimate (status filled) or missing
+    """config `track` (defaults: schemas/config.schema.yaml)."""
+
+    gate_px: float = DEFAULTS["gate_px"]
+    damping: float = DEFAULTS["damping"]
+    merge_margin_px: float = DEFAULTS["merge_margin_px"]
+    fill_gaps: int = DEFAULTS["fill_gaps"]
+    on_bad_frame: str = DEFAULTS["on_bad_frame"]
+    merged: str = DEFAULTS["merged"]  # markers sharing a blob: estimate (status filled) or missing
 
     @classmethod
     def from_config(cls, config: dict) -> TrackParams:

@@ -9,8 +9,11 @@ from pathlib import Path
 
 import numpy as np
 
+from vtukit.core.csvio import read_csv
+
 SEEN, MISSING, FILLED = "seen", "missing", "filled"
-CSV_HEADER = "frame,marker,u,v,area,status"
+COLUMNS = ("frame", "marker", "u", "v", "area", "status")
+CSV_HEADER = ",".join(COLUMNS)
 
 
 @dataclass
@@ -28,23 +31,25 @@ class FrameResult:
     error: str | None = None
 
 
-def csv_rows(result: FrameResult, ids: tuple[int, ...]) -> Iterator[str]:
+def csv_rows(result: FrameResult, ids: tuple[int, ...]) -> Iterator[list[str]]:
+    """The frame's rows of the tracks CSV (COLUMNS); a missing marker has empty u, v, area and a
+    filled one an empty area (it was not measured)."""
     for m, marker in enumerate(ids):
         status = result.status[m]
         if status == MISSING:
-            yield f"{result.frame},{marker},,,,{status}"
+            yield [str(result.frame), str(marker), "", "", "", status]
             continue
         u, v = result.uv[m]
         area = "" if status == FILLED else f"{result.area[m]:g}"
-        yield f"{result.frame},{marker},{u:.4f},{v:.4f},{area},{status}"
+        yield [str(result.frame), str(marker), f"{u:.4f}", f"{v:.4f}", area, status]
 
 
 def read_tracks(path: Path) -> dict[str, np.ndarray]:
     """A tracks CSV as arrays: frame, marker (int), u, v, area (NaN when empty), status (str)."""
-    lines = Path(path).read_text().splitlines()
-    if not lines or lines[0] != CSV_HEADER:
+    header, rows = read_csv(path)
+    if tuple(header) != COLUMNS:
         raise ValueError(f"{path}: not a tracks file (header must be {CSV_HEADER!r})")
-    cols = list(zip(*(line.split(",") for line in lines[1:]), strict=False)) or [()] * 6
+    cols = list(zip(*rows, strict=False)) or [()] * 6
     number = lambda c: np.array([float(x) if x else np.nan for x in c])  # noqa: E731
     return {
         "frame": np.array(cols[0], int),

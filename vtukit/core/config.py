@@ -4,12 +4,15 @@ the Snakefile validates with the same schema through snakemake.utils.validate)."
 from __future__ import annotations
 
 import copy
+import functools
 from pathlib import Path
+from typing import Any
 
-import yaml
+from vtukit.core.yamlio import read_yaml
 
 PROJECT_DIR = Path(__file__).resolve().parents[2]
 SCHEMA = PROJECT_DIR / "schemas" / "config.schema.yaml"
+PARTICIPANT_SCHEMA = PROJECT_DIR / "schemas" / "participant.schema.yaml"
 ID_PATTERN = r"[A-Za-z0-9][A-Za-z0-9_-]*"
 
 
@@ -32,10 +35,7 @@ def validate_config(config: dict, source: str = "config") -> dict:
 
 def load_config(path: str | Path) -> dict:
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise ConfigError(f"{path}: cannot read config ({exc})") from None
+    data = read_yaml(path, ConfigError)
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: the config must be a mapping of keys")
     return validate_config(data, source=str(path))
@@ -48,3 +48,37 @@ def resolve(path: str | Path) -> Path:
     if path.is_absolute() or path.exists():
         return path
     return PROJECT_DIR / path
+
+
+def load_participant(path: str | Path | None) -> dict:
+    """A participant.yaml, validated against schemas/participant.schema.yaml ({} when the path is
+    None or the file does not exist: the file is optional)."""
+    if path is None or not Path(path).is_file():
+        return {}
+    data = read_yaml(path, ConfigError)
+    if data is None:
+        return {}
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(read_yaml(PARTICIPANT_SCHEMA))
+    problems = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
+    if problems:
+        lines = [f"{'.'.join(map(str, e.absolute_path)) or '(top)'}: {e.message}" for e in problems]
+        raise ConfigError(f"{path}: invalid participant.yaml\n  " + "\n  ".join(lines))
+    return data
+
+
+@functools.cache
+def _schema() -> dict:
+    return read_yaml(SCHEMA)
+
+
+def schema_default(key: str) -> Any:
+    """The schema's default of a top-level config key (the one place defaults are written)."""
+    return copy.deepcopy(_schema()["properties"][key]["default"])
+
+
+def section_defaults(section: str) -> dict[str, Any]:
+    """{key: default} of a config section's keys, as schemas/config.schema.yaml gives them."""
+    keys = _schema()["properties"][section]["properties"]
+    return {k: copy.deepcopy(v["default"]) for k, v in keys.items() if "default" in v}

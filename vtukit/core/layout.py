@@ -6,7 +6,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
+
+from vtukit.core.yamlio import read_yaml
 
 
 @dataclass(frozen=True)
@@ -45,7 +46,7 @@ class MarkerLayout:
 
 def load_layout(path: str | Path) -> MarkerLayout:
     path = Path(path)
-    data = yaml.safe_load(path.read_text())
+    data = read_yaml(path)
     try:
         markers = data["markers"]
         layout = MarkerLayout(

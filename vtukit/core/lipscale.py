@@ -24,18 +24,34 @@ class LipScale:
         """(n, 3) array that turns a neutral-relative displacement into lip-relative units."""
         return np.array([[self.width, self.height, self.depth[c]] for c in layout.depth_from])
 
+    def as_dict(self) -> dict[str, float]:
+        """{width, height, depth_<camera>}: the keys the motion XML's scale attributes use."""
+        return {
+            "width": self.width,
+            "height": self.height,
+            **{f"depth_{c}": d for c, d in self.depth.items()},
+        }
+
 
 def lip_scale(neutral: np.ndarray, layout: MarkerLayout) -> LipScale:
-    """Scale of the lips from a neutral frame of 3D positions (n, 3), same units as `neutral`."""
+    """Scale of the lips from a neutral frame of positions (n, 3), y up, in its own units.
+
+    NaN rows (markers missing at neutral) are skipped; a scale with fewer than two markers to
+    measure it (height: no upper or no lower marker) is NaN."""
     commissures = layout.indices("commissure")
-    upper, lower = layout.indices("upper"), layout.indices("lower")
-    width = float(np.ptp(neutral[commissures, 0]))
-    height = float(neutral[upper, 1].max() - neutral[lower, 1].min())
+    upper, lower = neutral[layout.indices("upper"), 1], neutral[layout.indices("lower"), 1]
+    measurable = np.isfinite(upper).any() and np.isfinite(lower).any()
+    height = float(np.nanmax(upper) - np.nanmin(lower)) if measurable else np.nan
     depth = {
-        camera: float(np.ptp(neutral[layout.depth_rows(camera, lips_only=True), 2]))
+        camera: _range(neutral[layout.depth_rows(camera, lips_only=True), 2])
         for camera in layout.depth_cameras
     }
-    return LipScale(width=width, height=height, depth=depth)
+    return LipScale(width=_range(neutral[commissures, 0]), height=height, depth=depth)
+
+
+def _range(values: np.ndarray) -> float:
+    values = values[np.isfinite(values)]
+    return float(np.ptp(values)) if len(values) >= 2 else np.nan
 
 
 def to_lip_relative(positions: np.ndarray, layout: MarkerLayout) -> np.ndarray:

@@ -7,23 +7,8 @@ from __future__ import annotations
 import numpy as np
 
 from vtukit.core.layout import MarkerLayout
+from vtukit.core.lipscale import lip_scale
 from vtukit.motion3d.camera_tracks import ReconstructionError
-
-
-def lip_scale_nan(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, float]:
-    """vtukit.core.lipscale.lip_scale over the markers present (NaN rows skipped); y up.
-
-    Keys: width, height, depth_<camera>. Raises when a scale has no markers to measure it."""
-    commissures, upper, lower = (layout.indices(r) for r in ("commissure", "upper", "lower"))
-    scale = {
-        "width": _ptp(neutral[commissures, 0]),
-        "height": float(np.nanmax(neutral[upper, 1]) - np.nanmin(neutral[lower, 1]))
-        if np.isfinite(neutral[upper, 1]).any() and np.isfinite(neutral[lower, 1]).any()
-        else np.nan,
-    }
-    for camera in layout.depth_cameras:
-        scale[f"depth_{camera}"] = _ptp(neutral[layout.depth_rows(camera, lips_only=True), 2])
-    return scale
 
 
 def scale_gaps(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, list[int]]:
@@ -38,11 +23,6 @@ def scale_gaps(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, list[int]
     return gaps
 
 
-def _ptp(values: np.ndarray) -> float:
-    values = values[np.isfinite(values)]
-    return float(np.ptp(values)) if len(values) >= 2 else np.nan
-
-
 # A layout fit needs at least this many trusted markers spread over this much of the template (mm)
 FIT_MARKERS = 2
 
@@ -51,7 +31,7 @@ FIT_SPREAD_MM = 2.0
 
 
 def _scale_rows(layout: MarkerLayout) -> dict[str, tuple[int, list[int]]]:
-    """Each lip scale's (axis, marker rows), as vtukit.core.lipscale.lip_scale measures it."""
+    """Each lip scale's (axis, marker rows), as core.lipscale.lip_scale measures it."""
     rows = {
         "width": (0, layout.indices("commissure")),
         "height": (1, layout.indices("upper") + layout.indices("lower")),
@@ -119,7 +99,7 @@ def relative_units(
     markers that frame 0 lacks for some axis, e.g. the front camera's x, y of a marker that no
     side camera sees."""
     neutral = positions[0] if neutral is None else neutral
-    scale = lip_scale_nan(neutral, layout)
+    scale = lip_scale(neutral, layout).as_dict()
     bad = [k for k, v in scale.items() if not (np.isfinite(v) and v > 0)]
     if bad:
         raise ReconstructionError(

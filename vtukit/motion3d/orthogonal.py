@@ -7,6 +7,7 @@ import warnings
 import numpy as np
 
 from vtukit.core.layout import MarkerLayout
+from vtukit.core.lipscale import lip_scale
 from vtukit.motion3d.camera_tracks import (
     DEPTH_SIGN,
     FRONT,
@@ -20,7 +21,6 @@ from vtukit.motion3d.dome import DOME_PASSES, dome_offset_mm, marker_normals
 from vtukit.motion3d.neutral import (
     complete_neutral,
     drop_unreferenced,
-    lip_scale_nan,
     relative_units,
     scale_gaps,
 )
@@ -86,8 +86,7 @@ def mm_per_px(positions: np.ndarray, side_y: np.ndarray, layout: MarkerLayout) -
     Side camera: the front's scale times the ratio of the lip height of that camera's markers
     in the front image to the same markers' height in the side image."""
     neutral, neutral_side_y = positions[0], side_y[0]
-    template = lip_scale_nan(layout.neutral_mm, layout)["width"]
-    front = template / lip_scale_nan(neutral, layout)["width"]
+    front = lip_scale(layout.neutral_mm, layout).width / lip_scale(neutral, layout).width
     out = np.full((layout.n, 3), np.nan)
     out[:, :2] = front
     upper, lower = set(layout.indices("upper")), set(layout.indices("lower"))

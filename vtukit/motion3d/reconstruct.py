@@ -53,6 +53,8 @@ from typing import Any
 
 import numpy as np
 
+from vtukit.core import paths
+from vtukit.core.config import load_participant
 from vtukit.core.layout import MarkerLayout
 from vtukit.core.motionxml import Motion
 from vtukit.motion3d.camera_tracks import (
@@ -186,13 +188,7 @@ def write_take(
 
 def take_fps(config: dict[str, Any], participant_yaml: str | Path | None) -> float:
     """fps from the participant's participant.yaml if it states one, else the study's."""
-    import yaml
-
-    if participant_yaml and Path(participant_yaml).is_file():
-        data = yaml.safe_load(Path(participant_yaml).read_text()) or {}
-        if "fps" in data:
-            return float(data["fps"])
-    return float(config["fps"])
+    return float(load_participant(participant_yaml).get("fps", config["fps"]))
 
 
 def summary(result: Reconstruction, label: str, mode: str) -> str:
@@ -219,19 +215,18 @@ def summary(result: Reconstruction, label: str, mode: str) -> str:
     return text
 
 
-def stereo_inputs(config: dict[str, Any], participant: str, results: str = "results") -> list[str]:
+def stereo_inputs(config: dict[str, Any], participant: str) -> list[str]:
     """The stereo files a take's reconstruction needs (none in orthogonal mode)."""
     if reconstruct_options(config)["mode"] != "triangulate":
         return []
     sides = [c for c in config["cameras"] if c != FRONT]
-    return [f"{results}/{participant}/calibration/stereo_{FRONT}_{s}.yaml" for s in sides]
+    return [paths.STEREO.format(participant=participant, a=FRONT, b=s) for s in sides]
 
 
 def motion_targets(
     config: dict[str, Any],
     participants: list[str],
     takes: dict[str, list[str]],
-    results: str = "results",
 ) -> list[str]:
     """For rule all: every take's motion XML, and the stereo files where they can be made (in
     orthogonal mode too, as the rig's calibration record, if the participant has extrinsic
@@ -240,8 +235,8 @@ def motion_targets(
     outputs = []
     for p in participants:
         if _has_extrinsics(config, p):
-            outputs += [f"{results}/{p}/calibration/stereo_{FRONT}_{s}.yaml" for s in sides]
-        outputs += [f"{results}/{p}/motion/{t}.xml" for t in takes[p]]
+            outputs += [paths.STEREO.format(participant=p, a=FRONT, b=s) for s in sides]
+        outputs += [paths.MOTION.format(participant=p, take=t) for t in takes[p]]
     return outputs
 
 

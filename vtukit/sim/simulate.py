@@ -29,6 +29,7 @@ import numpy as np
 
 from vtukit.capture.frames import write_frame
 from vtukit.core.config import resolve
+from vtukit.core.csvio import write_csv
 from vtukit.core.fsutil import atomic_dir, write_yaml
 from vtukit.core.layout import MarkerLayout, load_layout
 from vtukit.core.lipscale import lip_scale, to_lip_relative
@@ -225,11 +226,8 @@ def simulate_take(
                 )
                 _write(raw / name / f"{frame:06d}", rendered.image, sim)
                 rows.extend(_pixel_rows(frame, ses.layout, rendered))
-            _write_csv(
-                truth / f"pixels_{name}.csv",
-                "frame,marker,u,v,u_proj,v_proj,visible,area",
-                rows,
-            )
+            header = ("frame", "marker", "u", "v", "u_proj", "v_proj", "visible", "area")
+            write_csv(truth / f"pixels_{name}.csv", header, rows)
         write_textgrid(raw / "alignment.TextGrid", _tiers(segments, spec), 0.0, segments[-1].end)
         _write_motion_truth(truth / "markers.csv", positions, ses.layout)
         write_yaml(truth / "phones.yaml", _phone_truth(segments, fps, spec, len(positions)))
@@ -258,16 +256,17 @@ def _tiers(segments, spec: TakeSpec) -> dict:
     return {"phones": phones, "words": words}
 
 
-def _pixel_rows(frame: int, layout: MarkerLayout, rendered) -> list[str]:
+def _pixel_rows(frame: int, layout: MarkerLayout, rendered) -> list[list[str]]:
     rows = []
     for i, marker in enumerate(layout.ids):
         u, v = rendered.centroid_uv[i]
         up, vp = rendered.projected_uv[i]
         seen = bool(rendered.visible[i])
-        centroid = f"{u:.5f},{v:.5f}" if seen else ","
+        centroid = [f"{u:.5f}", f"{v:.5f}"] if seen else ["", ""]
         rows.append(
-            f"{frame},{marker},{centroid},{up:.5f},{vp:.5f},{int(seen)},{rendered.area_px[i]:.3f}"
-        )
+            [str(frame), str(marker), *centroid, f"{up:.5f}", f"{vp:.5f}", str(int(seen)),
+             f"{rendered.area_px[i]:.3f}"]
+        )  # fmt: skip
     return rows
 
 
@@ -278,8 +277,12 @@ def _write_motion_truth(path: Path, positions: np.ndarray, layout: MarkerLayout)
         for i, marker in enumerate(layout.ids):
             x, y, z = positions[frame, i]
             rx, ry, rz = relative[frame, i]
-            rows.append(f"{frame},{marker},{x:.6f},{y:.6f},{z:.6f},{rx:.7f},{ry:.7f},{rz:.7f}")
-    _write_csv(path, "frame,marker,x_mm,y_mm,z_mm,rel_x,rel_y,rel_z", rows)
+            rows.append(
+                [str(frame), str(marker), f"{x:.6f}", f"{y:.6f}", f"{z:.6f}", f"{rx:.7f}",
+                 f"{ry:.7f}", f"{rz:.7f}"]
+            )  # fmt: skip
+    header = ("frame", "marker", "x_mm", "y_mm", "z_mm", "rel_x", "rel_y", "rel_z")
+    write_csv(path, header, rows)
 
 
 def _phone_truth(segments, fps: float, spec: TakeSpec, n_frames: int) -> dict:
@@ -300,11 +303,6 @@ def _phone_truth(segments, fps: float, spec: TakeSpec, n_frames: int) -> dict:
             for s in segments
         ],
     }
-
-
-def _write_csv(path: Path, header: str, rows: list[str]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(header + "\n" + "\n".join(rows) + "\n")
 
 
 def _write(path_without_suffix: Path, image: np.ndarray, sim: dict) -> None:

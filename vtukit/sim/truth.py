@@ -6,9 +6,9 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-import yaml
 
 from vtukit.core.layout import MarkerLayout
+from vtukit.core.yamlio import read_yaml
 from vtukit.motion3d.camera_tracks import CameraTracks
 
 
@@ -70,7 +70,7 @@ def tracks_from_truth_pixels(
 
 def true_relative_pose(cameras_yaml: str | Path, a: str, b: str) -> tuple[np.ndarray, np.ndarray]:
     """Truth (R, T) from the simulator's cameras.yaml (world->camera rvec/tvec per camera)."""
-    data = yaml.safe_load(Path(cameras_yaml).read_text())
+    data = read_yaml(cameras_yaml)
     Ra = cv2.Rodrigues(np.array(data[a]["rvec"], float))[0]
     Rb = cv2.Rodrigues(np.array(data[b]["rvec"], float))[0]
     ta, tb = np.array(data[a]["tvec"], float), np.array(data[b]["tvec"], float)

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
+from vtukit.core.yamlio import read_yaml
 
 _STRESS = re.compile(r"\d+$")
 _PHONE = re.compile(r"^[A-Z]+$")
@@ -41,37 +41,6 @@ class UnknownPhoneError(KeyError):
 
     def __str__(self) -> str:  # KeyError would print the repr of the message
         return self.message
-
-
-class _StrictLoader(yaml.SafeLoader):
-    """SafeLoader that refuses duplicate mapping keys (PyYAML silently keeps the last one)."""
-
-    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
-        self.flatten_mapping(node)
-        seen: set[Any] = set()
-        for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
-            if key in seen:
-                raise yaml.constructor.ConstructorError(
-                    "while constructing a mapping",
-                    node.start_mark,
-                    f"found duplicate key {key!r}",
-                    key_node.start_mark,
-                )
-            seen.add(key)
-        return super().construct_mapping(node, deep=deep)
-
-
-def read_yaml(path: str | Path, error: type[Exception] = ValueError) -> Any:
-    """Parse a YAML file, rejecting duplicate keys; YAML errors become `error` naming the file."""
-    path = Path(path)
-    try:
-        return yaml.load(path.read_text(encoding="utf-8"), Loader=_StrictLoader)
-    except yaml.MarkedYAMLError as exc:
-        line = f":{exc.problem_mark.line + 1}" if exc.problem_mark else ""
-        raise error(f"{path}{line}: invalid YAML: {exc.problem}") from exc
-    except yaml.YAMLError as exc:
-        raise error(f"{path}: invalid YAML: {exc}") from exc
 
 
 def normalise_phone(phone: str) -> str:

@@ -31,6 +31,8 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
+from vtukit.core import paths
+from vtukit.core.config import section_defaults
 from vtukit.core.motionxml import (
     Motion,
     XmlError,
@@ -48,10 +50,9 @@ from vtukit.speech.visemes import VisemeMap
 
 Transition = tuple[int, int]
 REPRESENTATIVES = ("medoid", "mean")
-DEFAULTS = {"representative": "medoid", "min_seen_fraction": 0.8, "length": "median"}
+DEFAULTS = section_defaults("bank")  # schemas/config.schema.yaml
 LOST_TO_QC, VOWEL_TO_VOWEL = "lost to QC", "vowel-to-vowel"
 NOT_IN_SCRIPT, NOT_RECORDED = "not in script", "not recorded"
-RESULTS = "results"
 _HEADER = ("kind", "participant", "study", "map", "fps", "units", "mode", "markers")
 
 
@@ -108,14 +109,14 @@ def bank_settings(config: dict) -> dict:
 
 
 def speaker_bank_path(participant: str) -> str:
-    return f"{RESULTS}/{participant}/bank.xml"
+    return paths.SPEAKER_BANK.format(participant=participant)
 
 
 def loso_bank_path(participant: str) -> str:
-    return f"{RESULTS}/bank/loso/{participant}.xml"
+    return paths.LOSO_BANK.format(participant=participant)
 
 
-MERGED_BANK = f"{RESULTS}/bank/merged.xml"
+MERGED_BANK = paths.MERGED_BANK
 
 
 def speaker_banks(config: dict, exclude: str | None = None) -> list[str]:

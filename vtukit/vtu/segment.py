@@ -21,8 +21,10 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from vtukit.core import paths
 from vtukit.core.fsutil import atomic_dir
 from vtukit.core.motionxml import Motion, read_motion, write_motion
+from vtukit.core.yamlio import StrictLoader, parse_yaml
 from vtukit.speech import textgrid
 from vtukit.speech.study import participant_takes
 from vtukit.speech.visemes import UnknownPhoneError, VisemeMap, normalise_phone
@@ -121,8 +123,8 @@ def _textgrid_label_lines(path: Path, count: int) -> list[int]:
 def _yaml_phones(path: Path) -> list[Phone]:
     text = path.read_text(encoding="utf-8")
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
+        root = yaml.compose(text, Loader=StrictLoader)
+        data = parse_yaml(text, str(path), SegmentError)
     except yaml.MarkedYAMLError as exc:
         line = f":{exc.problem_mark.line + 1}" if exc.problem_mark else ""
         raise SegmentError(f"{path}{line}: invalid YAML: {exc.problem}") from None
@@ -272,7 +274,7 @@ def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
     """Inputs of rule segment: every take's motion XML and raw take folder (its alignment)."""
     takes = participant_takes(config, participant)
     return {
-        "motion": [f"results/{participant}/motion/{take}.xml" for take in takes],
+        "motion": [paths.MOTION.format(participant=participant, take=take) for take in takes],
         "takes": [f"{config['data_dir']}/{participant}/takes/{take}" for take in takes],
     }
 

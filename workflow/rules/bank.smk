@@ -1,15 +1,15 @@
-# Issue 4: speaker banks, the merged bank and leave-one-speaker-out banks (logic in vtukit.vtu.bank).
+# Speaker banks, the merged bank and leave-one-speaker-out banks (logic in vtukit.vtu.bank).
 # merged/loso read only the speaker banks, so a new participant reruns its own chain and these.
 
 
-from vtukit.vtu.bank import MERGED_BANK, bank_settings, speaker_banks
+from vtukit.vtu.bank import bank_settings, speaker_banks
 
 
 rule speaker_bank:
     input:
-        vtu=f"{RESULTS}/{{participant}}/vtu",
+        vtu=paths.VTU_DIR,
     output:
-        bank=f"{RESULTS}/{{participant}}/bank.xml",
+        bank=paths.SPEAKER_BANK,
     log:
         log_path("speaker_bank", "{participant}"),
     benchmark:
@@ -34,7 +34,7 @@ rule merged_bank:
     input:
         banks=speaker_banks(config),
     output:
-        bank=MERGED_BANK,
+        bank=paths.MERGED_BANK,
     log:
         log_path("merged_bank"),
     benchmark:
@@ -58,7 +58,7 @@ rule loso_bank:
     input:
         banks=lambda w: speaker_banks(config, exclude=w.participant),
     output:
-        bank=f"{RESULTS}/bank/loso/{{participant}}.xml",
+        bank=paths.LOSO_BANK,
     log:
         log_path("loso_bank", "{participant}"),
     benchmark:

@@ -1,4 +1,4 @@
-# Stage 1: per-camera intrinsics from the participant's chessboard views (logic in vtukit.capture.calibrate).
+# Per-camera intrinsics from the participant's chessboard views (logic in vtukit.capture.calibrate).
 # The input is the participant's whole calibration folder: with the simulator on it is the
 # directory output of simulate_calibration; the script picks the camera's subfolder inside it.
 
@@ -7,7 +7,7 @@ rule calibrate:
     input:
         views=calibration_input,
     output:
-        f"{RESULTS}/{{participant}}/calibration/{{camera}}.yaml",
+        paths.CALIBRATION,
     log:
         log_path("calibrate", "{participant}", "{camera}"),
     benchmark:

@@ -4,6 +4,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(workflow.basedir)))
 
+from vtukit.core import paths
+from vtukit.core.paths import path
 from vtukit.core.config import ID_PATTERN
 from vtukit.speech.study import participant_takes, take_spec
 from vtukit.capture.track import missing_inputs
@@ -12,7 +14,6 @@ from vtukit.vtu.bank import bank_targets
 
 DATA = config["data_dir"]
 TRUTH = config["truth_dir"]
-RESULTS = "results"
 PARTICIPANTS = list(config["participants"])
 CAMERAS = list(config["cameras"])
 TAKES = {p: participant_takes(config, p) for p in PARTICIPANTS}
@@ -28,11 +29,11 @@ ENV = "../envs/vtu.yaml"
 
 
 def log_path(rule_name, *parts):
-    return str(Path(RESULTS, "logs", rule_name, *parts)) + ".log"
+    return str(Path(paths.LOGS, rule_name, *parts)) + ".log"
 
 
 def bench_path(rule_name, *parts):
-    return str(Path(RESULTS, "benchmarks", rule_name, *parts)) + ".tsv"
+    return str(Path(paths.BENCHMARKS, rule_name, *parts)) + ".tsv"
 
 
 def simulated_outputs():
@@ -46,9 +47,7 @@ def simulated_outputs():
 
 
 def calibration_outputs():
-    return [
-        f"{RESULTS}/{p}/calibration/{c}.yaml" for p in PARTICIPANTS for c in CAMERAS
-    ]
+    return expand(paths.CALIBRATION, participant=PARTICIPANTS, camera=CAMERAS)
 
 
 def calibration_input(wildcards):
@@ -69,8 +68,8 @@ def track_outputs():
     for p in PARTICIPANTS:
         check_track_inputs(p)
         for t in TAKES[p]:
-            outputs += [f"{RESULTS}/{p}/tracks/{t}/{c}.csv" for c in CAMERAS]
-            outputs.append(f"{RESULTS}/{p}/qc/{t}/summary.yaml")
+            outputs += expand(paths.TRACKS, participant=p, take=t, camera=CAMERAS)
+            outputs.append(paths.QC_SUMMARY.format(participant=p, take=t))
     return outputs
 
 

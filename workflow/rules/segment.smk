@@ -1,4 +1,4 @@
-# Issue 4: cut each participant's takes into Viseme Transition Units (logic in vtukit.vtu.segment).
+# Cut each participant's takes into Viseme Transition Units (logic in vtukit.vtu.segment).
 # One job per participant: the set of VTU files is only known once the alignments are read.
 
 
@@ -9,7 +9,7 @@ rule segment:
     input:
         unpack(lambda w: segment_inputs(config, w.participant)),
     output:
-        vtu=directory(f"{RESULTS}/{{participant}}/vtu"),
+        vtu=directory(paths.VTU_DIR),
     log:
         log_path("segment", "{participant}"),
     benchmark:

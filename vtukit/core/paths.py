@@ -1,0 +1,36 @@
+"""Every output path of the workflow, written once (ARCHITECTURE.md's output contract).
+
+Each is a Snakemake pattern ({participant}, {take}, {camera}, ...) relative to the working
+directory; Python code fills it with str.format, the rule files use it as it is.
+"""
+
+from __future__ import annotations
+
+RESULTS = "results"
+
+CALIBRATION = RESULTS + "/{participant}/calibration/{camera}.yaml"
+STEREO = RESULTS + "/{participant}/calibration/stereo_{a}_{b}.yaml"
+TRACKS = RESULTS + "/{participant}/tracks/{take}/{camera}.csv"
+MASKS = RESULTS + "/{participant}/masks/{take}/{camera}"
+QC_CAMERA = RESULTS + "/{participant}/qc/{take}/{camera}"
+QC_SUMMARY = RESULTS + "/{participant}/qc/{take}/summary.yaml"
+QC_SUMMARY_CSV = RESULTS + "/{participant}/qc/{take}/summary.csv"
+MOTION = RESULTS + "/{participant}/motion/{take}.xml"
+VTU_DIR = RESULTS + "/{participant}/vtu"
+SPEAKER_BANK = RESULTS + "/{participant}/bank.xml"
+MERGED_BANK = RESULTS + "/bank/merged.xml"
+LOSO_BANK = RESULTS + "/bank/loso/{participant}.xml"
+LOGS = RESULTS + "/logs"
+BENCHMARKS = RESULTS + "/benchmarks"
+
+
+def path(pattern: str, **wildcards: str) -> str:
+    """`pattern` with the given wildcards filled; the others stay as {name} for expand()."""
+    names = {w: "{" + w + "}" for w in _wildcards(pattern)}
+    return pattern.format(**{**names, **wildcards})
+
+
+def _wildcards(pattern: str) -> list[str]:
+    import string
+
+    return [name for _, name, _, _ in string.Formatter().parse(pattern) if name]
