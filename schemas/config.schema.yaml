@@ -265,7 +265,7 @@ properties:
         enum: [orthogonal, triangulate]
         default: orthogonal
   bank:
-    description: VTU banks (vtukit/bank.py)
+    description: VTU banks (vtukit/vtu/bank.py)
     type: object
     additionalProperties: false
     default: {}

@@ -63,3 +63,37 @@ def test_unreadable_config_names_the_file(tmp_path):
     path.write_text("study: [unclosed\n")
     with pytest.raises(ConfigError, match="broken.yaml"):
         load_config(path)
+
+
+def test_code_defaults_are_the_schemas(demo):
+    """Defaults are written once, in the schema: the parameter objects built without config
+    equal those built from a validated config with nothing set."""
+    from vtukit.capture.blobs import BlobParams
+    from vtukit.capture.calibrate import calibration_options
+    from vtukit.capture.stereo import stereo_options
+    from vtukit.capture.track import QcParams
+    from vtukit.capture.tracker import TrackParams
+    from vtukit.vtu.bank import bank_settings
+
+    config = validate_config(demo)
+    assert BlobParams() == BlobParams.from_config(config)
+    assert TrackParams() == TrackParams.from_config(config)
+    assert QcParams() == QcParams.from_config(config)
+    assert calibration_options({}) == calibration_options(config["calibration"])
+    assert stereo_options({})["outlier_floor_px"] == 0.5  # once drifted to 1.0 in code
+    assert bank_settings({}) == bank_settings(config)
+
+
+def test_participant_yaml_is_validated_naming_file_and_key(tmp_path):
+    from vtukit.core.config import load_participant
+
+    path = tmp_path / "participant.yaml"
+    path.write_text("fps: 60\nhsv: {low: [95, 80, 40], high: [130, 255, 255]}\n")
+    assert load_participant(path)["fps"] == 60
+    assert load_participant(tmp_path / "absent.yaml") == {}  # the file is optional
+    path.write_text("hvs: {low: [95, 80, 40]}\n")
+    with pytest.raises(ConfigError, match=r"(?s)participant\.yaml.*'hvs' was unexpected"):
+        load_participant(path)
+    path.write_text("fps: fast\n")
+    with pytest.raises(ConfigError, match=r"(?s)participant\.yaml.*fps: 'fast' is not of type"):
+        load_participant(path)

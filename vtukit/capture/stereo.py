@@ -23,7 +23,14 @@ from typing import Any
 import cv2
 import numpy as np
 
-from vtukit.capture.calibrate import Board, find_corners, load_calibration, parse_board, read_gray
+from vtukit.capture.calibrate import (
+    Board,
+    calibration_options,
+    find_corners,
+    load_calibration,
+    parse_board,
+    read_gray,
+)
 from vtukit.capture.frames import FrameError, list_frames
 from vtukit.core.config import section_defaults
 from vtukit.core.fsutil import write_yaml
@@ -192,14 +199,10 @@ def load_stereo(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
 
 
 def stereo_options(section: dict[str, Any]) -> dict[str, Any]:
-    """stereo_calibrate keyword arguments from config["calibration"]."""
-    section = {**DEFAULTS, **section}
-    return {
-        "board": parse_board(str(section["board"])),
-        "square_mm": float(section["square_mm"]),
-        "outlier_factor": float(section["outlier_factor"]),
-        "outlier_floor_px": float(section["outlier_floor_px"]),
-    }
+    """stereo_calibrate keyword arguments from config["calibration"] (the board and outlier
+    settings that calibration uses too)."""
+    options = calibration_options(section)
+    return {k: options[k] for k in ("board", "square_mm", "outlier_factor", "outlier_floor_px")}
 
 
 def stereo_pairs(cameras: list[str], reference: str = "front") -> list[tuple[str, str]]:
