@@ -1,0 +1,90 @@
+"""Evaluation metrics on hand-made tracks with known answers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from vtukit.evaluate.metrics import (
+    compare,
+    dtw_distance,
+    dtw_path,
+    range_of_motion,
+    stretch,
+)
+
+LIPS = list(range(16))
+
+
+def word(frames: int = 40, markers: int = 17, seed: int = 0) -> np.ndarray:
+    """A smooth made-up word: every marker moves on its own sinusoids."""
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0, 1, frames)[:, None, None]
+    phase, amp = rng.uniform(0, 6, (1, markers, 3)), rng.uniform(0.05, 0.3, (1, markers, 3))
+    track = amp * np.sin(2 * np.pi * (1.5 * t) + phase)
+    return track - track[:1]  # neutral-relative
+
+
+def test_identical_tracks_score_zero_and_full_accuracy():
+    track = word()
+    scores = compare(track, track, fps=30, lip_rows=LIPS)
+    assert scores.mean_distance == pytest.approx(0, abs=1e-12)
+    assert scores.dtw_distance == pytest.approx(0, abs=1e-12)
+    assert scores.accuracy_pct == pytest.approx(100)
+    assert scores.lip_error == scores.velocity_error == 0
+    assert scores.duration_ratio == 1 and max(scores.per_marker_rmse) == 0
+
+
+def test_constant_offset_gives_that_offset_everywhere():
+    track = word()
+    offset = np.array([0.03, -0.04, 0.0])  # Euclidean length 0.05
+    scores = compare(track + offset, track, fps=30, lip_rows=LIPS)
+    assert scores.mean_distance == pytest.approx(0.05)
+    assert scores.dtw_distance == pytest.approx(0.05)
+    assert scores.lip_error == pytest.approx(0.05)
+    assert scores.velocity_error == pytest.approx(0, abs=1e-12)  # same motion
+    assert scores.thesis_error_pct == pytest.approx(100 * 0.05 / range_of_motion(track))
+    np.testing.assert_allclose(scores.per_marker_rmse, 0.05)
+
+
+def test_time_warped_copy_has_zero_dtw_but_a_thesis_error():
+    track = word(60)
+    # slow the first half (every frame twice), keep the second: a non-uniform warp
+    warped = np.concatenate([np.repeat(track[:30], 2, axis=0), track[30:]])
+    scores = compare(warped, track, fps=30, lip_rows=LIPS)
+    assert scores.dtw_distance == pytest.approx(0, abs=1e-12)
+    assert scores.thesis_error_pct > 5  # the linear stretch cannot undo a non-uniform warp
+    assert scores.duration_ratio == pytest.approx(90 / 60)
+
+
+def test_uniform_stretch_is_undone_by_the_thesis_metric():
+    track = word(41)
+    doubled = stretch(track, 81)  # every other frame is an exact original frame
+    np.testing.assert_allclose(doubled[::2], track, atol=1e-12)
+    scores = compare(doubled, track, fps=30, lip_rows=LIPS)
+    assert scores.mean_distance == pytest.approx(0, abs=1e-12)
+
+
+def test_range_of_motion_is_the_mean_motion_box_diagonal():
+    track = np.zeros((3, 2, 3))
+    track[1, 0] = [3, 4, 0]  # marker 0 spans a 3 x 4 box: diagonal 5
+    track[2, 1] = [0, 0, 1]  # marker 1 spans 1 in z
+    assert range_of_motion(track) == pytest.approx((5 + 1) / 2)
+
+
+def test_missing_markers_are_left_out_not_counted_as_zero():
+    track = word()
+    holed = track + 0.05 * np.array([1.0, 0, 0])
+    holed[5:10, 3] = np.nan
+    scores = compare(holed, track, fps=30, lip_rows=LIPS)
+    assert scores.mean_distance == pytest.approx(0.05)
+    assert scores.dtw_distance == pytest.approx(0.05)
+
+
+def test_dtw_path_runs_corner_to_corner_monotonically():
+    cost = np.random.default_rng(1).uniform(size=(7, 5))
+    path = dtw_path(cost)
+    assert path[0] == (0, 0) and path[-1] == (6, 4)
+    steps = {(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:], strict=False)}
+    assert steps <= {(1, 0), (0, 1), (1, 1)}
+    assert dtw_distance(word(10), word(10)) == 0
