@@ -157,9 +157,36 @@ def test_malformed_textgrid_names_the_file_and_line(tmp_path, vmap):
     path = tmp_path / "alignment.TextGrid"
     lines = textgrid(PHONES, 1.8).splitlines()
     bad = next(k for k, s in enumerate(lines) if s.strip() == "xmax = 0.7")
-    lines[bad] = "            xmax = 0.65"  # interval 3 now ends before interval 4 starts
+    lines[bad] = "            xmax = 0.75"  # interval 3 now ends after interval 4 starts
     path.write_text("\n".join(lines) + "\n")
-    with pytest.raises(TextGridError, match=rf"{path}:\d+: .*contiguous"):
+    interval_4 = bad + 4  # its xmin line: after "text =" and "intervals [4]:" (1-based)
+    with pytest.raises(TextGridError, match=rf"{path}:{interval_4}: .*intervals overlap"):
+        take_cuts(path, vmap, FPS, N_FRAMES - 1)
+
+
+def test_gaps_in_the_phones_tier_are_silence(tmp_path, vmap):
+    """An ELAN or praatio file leaves out the silent intervals: the same cuts as with them."""
+    path = tmp_path / "alignment.TextGrid"
+    path.write_text(textgrid([p for p in PHONES if p[2] not in ("", "sil")], 1.8))
+    explicit = tmp_path / "explicit.TextGrid"
+    explicit.write_text(textgrid(PHONES, 1.8))
+    assert take_cuts(path, vmap, FPS, N_FRAMES - 1) == take_cuts(explicit, vmap, FPS, N_FRAMES - 1)
+    text = textgrid([(0.5, 0.9, "M"), (1.0, 1.1, "QX")], 1.2)  # gaps before, between, after
+    path.write_text(text)
+    line = text.splitlines().index('            text = "QX"') + 1
+    with pytest.raises(SegmentError, match=rf"{path}:{line}: phone 'QX' is not in viseme map"):
+        take_cuts(path, vmap, FPS, 35)
+
+
+def test_a_missing_or_empty_phones_tier_is_named(tmp_path, vmap):
+    path = tmp_path / "alignment.TextGrid"
+    path.write_text(textgrid(PHONES, 1.8).replace('name = "phones"', 'name = "words"'))
+    with pytest.raises(SegmentError, match=rf"{path}: no interval tier 'phones' .*\['words'\]"):
+        take_cuts(path, vmap, FPS, N_FRAMES - 1)
+    text = textgrid([], 1.8)
+    path.write_text(text)
+    line = text.splitlines().index('        class = "IntervalTier"') + 1
+    with pytest.raises(SegmentError, match=rf"{path}:{line}: tier 'phones' has no intervals"):
         take_cuts(path, vmap, FPS, N_FRAMES - 1)
 
 

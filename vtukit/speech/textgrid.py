@@ -1,8 +1,15 @@
-"""Praat TextGrid files with interval tiers: write the long text format, read long or short.
+"""Praat TextGrid files with interval tiers: write the long text format, read what tools write.
 
 Reading follows Praat's own text reader: a file is a stream of values (numbers, "strings",
 <flags>); in the long format the words around them ("xmin =", "intervals [3]:") are labels and
-are skipped. Point tiers (TextTier) are parsed and dropped: only interval tiers are returned.
+are skipped. So the long and short formats read alike, in UTF-8 (with or without BOM), UTF-16
+LE/BE or Latin-1, with LF, CRLF or CR line ends. Point tiers (TextTier) are parsed and dropped.
+
+Interval tiers come back tiling their domain, as Praat keeps them: the gaps that ELAN and praatio
+(includeBlankSpaces=False) leave before, between and after intervals read as empty-label
+intervals (silence). A tier without intervals reads as []. What is really broken is refused with
+file:line: intervals overlapping or out of time order, outside the tier's domain, unreadable or
+truncated files. The writer is stricter: it writes only tiers that already tile the domain.
 """
 
 from __future__ import annotations
@@ -13,11 +20,12 @@ import os
 import re
 import tempfile
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from decimal import Decimal
 from pathlib import Path
 from typing import NamedTuple
 
-TOLERANCE = 1e-9  # seconds; adjacent intervals must meet within this
+TOLERANCE = 1e-9  # seconds; intervals this close meet (no gap, no overlap)
 _NUMBER = re.compile(r"^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?$")
 _LABEL = re.compile(r"^(?:[A-Za-z]+[?:]?|=|:)$")
 _FLAGS = ("<exists>", "<absent>")
@@ -38,6 +46,11 @@ class TextGrid:
     xmin: float
     xmax: float
     tiers: dict[str, list[Interval]]
+    # Where things are in the file read, for error messages (empty when built in code): per tier,
+    # the line of each interval's label (a filled gap: of the interval after it, or the last one)
+    # and the line where the tier starts.
+    lines: dict[str, list[int]] = field(default_factory=dict, compare=False)
+    tier_lines: dict[str, int] = field(default_factory=dict, compare=False)
 
 
 # ---------------------------------------------------------------- writing
@@ -106,7 +119,9 @@ def _number(value: float) -> str:
     value = float(value)
     if not math.isfinite(value):
         raise TextGridError(f"time {value!r} is not finite")
-    text = repr(value)  # shortest text that reads back to the same float
+    # The shortest digits that read back to the same float, never in exponent form (praatio
+    # and other regex-based readers do not read "5e-05").
+    text = format(Decimal(repr(value + 0.0)), "f")  # + 0.0: -0.0 is written "0"
     return text[:-2] if text.endswith(".0") else text
 
 
@@ -146,8 +161,15 @@ class _Token(NamedTuple):
 
 
 def _decode(data: bytes) -> str:
+    """The file's text with "\n" line ends, whatever encoding and line ends it was written in."""
+    return _to_text(data).replace("\r\n", "\n").replace("\r", "\n")
+
+
+def _to_text(data: bytes) -> str:
     if data.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
         return data.decode("utf-16")
+    if data[:2] in (b"\x00F", b"F\x00"):  # 'F' of "File type" in UTF-16 without a BOM
+        return data.decode("utf-16-be" if data[0] == 0 else "utf-16-le")
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError:
@@ -243,7 +265,7 @@ class _Reader:
         return token.value
 
     def number(self, what: str) -> float:
-        return float(self.next("number", what))
+        return float(self.next("number", what)) + 0.0  # + 0.0: "-0" reads as 0.0
 
     def count(self, what: str) -> int:
         line, value = self.line, self.number(what)
@@ -267,12 +289,12 @@ def load_textgrid(path: str | Path) -> TextGrid:
         raise TextGridError(f"{path}:{line}: not a TextGrid (Object class is not TextGrid)")
     xmin, xmax = reader.number("xmin"), reader.number("xmax")
     exists = reader.next("flag", "tiers? <exists>") == "<exists>"
-    tiers: dict[str, list[Interval]] = {}
+    grid = TextGrid(xmin, xmax, {})
     for _ in range(reader.count("size") if exists else 0):
-        _read_tier(reader, tiers)
+        _read_tier(reader, grid)
     if reader.pos < len(reader.tokens):
         raise reader.error("unexpected content after the last tier")
-    return TextGrid(xmin, xmax, tiers)
+    return grid
 
 
 def read_textgrid(path: str | Path) -> dict[str, list[Interval]]:
@@ -280,7 +302,7 @@ def read_textgrid(path: str | Path) -> dict[str, list[Interval]]:
     return load_textgrid(path).tiers
 
 
-def _read_tier(reader: _Reader, tiers: dict[str, list[Interval]]) -> None:
+def _read_tier(reader: _Reader, grid: TextGrid) -> None:
     tier_line = reader.line
     kind = reader.string("tier class")
     if kind not in ("IntervalTier", "TextTier"):
@@ -293,15 +315,75 @@ def _read_tier(reader: _Reader, tiers: dict[str, list[Interval]]) -> None:
             reader.number("point time")
             reader.string("point mark")
         return
-    if name in tiers:
+    if name in grid.tiers:
         raise TextGridError(f"{reader.path}:{tier_line}: duplicate interval tier {name!r}")
-    intervals, lines = [], []
+    intervals, time_lines, label_lines = [], [], []
     for _ in range(size):
-        lines.append(reader.line)
-        start, end = reader.number("interval xmin"), reader.number("interval xmax")
+        start_line, start = reader.line, reader.number("interval xmin")
+        end_line, end = reader.line, reader.number("interval xmax")
+        time_lines.append((start_line, end_line))
+        label_lines.append(reader.line)
         intervals.append(Interval(start, end, reader.string("interval text")))
-    problem = _tier_problem(name, [(i.start, i.end) for i in intervals], xmin, xmax)
+    problem = _read_problem(name, intervals, time_lines, xmin, xmax)
     if problem:
-        line = lines[problem[0]] if lines else tier_line
-        raise TextGridError(f"{reader.path}:{line}: {problem[1]}")
-    tiers[name] = intervals
+        raise TextGridError(f"{reader.path}:{problem[0]}: {problem[1]}")
+    grid.tiers[name], grid.lines[name] = _fill_gaps(intervals, label_lines, xmin, xmax)
+    grid.tier_lines[name] = tier_line
+
+
+def _read_problem(
+    name: str,
+    intervals: Sequence[Interval],
+    lines: Sequence[tuple[int, int]],
+    xmin: float,
+    xmax: float,
+) -> tuple[int, str] | None:
+    """(line, message) of the first time that no tool writes on purpose, or None; `lines` holds
+    the lines of each interval's xmin and xmax.
+
+    Gaps are allowed (they are silence); overlaps, reversed intervals and times outside the
+    tier's domain are not."""
+    where = f"tier {name!r} interval"
+    for k, (start, end, _) in enumerate(intervals):
+        if not end > start:
+            return lines[k][0], f"{where} {k + 1} ends at {end}, not after its start {start}"
+        before = intervals[k - 1] if k else None
+        if before and start < before.start:
+            return lines[k][0], (
+                f"{where} {k + 1} starts at {start}, before interval {k} starts at "
+                f"{before.start} (intervals must be in time order)"
+            )
+        if before and start < before.end - TOLERANCE:
+            return lines[k][0], (
+                f"{where} {k + 1} starts at {start} but interval {k} ends at {before.end} "
+                "(intervals overlap)"
+            )
+    if intervals and intervals[0].start < xmin - TOLERANCE:
+        start = intervals[0].start
+        return lines[0][0], f"{where} 1 starts at {start}, before the tier's xmin {xmin}"
+    if intervals and intervals[-1].end > xmax + TOLERANCE:
+        end, last = intervals[-1].end, len(intervals)
+        return lines[-1][1], f"{where} {last} ends at {end}, after the tier's xmax {xmax}"
+    return None
+
+
+def _fill_gaps(
+    intervals: Sequence[Interval], lines: Sequence[int], xmin: float, xmax: float
+) -> tuple[list[Interval], list[int]]:
+    """The intervals with each gap (before, between, after them) as an empty-label interval."""
+    if not intervals:
+        return [], []
+    filled: list[Interval] = []
+    filled_lines: list[int] = []
+    previous_end = xmin
+    for interval, line in zip(intervals, lines, strict=True):
+        if interval.start > previous_end + TOLERANCE:
+            filled.append(Interval(previous_end, interval.start, ""))
+            filled_lines.append(line)
+        filled.append(interval)
+        filled_lines.append(line)
+        previous_end = interval.end
+    if xmax > previous_end + TOLERANCE:
+        filled.append(Interval(previous_end, xmax, ""))
+        filled_lines.append(lines[-1])
+    return filled, filled_lines

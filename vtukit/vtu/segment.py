@@ -94,30 +94,18 @@ def read_phones(path: str | Path, fps: float) -> list[Phone]:
 
 
 def _textgrid_phones(path: Path, fps: float) -> list[Phone]:
-    tiers = textgrid.read_textgrid(path)  # TextGridError names file:line
-    if PHONE_TIER not in tiers:
-        raise SegmentError(f"{path}: no interval tier {PHONE_TIER!r} (tiers: {sorted(tiers)})")
-    intervals = tiers[PHONE_TIER]
-    lines = _textgrid_label_lines(path, len(intervals))
+    grid = textgrid.load_textgrid(path)  # TextGridError names file:line; gaps read as silence
+    if PHONE_TIER not in grid.tiers:
+        raise SegmentError(
+            f"{path}: no interval tier {PHONE_TIER!r} (interval tiers: {sorted(grid.tiers)})"
+        )
+    if not grid.tiers[PHONE_TIER]:
+        line = grid.tier_lines[PHONE_TIER]
+        raise SegmentError(f"{path}:{line}: tier {PHONE_TIER!r} has no intervals")
     return [
         Phone(i.label, i.start * fps, i.end * fps, line)
-        for i, line in zip(intervals, lines, strict=True)
+        for i, line in zip(grid.tiers[PHONE_TIER], grid.lines[PHONE_TIER], strict=True)
     ]
-
-
-def _textgrid_label_lines(path: Path, count: int) -> list[int]:
-    """Line of each phone label. The reader returns no positions, so re-tokenise with its own
-    tokenizer: after the tier name come xmin, xmax, size, then (xmin, xmax, text) per interval."""
-    tokens = textgrid._tokens(textgrid._decode(path.read_bytes()), path)
-    for index in range(1, len(tokens)):
-        if (
-            tokens[index].kind == "string"
-            and tokens[index].value == PHONE_TIER
-            and tokens[index - 1].value == "IntervalTier"
-        ):
-            first_label = index + 4 + 2
-            return [tokens[first_label + 3 * j].line for j in range(count)]
-    raise SegmentError(f"{path}: no interval tier {PHONE_TIER!r}")
 
 
 def _yaml_phones(path: Path) -> list[Phone]:
