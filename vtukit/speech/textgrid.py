@@ -26,9 +26,20 @@ from pathlib import Path
 from typing import NamedTuple
 
 TOLERANCE = 1e-9  # seconds; intervals this close meet (no gap, no overlap)
-_NUMBER = re.compile(r"^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?$")
-_LABEL = re.compile(r"^(?:[A-Za-z]+[?:]?|=|:)$")
-_FLAGS = ("<exists>", "<absent>")
+_END = r"(?![^\s\"\[])"  # a value ends at white space, a quote or a bracket
+# One piece of the text after optional blanks; the labels Praat's long format puts around the
+# values ("xmin =", "intervals: size =", "tiers?") are one piece each and are skipped.
+_PIECE = re.compile(
+    r"[^\S\n]*(?:(?P<newline>\n)"
+    r'|(?P<string>"(?:[^"]+|"")*")'  # strings may span lines; "" is a quote
+    rf"|(?P<number>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?){_END}"
+    rf"|(?P<flag><exists>|<absent>){_END}"
+    rf"|(?P<label>[A-Za-z]+[?:]?(?:[^\S\n]+[A-Za-z]+[?:]?)*(?:[^\S\n]*=)?|[=:]){_END}"
+    r"|(?P<comment>![^\n]*)"  # short format, to the end of the line
+    r"|(?P<index>\[[^\]\n]*\])"  # "item [2]:", "intervals [5]:", "item []:"
+    r'|(?P<word>[^\s"\[]+)|(?P<end>\Z)|(?P<other>.))',
+    re.DOTALL,
+)
 
 
 class TextGridError(ValueError):
@@ -178,42 +189,31 @@ def _to_text(data: bytes) -> str:
 
 def _tokens(text: str, path: Path) -> list[_Token]:
     tokens: list[_Token] = []
-    pos, line, after_equals = 0, 1, False
-    while pos < len(text):
-        char = text[pos]
-        if char == "\n":
+    line, after_equals = 1, False
+    for match in _PIECE.finditer(text):
+        kind = match.lastgroup
+        if kind == "newline":
             if after_equals:
                 raise TextGridError(f"{path}:{line}: missing value after '='")
-            line, pos = line + 1, pos + 1
-        elif char.isspace():
-            pos += 1
-        elif char == '"':
-            end = _string_end(text, pos, path, line)
-            tokens.append(_Token("string", text[pos + 1 : end].replace('""', '"'), line))
-            line += text.count("\n", pos, end)
-            pos, after_equals = end + 1, False
-        elif char == "!":  # comment (short format), to the end of the line
-            pos = _line_end(text, pos)
-        elif char == "[":  # "item [2]:", "intervals [5]:", "item []:"
-            close = text.find("]", pos, _line_end(text, pos))
-            if close < 0:
-                raise TextGridError(f"{path}:{line}: unclosed '['")
-            pos = close + 1
-        else:
-            end = pos
-            while end < len(text) and not text[end].isspace() and text[end] not in '"[':
-                end += 1
-            word, pos = text[pos:end], end
-            kind = "number" if _NUMBER.match(word) else "flag" if word in _FLAGS else None
-            if kind:
-                tokens.append(_Token(kind, word, line))
-                after_equals = False
-            elif _LABEL.match(word) and not after_equals:
-                after_equals = word == "="
-            else:
-                raise TextGridError(
-                    f"{path}:{line}: unreadable value {word!r}{_unclosed_hint(tokens, line)}"
-                )
+            line += 1
+        elif kind in ("number", "flag"):
+            tokens.append(_Token(kind, match.group(kind), line))
+            after_equals = False
+        elif kind == "string":
+            piece = match.group(kind)
+            tokens.append(_Token(kind, piece[1:-1].replace('""', '"'), line))
+            line += piece.count("\n")
+            after_equals = False
+        elif kind == "label" and not after_equals:
+            after_equals = match.group(kind).endswith("=")
+        elif kind in ("label", "word"):
+            word = match.group(kind).split()[0]
+            raise TextGridError(
+                f"{path}:{line}: unreadable value {word!r}{_unclosed_hint(tokens, line)}"
+            )
+        elif kind == "other":
+            problem = "unterminated string" if match.group(kind) == '"' else "unclosed '['"
+            raise TextGridError(f"{path}:{line}: {problem}")
     if after_equals:
         raise TextGridError(f"{path}:{line}: missing value after '='")
     return tokens
@@ -224,22 +224,6 @@ def _unclosed_hint(tokens: list[_Token], line: int) -> str:
     if tokens and tokens[-1].kind == "string" and tokens[-1].line < line:
         return f" (is the string opened on line {tokens[-1].line} unclosed?)"
     return ""
-
-
-def _line_end(text: str, pos: int) -> int:
-    end = text.find("\n", pos)
-    return len(text) if end < 0 else end
-
-
-def _string_end(text: str, start: int, path: Path, line: int) -> int:
-    pos = start + 1
-    while True:
-        end = text.find('"', pos)
-        if end < 0:
-            raise TextGridError(f"{path}:{line}: unterminated string")
-        if not text.startswith('""', end):
-            return end
-        pos = end + 2
 
 
 class _Reader:
