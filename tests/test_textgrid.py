@@ -146,6 +146,14 @@ def test_an_unclosed_string_points_at_where_it_opened(grid):
         read_textgrid(grid)
 
 
+def test_an_unclosed_string_in_a_long_file_fails_at_once(tmp_path):
+    # A regular expression that backtracks would try 2**n splits of the text here.
+    path = tmp_path / "long.TextGrid"
+    path.write_text('File type = "ooTextFile"\nObject class = "TextGrid' + " a b\n" * 5000)
+    with pytest.raises(TextGridError, match=r"long\.TextGrid:2: unterminated string"):
+        read_textgrid(path)
+
+
 def test_a_truncated_file_is_an_error(grid):
     text = grid.read_text(encoding="utf-8")
     grid.write_text(text[: text.index("intervals [3]")], encoding="utf-8")

@@ -27,14 +27,17 @@ from typing import NamedTuple
 
 TOLERANCE = 1e-9  # seconds; intervals this close meet (no gap, no overlap)
 _END = r"(?![^\s\"\[])"  # a value ends at white space, a quote or a bracket
+_WORDS = r"[A-Za-z]++[?:]?+(?:[^\S\n]++[A-Za-z]++[?:]?+)*"  # "xmin", "intervals: size", "tiers?"
 # One piece of the text after optional blanks; the labels Praat's long format puts around the
 # values ("xmin =", "intervals: size =", "tiers?") are one piece each and are skipped.
 _PIECE = re.compile(
     r"[^\S\n]*(?:(?P<newline>\n)"
-    r'|(?P<string>"(?:[^"]+|"")*")'  # strings may span lines; "" is a quote
-    rf"|(?P<number>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?){_END}"
+    # Strings may span lines; "" is a quote. Quantifiers are possessive (*+, ++): an unclosed
+    # string or a bad value fails at once instead of backtracking through every way to split it.
+    r'|(?P<string>"(?:[^"]++|"")*+")'
+    rf"|(?P<number>[-+]?(?:\d++(?:\.\d*+)?+|\.\d++)(?:[eE][-+]?\d++)?+){_END}"
     rf"|(?P<flag><exists>|<absent>){_END}"
-    rf"|(?P<label>[A-Za-z]+[?:]?(?:[^\S\n]+[A-Za-z]+[?:]?)*(?:[^\S\n]*=)?|[=:]){_END}"
+    rf"|(?P<label>(?:{_WORDS})?[^\S\n]*=|(?:{_WORDS}|:){_END})"
     r"|(?P<comment>![^\n]*)"  # short format, to the end of the line
     r"|(?P<index>\[[^\]\n]*\])"  # "item [2]:", "intervals [5]:", "item []:"
     r'|(?P<word>[^\s"\[]+)|(?P<end>\Z)|(?P<other>.))',
