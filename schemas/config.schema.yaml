@@ -286,6 +286,46 @@ properties:
           - {type: string, enum: [median]}
           - {type: integer, minimum: 2}
         default: median
+  synth:
+    description: synthesis from the banks (vtukit/synth, rule synth)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      words:
+        description: words (or phrases) synthesized from every bank; empty = the words of simulate.direct_words
+        type: array
+        items: {type: string, pattern: "^[a-z']+( [a-z']+)*$"}
+        default: []
+      methods:
+        description: vtu (bank units, blended joints) and the static-viseme baselines
+        type: array
+        items: {enum: [vtu, linear, cosine, cohen-massaro]}
+        minItems: 1
+        uniqueItems: true
+        default: [vtu, linear, cosine, cohen-massaro]
+      fps:
+        description: output frame rate; null = the bank's
+        oneOf:
+          - {type: "null"}
+          - {type: number, exclusiveMinimum: 0}
+        default: null
+      rate:
+        description: speaking rate (2 = every unit twice as fast); a TextGrid's timing ignores it
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+      blend_ms:
+        description: velocity blending window each side of a joint, milliseconds (at most half a unit)
+        type: number
+        minimum: 0
+        default: 100
+      lexicon:
+        description: CMUdict-format lexicon file asked before CMUdict (null = none)
+        oneOf:
+          - {type: "null"}
+          - {$ref: "#/$defs/path"}
+        default: null
   hsv:
     $ref: "#/$defs/hsv_range"
     default: {low: [89, 90, 40], high: [160, 255, 255]}

@@ -1,0 +1,375 @@
+"""The VTU method: one bank unit per viseme transition, joined with blended joints.
+
+Sources, per transition a->b, in order: the primary bank's unit; each fallback bank's unit
+(a speaker bank falls back to the merged bank); else an interpolation from the pose the
+neighbouring units give viseme a (the previous unit's end, else a's static pose) to the one they
+give b (the next unit's start, else b's static pose) along the cosine curve, over the bank's
+median unit duration. Every segment records its source and, for a fallback, the primary bank's
+coverage reason.
+
+Units are prepared once per bank: a marker missing in some frames of a unit is interpolated
+in time (status "filled"); a marker missing in the whole unit takes the line between the static
+poses of a and b (filled) or stays missing when no unit of the bank has that marker.
+
+Timing: unit a->b spans viseme a's centre to b's centre. Without a TextGrid each unit keeps its
+bank duration divided by `rate`; the centres are accumulated in seconds and rounded to output
+frames once (no drift), and each unit is resampled linearly to its span (any fps, no frames
+dropped). Adjacent units share their joint frame.
+
+Joints. The end of a->b and the start of b->c both stand for viseme b but come from different
+recordings. Rule: (1) position: both units move to the midpoint P of their two joint poses, the
+correction spread over the whole unit with a smoothstep weight 3u^2 - 2u^3 (zero slope at both
+ends, so it adds no velocity at any joint); (2) velocity: within `blend_ms` of the joint (at most
+half of either unit) a cubic bump s (1 - s/h)^2 on each side, zero at the joint and at distance
+h with zero slope there, sets both one-sided velocities at the joint to their mean. Measured at
+every joint, before and after: position jump (largest marker distance between the two joint
+poses), velocity jump (largest marker difference of the one-sided velocities, units/s) and
+acceleration peak (largest second difference within the blend window, units/s^2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from vtukit.synth.baselines import Dominance, fit_dominance, interpolate, static_poses
+from vtukit.vtu.bank import Bank, Transition, Unit
+
+UNIT, FALLBACK_BANK, INTERPOLATION = "unit", "fallback-bank", "interpolation"
+
+
+class SynthError(ValueError):
+    """Synthesis cannot proceed; the message names the bank, viseme or transition."""
+
+
+@dataclass
+class PreparedUnit:
+    unit: Unit
+    frames: np.ndarray  # (L, n, 3) gaps filled; NaN only for markers no unit of the bank has
+    status: np.ndarray  # (L, n)
+
+    @property
+    def length(self) -> int:
+        return len(self.frames)
+
+
+@dataclass
+class SourceBank:
+    """A bank read once and prepared for synthesis."""
+
+    label: str  # e.g. P01, merged, loso_P01, or the file path
+    path: str
+    bank: Bank
+    units: dict[Transition, PreparedUnit] = field(default_factory=dict)
+    poses: dict[int, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def fps(self) -> float:
+        return float(self.bank.attrs["fps"])
+
+    @property
+    def map_name(self) -> str:
+        return self.bank.attrs["map"]
+
+
+def prepare_bank(bank: Bank, label: str, path: str) -> SourceBank:
+    poses = static_poses(bank.units)
+    units = {t: _prepare_unit(u, poses) for t, u in bank.units.items()}
+    return SourceBank(label, path, bank, units, poses)
+
+
+def _prepare_unit(unit: Unit, poses: dict[int, np.ndarray]) -> PreparedUnit:
+    frames, status = unit.frames.copy(), unit.status.copy()
+    a, b = unit.transition
+    line = interpolate(poses[a], poses[b], len(frames), "linear")
+    index = np.arange(len(frames))
+    for j in range(frames.shape[1]):
+        present = np.isfinite(frames[:, j]).all(axis=1)
+        if present.all():
+            continue
+        if present.any():
+            for axis in range(3):
+                frames[:, j, axis] = np.interp(index, index[present], frames[present, j, axis])
+        else:
+            frames[:, j] = line[:, j]
+        gap = ~present & np.isfinite(frames[:, j]).all(axis=1)
+        status[gap, j] = "filled"
+    return PreparedUnit(unit, frames, status)
+
+
+@dataclass
+class BankChain:
+    """The primary bank and its fallbacks, in the order they are asked."""
+
+    banks: list[SourceBank]
+
+    def __post_init__(self) -> None:
+        primary = self.primary
+        for other in self.banks[1:]:
+            if other.map_name != primary.map_name:
+                raise SynthError(
+                    f"fallback bank {other.path} uses map {other.map_name!r}, "
+                    f"{primary.path} uses {primary.map_name!r}"
+                )
+        ids = {self.ids_of(b) for b in self.banks if b.bank.units}
+        if len(ids) > 1:
+            raise SynthError(f"banks {[b.path for b in self.banks]} have different markers")
+
+    @property
+    def primary(self) -> SourceBank:
+        return self.banks[0]
+
+    @staticmethod
+    def ids_of(bank: SourceBank) -> tuple[int, ...]:
+        return next(iter(bank.bank.units.values())).ids
+
+    @cached_property
+    def ids(self) -> tuple[int, ...]:
+        for bank in self.banks:
+            if bank.bank.units:
+                return self.ids_of(bank)
+        raise SynthError(f"no bank of {[b.path for b in self.banks]} has a single unit")
+
+    @property
+    def fps(self) -> float:
+        return self.primary.fps
+
+    def unit(self, transition: Transition) -> tuple[int, PreparedUnit] | None:
+        """(index of the bank in the chain, unit) of the first bank that has the transition."""
+        for index, bank in enumerate(self.banks):
+            if transition in bank.units:
+                return index, bank.units[transition]
+        return None
+
+    def pose(self, viseme: int) -> np.ndarray:
+        """Static pose: the primary bank's, markers it lacks from the fallbacks."""
+        pose = np.full((len(self.ids), 3), np.nan)
+        for bank in self.banks:
+            if viseme in bank.poses:
+                pose = np.where(np.isnan(pose), bank.poses[viseme], pose)
+        if np.isnan(pose).all():
+            banks = ", ".join(b.path for b in self.banks)
+            raise SynthError(f"viseme {viseme} has no pose in {banks}: no unit starts or ends in it")
+        return pose
+
+    @cached_property
+    def default_duration(self) -> float:
+        """Seconds of an interpolated transition: the median unit duration of the first bank
+        that has units."""
+        for bank in self.banks:
+            if bank.units:
+                lengths = [u.length for u in bank.units.values()]
+                return float(np.median(lengths) - 1) / bank.fps
+        raise SynthError(f"no bank of {[b.path for b in self.banks]} has a single unit")
+
+    @cached_property
+    def dominance(self) -> Dominance:
+        bank = next((b for b in self.banks if b.bank.units), self.primary)
+        return fit_dominance(bank.bank.units, bank.poses, bank.fps)
+
+
+# ---------------------------------------------------------------- planning
+
+
+@dataclass
+class Segment:
+    a: int
+    b: int
+    start: int  # output frame of a's centre
+    end: int  # output frame of b's centre (shared with the next segment)
+    source: str  # unit | fallback-bank | interpolation
+    bank: int | None  # index in the chain
+    unit: PreparedUnit | None
+    reason: str = ""  # primary bank's coverage reason when the unit is not its own
+
+    @property
+    def length(self) -> int:
+        return self.end - self.start + 1
+
+
+def plan(
+    chain: BankChain,
+    visemes: tuple[int, ...],
+    fps: float,
+    rate: float = 1.0,
+    centres_s: tuple[float, ...] | None = None,
+) -> list[Segment]:
+    """One segment per transition with its source and output frame span."""
+    sources = [_source(chain, t) for t in zip(visemes[:-1], visemes[1:], strict=True)]
+    if centres_s is None:
+        durations = [
+            (s[2].length - 1) / chain.banks[s[1]].fps if s[2] else chain.default_duration
+            for s in sources
+        ]
+        times = np.concatenate([[0.0], np.cumsum(durations)]) / rate
+        frames = _frames(times, fps, strict=False)
+    else:
+        frames = _frames(np.asarray(centres_s), fps, strict=True)
+    return [
+        Segment(a, b, frames[k], frames[k + 1], source, bank, unit, reason)
+        for k, ((a, b), bank, unit, source, reason) in enumerate(sources)
+    ]
+
+
+def _source(chain: BankChain, transition: Transition):
+    found = chain.unit(transition)
+    reason = chain.primary.bank.coverage.get(transition, "")
+    if found is None:
+        return transition, None, None, INTERPOLATION, reason or "not in bank"
+    index, unit = found
+    return transition, index, unit, UNIT if index == 0 else FALLBACK_BANK, reason
+
+
+def _frames(times: np.ndarray, fps: float, strict: bool) -> list[int]:
+    """Centre frames, strictly increasing. With given times (TextGrid) two centres in one frame
+    are an error; bank timing at a low fps or a high rate moves a centre on by one frame."""
+    frames = [int(np.floor(t * fps + 0.5)) for t in times]
+    for k in range(1, len(frames)):
+        if frames[k] <= frames[k - 1]:
+            if strict:
+                raise SynthError(
+                    f"viseme centres {times[k - 1]:.4f} s and {times[k]:.4f} s fall in the "
+                    f"same frame at {fps:g} fps: raise --fps"
+                )
+            frames[k] = frames[k - 1] + 1
+    return frames
+
+
+# ---------------------------------------------------------------- the VTU track
+
+
+@dataclass
+class Joint:
+    frame: int
+    viseme: int
+    position_before: float
+    position_after: float
+    velocity_before: float
+    velocity_after: float
+    acceleration_before: float
+    acceleration_after: float
+    window: int  # frames of velocity blending each side (0 = unit too short, not blended)
+
+
+def resample_unit(unit: PreparedUnit, length: int) -> tuple[np.ndarray, np.ndarray]:
+    """Linear resampling of a prepared unit to `length` frames (status of the nearest frame)."""
+    frames, status = unit.frames, unit.status
+    t = np.linspace(0.0, len(frames) - 1, length)
+    lo = np.minimum(t.astype(int), len(frames) - 2)
+    w = (t - lo)[:, None, None]
+    out = frames[lo] + w * (frames[lo + 1] - frames[lo])
+    return out, status[np.floor(t + 0.5).astype(int)]
+
+
+def vtu_track(
+    chain: BankChain, segments: list[Segment], fps: float, blend_ms: float
+) -> tuple[np.ndarray, np.ndarray, list[Joint]]:
+    """(F, n, 3) frames, (F, n) status and the measured joints of the concatenation."""
+    pieces = [
+        resample_unit(s.unit, s.length) if s.unit is not None else (None, None) for s in segments
+    ]
+    pieces = [_interpolated(chain, segments, pieces, k) for k in range(len(segments))]
+    raw = _assemble(segments, [p[0] for p in pieces])
+    before = [(pieces[k][0][-1], pieces[k + 1][0][0]) for k in range(len(segments) - 1)]
+    blended = _blend_positions([p[0] for p in pieces], before)
+    track = _assemble(segments, blended)
+    status = _assemble(segments, [p[1] for p in pieces])
+    window = max(0, int(np.floor(blend_ms / 1000.0 * fps + 0.5)))
+    joints = []
+    for k in range(len(segments) - 1):
+        left, right = segments[k], segments[k + 1]
+        h = min(window, (left.length - 1) // 2, (right.length - 1) // 2)
+        h = h if h >= 2 else 0
+        if h:
+            _blend_velocity(track, right.start, h)
+        joints.append(_measure(raw, track, pieces, blended, k, right.start, right.a, h, fps))
+    return track, status, joints
+
+
+def _interpolated(chain: BankChain, segments, pieces, k: int):
+    frames, status = pieces[k]
+    if frames is not None:
+        return frames, status
+    seg = segments[k]
+    previous = pieces[k - 1][0] if k > 0 else None
+    following = pieces[k + 1][0] if k + 1 < len(pieces) else None
+    start = previous[-1] if previous is not None else chain.pose(seg.a)
+    end = following[0] if following is not None else chain.pose(seg.b)
+    frames = interpolate(start, end, seg.length, "cosine")
+    status = np.where(np.isfinite(frames).all(axis=2), "filled", "missing").astype("<U7")
+    frames[status == "missing"] = np.nan
+    return frames, status
+
+
+def _assemble(segments: list[Segment], pieces: list[np.ndarray]) -> np.ndarray:
+    out = np.empty((segments[-1].end + 1, *pieces[0].shape[1:]), dtype=pieces[0].dtype)
+    for seg, piece in zip(segments, pieces, strict=True):
+        out[seg.start : seg.end + 1] = piece
+    return out
+
+
+def _smoothstep(length: int) -> np.ndarray:
+    u = np.linspace(0.0, 1.0, length)
+    return (u * u * (3.0 - 2.0 * u))[:, None, None]
+
+
+def _blend_positions(pieces: list[np.ndarray], joints) -> list[np.ndarray]:
+    """Move both sides of every joint to the midpoint of their poses (smoothstep-spread)."""
+    zero = np.zeros_like(pieces[0][0])
+    offsets = []
+    for end, start in joints:
+        mid = np.where(np.isnan(end), start, np.where(np.isnan(start), end, (end + start) / 2))
+        offsets.append((np.nan_to_num(mid - end), np.nan_to_num(mid - start)))
+    out = []
+    for k, piece in enumerate(pieces):
+        at_start = offsets[k - 1][1] if k > 0 else zero
+        at_end = offsets[k][0] if k < len(offsets) else zero
+        u = _smoothstep(len(piece))
+        out.append(piece + (1.0 - u) * at_start + u * at_end)
+    return out
+
+
+def _blend_velocity(track: np.ndarray, joint: int, h: int) -> None:
+    """Cubic bumps either side of `joint` so both one-sided velocities become their mean."""
+    v_left = track[joint] - track[joint - 1]
+    v_right = track[joint + 1] - track[joint]
+    target = (v_left + v_right) / 2
+    s = np.arange(1, h)[:, None, None]
+    shape = s * (1.0 - s / h) ** 2 / (1.0 - 1.0 / h) ** 2
+    track[joint - s[:, 0, 0]] += np.nan_to_num(v_left - target) * shape
+    track[joint + s[:, 0, 0]] += np.nan_to_num(target - v_right) * shape
+
+
+def _largest(values: np.ndarray) -> float:
+    norms = np.sqrt(np.nansum(values * values, axis=-1))
+    finite = np.isfinite(values).all(axis=-1)
+    return float(norms[finite].max()) if finite.any() else 0.0
+
+
+def _measure(raw, track, pieces, blended, k: int, frame: int, viseme: int, h: int, fps) -> Joint:
+    """Jumps at the joint between segment k and k+1: the raw units (their own joint poses and
+    one-sided velocities) against the blended track."""
+    left, right = pieces[k][0], pieces[k + 1][0]
+    v_before = (right[1] - right[0]) - (left[-1] - left[-2])
+    v_after = (track[frame + 1] - track[frame]) - (track[frame] - track[frame - 1])
+    span = max(h, 1)
+    lo, hi = max(frame - span, 1), min(frame + span, len(track) - 2)
+    return Joint(
+        frame=frame,
+        viseme=viseme,
+        position_before=_largest(left[-1] - right[0]),
+        position_after=_largest(blended[k][-1] - blended[k + 1][0]),
+        velocity_before=_largest(v_before) * fps,
+        velocity_after=_largest(v_after) * fps,
+        acceleration_before=_peak(raw, lo, hi) * fps * fps,
+        acceleration_after=_peak(track, lo, hi) * fps * fps,
+        window=h,
+    )
+
+
+def _peak(track: np.ndarray, lo: int, hi: int) -> float:
+    """Largest second difference (per frame^2) at frames lo..hi."""
+    values = track[lo - 1 : hi + 2]
+    return _largest(values[2:] - 2 * values[1:-1] + values[:-2])

@@ -1,0 +1,386 @@
+"""Synthesis: an utterance + a bank chain -> a lip track (kind "synth") with its provenance.
+
+Every method shares the front end and the timing (vtukit.synth.concat.plan: viseme centres at
+the same output frames) and writes the same schema: `vtu` concatenates bank units
+(vtukit.synth.concat), `linear`, `cosine` and `cohen-massaro` blend the bank's static visemes
+(vtukit.synth.baselines). Outputs: motion XML valid against schemas/vtu.xsd with a <synthesis>
+provenance element, CSV (frame, marker, x, y, z, status) or JSON (the same content as the XML).
+
+Workflow banks (rule synth): <participant> = results/<p>/bank.xml (falls back to the merged
+bank), merged = results/bank/merged.xml, loso_<p> = results/bank/loso/<p>.xml (no fallback
+bank: the merged bank contains the held-out speaker).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from lxml import etree
+
+from vtukit.core.fsutil import atomic_file
+from vtukit.core.motionxml import Motion, fmt, motion_element, write_validated
+from vtukit.synth.baselines import METHODS, Dominance, cohen_massaro, piecewise
+from vtukit.synth.concat import BankChain, Joint, Segment, SynthError, plan, prepare_bank, vtu_track
+from vtukit.synth.frontend import Utterance
+from vtukit.synth.rig import Rig, to_absolute
+from vtukit.vtu.bank import MERGED_BANK, RESULTS, loso_bank_path, read_bank, speaker_bank_path
+
+FORMATS = ("xml", "csv", "json")
+LOSO_PREFIX = "loso_"
+
+
+@dataclass
+class Synthesis:
+    motion: Motion
+    provenance: dict  # "attrs", "dominance", "segments", "joints" (all values strings)
+
+
+# ---------------------------------------------------------------- banks
+
+
+def load_chain(paths: Sequence[str | Path], labels: Sequence[str] | None = None) -> BankChain:
+    """Read the primary bank and its fallbacks (in order) and prepare them once."""
+    labels = list(labels) if labels else [str(p) for p in paths]
+    return BankChain([prepare_bank(read_bank(p), lab, str(p)) for p, lab in zip(paths, labels)])
+
+
+def bank_names(config: dict) -> list[str]:
+    """Names of the workflow's synthesis banks: each participant, merged, loso_<p>."""
+    participants = list(config["participants"])
+    return [*participants, "merged", *(f"{LOSO_PREFIX}{p}" for p in participants)]
+
+
+def bank_files(name: str) -> list[str]:
+    """The bank file of a workflow bank name, then its fallback banks."""
+    if name == "merged":
+        return [MERGED_BANK]
+    if name.startswith(LOSO_PREFIX):
+        return [loso_bank_path(name[len(LOSO_PREFIX) :])]
+    return [speaker_bank_path(name), MERGED_BANK]
+
+
+def word_slug(text: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]", "", re.sub(r"\s+", "_", text.strip())) or "utterance"
+
+
+def synth_words(config: dict) -> list[str]:
+    """synth.words, or the study's direct words when it is empty."""
+    words = config["synth"]["words"]
+    return list(words) if words else [i["word"] for i in config["simulate"]["direct_words"]]
+
+
+def synth_targets(config: dict) -> list[str]:
+    """Every file rule synth writes (for rule all)."""
+    return [
+        path for name in bank_names(config) for path in synth_outputs(config, f"{RESULTS}/synth/{name}")
+    ]
+
+
+def synth_outputs(config: dict, folder: str) -> list[str]:
+    words, methods = synth_words(config), config["synth"]["methods"]
+    return [f"{folder}/{m}/{word_slug(w)}.xml" for m in methods for w in words]
+
+
+# ---------------------------------------------------------------- synthesis
+
+
+def synthesize(
+    utterance: Utterance,
+    chain: BankChain,
+    method: str = "vtu",
+    fps: float | None = None,
+    rate: float = 1.0,
+    blend_ms: float = 100.0,
+) -> Synthesis:
+    if method not in METHODS:
+        raise SynthError(f"method {method!r} is not one of {METHODS}")
+    if not rate > 0:
+        raise SynthError(f"rate must be positive, got {rate}")
+    if utterance.centres is not None and rate != 1.0:
+        raise SynthError("a TextGrid sets the timing: --rate cannot be used with it")
+    fps = float(fps or chain.fps)
+    segments = plan(chain, utterance.visemes, fps, rate, utterance.centres)
+    joints: list[Joint] = []
+    dominance = None
+    if method == "vtu":
+        frames, status, joints = vtu_track(chain, segments, fps, blend_ms)
+    else:
+        centres = np.array([s.start for s in segments] + [segments[-1].end])
+        targets = np.stack([chain.pose(v) for v in utterance.visemes])
+        if method == "cohen-massaro":
+            dominance = chain.dominance
+            times = np.arange(centres[-1] + 1) / fps
+            frames = cohen_massaro(targets, centres / fps, times, dominance)
+        else:
+            frames = piecewise(targets, centres, method)
+        status = np.where(np.isfinite(frames).all(axis=2), "filled", "missing").astype("<U7")
+    frames[status == "missing"] = np.nan
+    motion = _motion(chain, utterance, frames, status, fps)
+    attrs = _attrs(utterance, chain, method, fps, rate, blend_ms, segments, joints)
+    provenance = {
+        "attrs": attrs,
+        "dominance": _dominance(dominance),
+        "segments": [_segment(chain, k, s) for k, s in enumerate(segments)],
+        "joints": [_joint(j) for j in joints],
+    }
+    return Synthesis(motion, provenance)
+
+
+def _motion(chain: BankChain, utterance: Utterance, frames, status, fps: float) -> Motion:
+    bank = chain.primary.bank.attrs
+    take = word_slug(utterance.text) if utterance.text else utterance.source
+    attrs = {
+        "kind": "synth", "participant": bank["participant"], "take": take, "fps": f"{fps:g}",
+        "units": bank.get("units", "lip-relative"), "mode": bank.get("mode", ""),
+        "map": bank["map"], "study": bank.get("study", ""),
+    }  # fmt: skip
+    return Motion(attrs, chain.ids, frames, status, np.arange(len(frames)))
+
+
+def _attrs(utterance, chain, method, fps, rate, blend_ms, segments, joints) -> dict[str, str]:
+    attrs = {
+        "method": method,
+        "input": utterance.source,
+        "text": utterance.text,
+        "phones": " ".join(utterance.phones),
+        "visemes": " ".join(str(v) for v in utterance.visemes),
+        "centres": " ".join(str(s.start) for s in segments) + f" {segments[-1].end}",
+        "bank": chain.primary.label,
+        "bank_file": chain.primary.path,
+        "fallback_banks": " ".join(b.label for b in chain.banks[1:]),
+        "fps": fmt(fps),
+        "rate": fmt(rate),
+        "blend_ms": fmt(blend_ms),
+    }
+    if joints:
+        for name in ("position", "velocity", "acceleration"):
+            for when in ("before", "after"):
+                key = f"{name}_{when}"
+                attrs[f"max_{key}"] = fmt(max(getattr(j, key) for j in joints))
+    return attrs
+
+
+def _dominance(dom: Dominance | None) -> dict[str, str] | None:
+    if dom is None:
+        return None
+    fitted = "fitted on the bank's units (least squares); alpha fixed"
+    return {
+        "alpha": fmt(dom.alpha), "theta": fmt(dom.theta), "c": fmt(dom.c),
+        "rms": fmt(dom.rms), "samples": str(dom.samples), "source": fitted,
+    }  # fmt: skip
+
+
+def _segment(chain: BankChain, index: int, seg: Segment) -> dict[str, str]:
+    out = {
+        "index": str(index), "from": str(seg.a), "to": str(seg.b),
+        "start": str(seg.start), "end": str(seg.end), "source": seg.source,
+    }  # fmt: skip
+    if seg.bank is not None:
+        bank = chain.banks[seg.bank]
+        unit = seg.unit.unit
+        used = [i for i in unit.instances if i.used]
+        out["bank"] = bank.label
+        out["representative"] = unit.representative
+        out["instances"] = " ".join(f"{i.participant}:{i.take}_{i.k}" for i in used)
+    if seg.reason:
+        out["reason"] = seg.reason
+    return out
+
+
+def _joint(joint: Joint) -> dict[str, str]:
+    values = {k: getattr(joint, k) for k in Joint.__dataclass_fields__}
+    return {k: str(v) if isinstance(v, int) else fmt(v) for k, v in values.items()}
+
+
+# ---------------------------------------------------------------- rig
+
+
+def apply_rig(synth: Synthesis, rig: Rig) -> Synthesis:
+    """Absolute rig positions (thesis 4.3.2); the track's units become rig:<name>."""
+    motion = synth.motion
+    frames = to_absolute(motion.frames, motion.ids, rig)
+    attrs = {**motion.attrs, "units": f"rig:{rig.name}"}
+    moved = Motion(attrs, motion.ids, frames, motion.status, motion.source)
+    provenance = {**synth.provenance, "attrs": {**synth.provenance["attrs"], "rig": rig.path}}
+    return Synthesis(moved, provenance)
+
+
+# ---------------------------------------------------------------- writers
+
+
+def synthesis_element(synth: Synthesis) -> etree._Element:
+    root = motion_element(synth.motion)
+    prov = synth.provenance
+    element = etree.Element("synthesis", prov["attrs"])
+    if prov["dominance"] is not None:
+        etree.SubElement(element, "dominance", prov["dominance"])
+    for seg in prov["segments"]:
+        etree.SubElement(element, "segment", seg)
+    for joint in prov["joints"]:
+        etree.SubElement(element, "joint", joint)
+    root.insert(1 if root.find("scale") is not None else 0, element)
+    return root
+
+
+def write_synthesis(path: str | Path, synth: Synthesis, form: str = "xml") -> None:
+    """Write atomically: XML validated against vtu.xsd, or CSV, or JSON."""
+    if form == "xml":
+        write_validated(path, synthesis_element(synth), "vtu")
+        return
+    if form not in FORMATS:
+        raise SynthError(f"format {form!r} is not one of {FORMATS}")
+    text = _csv(synth.motion) if form == "csv" else _json(synth)
+    with atomic_file(path, "w") as handle:
+        handle.write(text)
+
+
+def _csv(motion: Motion) -> str:
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["frame", "marker", "x", "y", "z", "status"])
+    for f in range(len(motion.frames)):
+        for j, marker in enumerate(motion.ids):
+            status = motion.status[f, j]
+            xyz = ["", "", ""] if status == "missing" else [fmt(v) for v in motion.frames[f, j]]
+            writer.writerow([f, marker, *xyz, status])
+    return out.getvalue()
+
+
+def _json(synth: Synthesis) -> str:
+    motion = synth.motion
+    frames = []
+    for f in range(len(motion.frames)):
+        row = []
+        for j in range(len(motion.ids)):
+            missing = motion.status[f, j] == "missing"
+            row.append(None if missing else [round(float(v), 6) for v in motion.frames[f, j]])
+        frames.append(row)
+    data = {
+        "motion": {**motion.attrs, "markers": str(len(motion.ids))},
+        "synthesis": synth.provenance,
+        "markers": list(motion.ids),
+        "status": [list(map(str, row)) for row in motion.status],
+        "frames": frames,
+    }
+    return json.dumps(data, indent=1) + "\n"
+
+
+def format_of(path: str | Path, asked: str | None) -> str:
+    if asked:
+        return asked
+    suffix = Path(path).suffix.lower().lstrip(".")
+    return suffix if suffix in FORMATS else "xml"
+
+
+# ---------------------------------------------------------------- the stage and the CLI
+
+
+def synth_settings(config: dict | None = None) -> dict:
+    """config `synth` (validated, defaults filled); without a config, the schema's defaults."""
+    if config is not None:
+        return config["synth"]
+    from vtukit.core.config import PROJECT_DIR
+    from vtukit.speech.visemes import read_yaml
+
+    schema = read_yaml(PROJECT_DIR / "schemas" / "config.schema.yaml")
+    props = schema["properties"]["synth"]["properties"]
+    return {key: spec.get("default") for key, spec in props.items()}
+
+
+def utterance_for(args, vmap, lexicon) -> Utterance:
+    from vtukit.synth.frontend import FrontEndError, from_phones, from_text
+    from vtukit.synth.frontend import from_textgrid, from_visemes
+
+    given = [x for x in (args.text, args.phones, args.visemes, args.textgrid) if x]
+    if len(given) != 1:
+        raise FrontEndError("give exactly one of TEXT, --phones, --visemes, --textgrid")
+    if args.phones:
+        return from_phones(args.phones, vmap)
+    if args.visemes:
+        return from_visemes(args.visemes, vmap)
+    if args.textgrid:
+        return from_textgrid(args.textgrid, vmap)
+    return from_text(args.text, vmap, lexicon)
+
+
+def run_cli(args) -> int:
+    from vtukit.core.config import load_config
+    from vtukit.synth.frontend import load_lexicon, map_for_bank
+    from vtukit.synth.rig import load_rig
+
+    settings = synth_settings(load_config(args.config) if args.config else None)
+    chain = load_chain([args.bank, *(args.fallback_bank or [])])
+    vmap = map_for_bank(chain.primary.map_name, args.map, str(args.bank))
+    lexicon_path = args.lexicon or settings["lexicon"]
+    lexicon = load_lexicon(lexicon_path) if lexicon_path else None
+    utterance = utterance_for(args, vmap, lexicon)
+    rate = args.rate if args.rate is not None else settings["rate"]
+    fps = args.fps if args.fps is not None else settings["fps"]
+    synth = synthesize(utterance, chain, args.method, fps, rate, settings["blend_ms"])
+    if args.rig:
+        synth = apply_rig(synth, load_rig(args.rig))
+    form = format_of(args.out, args.format)
+    write_synthesis(args.out, synth, form)
+    attrs = synth.provenance["attrs"]
+    fallbacks = sum(s["source"] != "unit" for s in synth.provenance["segments"])
+    print(
+        f"{args.out}: {args.method}, {len(synth.motion.frames)} frames at {fps or chain.fps:g} "
+        f"fps, visemes {attrs['visemes']}, {fallbacks} segment(s) not from {args.bank}"
+    )
+    return 0
+
+
+def add_cli(subparsers) -> None:
+    """Register `vtu synth TEXT --bank B --out F [...]`."""
+    from pathlib import Path as _Path
+
+    cmd = subparsers.add_parser("synth", help="text (or phones, visemes, a TextGrid) -> lip track")
+    cmd.add_argument("text", nargs="?", help="words to say (punctuation and case ignored)")
+    cmd.add_argument("--bank", type=_Path, required=True, help="a bank XML (results/bank/...)")
+    cmd.add_argument(
+        "--fallback-bank", type=_Path, action="append", help="asked when BANK lacks a unit"
+    )
+    cmd.add_argument("--out", type=_Path, required=True, help="output file (.xml, .csv, .json)")
+    cmd.add_argument("--method", choices=METHODS, default="vtu")
+    cmd.add_argument("--phones", help='ARPAbet instead of text, e.g. "HH AH0 L OW1"')
+    cmd.add_argument("--visemes", help='viseme ids instead of text, e.g. "0 13 18 6 12 0"')
+    cmd.add_argument("--textgrid", type=_Path, help="a TextGrid whose phones tier sets the timing")
+    cmd.add_argument("--lexicon", type=_Path, help="CMUdict-format words, before CMUdict")
+    cmd.add_argument("--map", type=_Path, help="viseme map YAML (must be the bank's own)")
+    cmd.add_argument("--fps", type=float, help="output frame rate (default: the bank's)")
+    cmd.add_argument("--rate", type=float, help="speaking rate, 2 = twice as fast (default 1)")
+    cmd.add_argument("--rig", type=_Path, help="rig YAML: write absolute controller positions")
+    cmd.add_argument("--format", choices=FORMATS, help="default: from the --out suffix, else xml")
+    cmd.add_argument("--config", type=_Path, help="take synth.* settings from this config")
+    cmd.set_defaults(func=run_cli)
+
+
+def run_stage(
+    config: dict, bank_paths: Sequence[str], name: str, out_dir: str | Path
+) -> list[Synthesis]:
+    """Rule synth: every configured word x method from one bank chain, written under
+    <out_dir>/<method>/<word>.xml."""
+    from vtukit.synth.frontend import from_text, load_lexicon, map_for_bank
+
+    settings = config["synth"]
+    labels = [name, *("merged" for _ in bank_paths[1:])]
+    chain = load_chain(bank_paths, labels)
+    vmap = map_for_bank(chain.primary.map_name, None, str(bank_paths[0]))
+    lexicon = load_lexicon(settings["lexicon"]) if settings["lexicon"] else None
+    done = []
+    for word in synth_words(config):
+        utterance = from_text(word, vmap, lexicon)
+        for method in settings["methods"]:
+            synth = synthesize(
+                utterance, chain, method, settings["fps"], settings["rate"], settings["blend_ms"]
+            )
+            write_synthesis(Path(out_dir) / method / f"{word_slug(word)}.xml", synth)
+            done.append(synth)
+    return done
