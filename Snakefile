@@ -21,6 +21,7 @@ include: "workflow/rules/track.smk"
 include: "workflow/rules/reconstruct.smk"
 include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
+include: "workflow/rules/synth.smk"
 
 
 rule all:
@@ -31,3 +32,4 @@ rule all:
         track_outputs(),
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
+        synth_targets(config),

@@ -115,6 +115,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_calibrate_cli(sub)
     _add_track_cli(sub)
+    from vtukit.synth.synthesize import add_cli as add_synth_cli
+
+    add_synth_cli(sub)
     return parser
 
 

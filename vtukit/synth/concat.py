@@ -151,7 +151,9 @@ class BankChain:
                 pose = np.where(np.isnan(pose), bank.poses[viseme], pose)
         if np.isnan(pose).all():
             banks = ", ".join(b.path for b in self.banks)
-            raise SynthError(f"viseme {viseme} has no pose in {banks}: no unit starts or ends in it")
+            raise SynthError(
+                f"viseme {viseme} has no pose in {banks}: no unit starts or ends in it"
+            )
         return pose
 
     @cached_property
@@ -182,7 +184,7 @@ class Segment:
     source: str  # unit | fallback-bank | interpolation
     bank: int | None  # index in the chain
     unit: PreparedUnit | None
-    reason: str = ""  # primary bank's coverage reason when the unit is not its own
+    reason: str = ""  # why the primary bank has no unit (first coverage table that says)
 
     @property
     def length(self) -> int:
@@ -215,7 +217,9 @@ def plan(
 
 def _source(chain: BankChain, transition: Transition):
     found = chain.unit(transition)
-    reason = chain.primary.bank.coverage.get(transition, "")
+    reason = next(
+        (b.bank.coverage[transition] for b in chain.banks if transition in b.bank.coverage), ""
+    )
     if found is None:
         return transition, None, None, INTERPOLATION, reason or "not in bank"
     index, unit = found

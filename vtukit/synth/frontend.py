@@ -127,9 +127,7 @@ def viseme_chain(vmap: VisemeMap, visemes: Sequence[int]) -> tuple[int, ...]:
     return tuple(chain)
 
 
-def from_text(
-    text: str, vmap: VisemeMap, lexicon: dict[str, list[str]] | None = None
-) -> Utterance:
+def from_text(text: str, vmap: VisemeMap, lexicon: dict[str, list[str]] | None = None) -> Utterance:
     phones = [p for word in pronounce_text(text, lexicon) for p in word]
     return from_phones(" ".join(phones), vmap, source="text", text=" ".join(words_of(text)))
 

@@ -63,7 +63,9 @@ def load_rig(path: str | Path) -> Rig:
     controllers = data["controllers"]
     if not isinstance(controllers, dict) or not controllers:
         raise RigError(f"{path}: controllers: expected a mapping marker id -> [x, y, z]")
-    return Rig(name, size, {_id(path, k): _xyz(path, k, v) for k, v in controllers.items()}, str(path))
+    return Rig(
+        name, size, {_id(path, k): _xyz(path, k, v) for k, v in controllers.items()}, str(path)
+    )
 
 
 def _number(path: Path, key: str, value) -> float:

@@ -48,13 +48,16 @@ class Synthesis:
 def load_chain(paths: Sequence[str | Path], labels: Sequence[str] | None = None) -> BankChain:
     """Read the primary bank and its fallbacks (in order) and prepare them once."""
     labels = list(labels) if labels else [str(p) for p in paths]
-    return BankChain([prepare_bank(read_bank(p), lab, str(p)) for p, lab in zip(paths, labels)])
+    return BankChain(
+        [prepare_bank(read_bank(p), lab, str(p)) for p, lab in zip(paths, labels, strict=True)]
+    )
 
 
 def bank_names(config: dict) -> list[str]:
     """Names of the workflow's synthesis banks: each participant, merged, loso_<p>."""
     participants = list(config["participants"])
-    return [*participants, "merged", *(f"{LOSO_PREFIX}{p}" for p in participants)]
+    loso = [f"{LOSO_PREFIX}{p}" for p in participants] if len(participants) > 1 else []
+    return [*participants, "merged", *loso]  # one speaker: its loso bank has no unit
 
 
 def bank_files(name: str) -> list[str]:
@@ -79,7 +82,9 @@ def synth_words(config: dict) -> list[str]:
 def synth_targets(config: dict) -> list[str]:
     """Every file rule synth writes (for rule all)."""
     return [
-        path for name in bank_names(config) for path in synth_outputs(config, f"{RESULTS}/synth/{name}")
+        path
+        for name in bank_names(config)
+        for path in synth_outputs(config, f"{RESULTS}/synth/{name}")
     ]
 
 
@@ -295,8 +300,13 @@ def synth_settings(config: dict | None = None) -> dict:
 
 
 def utterance_for(args, vmap, lexicon) -> Utterance:
-    from vtukit.synth.frontend import FrontEndError, from_phones, from_text
-    from vtukit.synth.frontend import from_textgrid, from_visemes
+    from vtukit.synth.frontend import (
+        FrontEndError,
+        from_phones,
+        from_text,
+        from_textgrid,
+        from_visemes,
+    )
 
     given = [x for x in (args.text, args.phones, args.visemes, args.textgrid) if x]
     if len(given) != 1:

@@ -1,0 +1,366 @@
+"""Synthesis: front end, VTU concatenation (joints, fallbacks), baselines, timing, writers, rig."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+from vtukit.cli import main
+from vtukit.core.config import PROJECT_DIR
+from vtukit.core.motionxml import read_motion, safe_parse
+from vtukit.speech.textgrid import write_textgrid
+from vtukit.synth.baselines import METHODS, Dominance, cohen_massaro
+from vtukit.synth.concat import (
+    FALLBACK_BANK,
+    INTERPOLATION,
+    UNIT,
+    BankChain,
+    SynthError,
+    prepare_bank,
+)
+from vtukit.synth.frontend import (
+    FrontEndError,
+    OovError,
+    from_phones,
+    from_text,
+    from_textgrid,
+    from_visemes,
+    load_lexicon,
+    map_for_bank,
+    pronounce_text,
+)
+from vtukit.synth.rig import load_rig, to_absolute, to_relative
+from vtukit.synth.synthesize import (
+    bank_files,
+    bank_names,
+    load_chain,
+    synth_settings,
+    synthesize,
+    write_synthesis,
+)
+from vtukit.vtu.bank import LOST_TO_QC, VOWEL_TO_VOWEL, Bank, Instance, Unit, write_bank
+
+N = 17
+IDS = tuple(range(1, N + 1))
+DEMO_BANK = PROJECT_DIR / "tests/data/synth/P01_map_wash.xml"  # the demo's P01 bank, 8 units
+TOLERANCE = 1e-9  # lip-relative units: position jump left at a joint after blending
+SETTINGS = synth_settings()
+
+
+@pytest.fixture(scope="module")
+def vmap():
+    return map_for_bank("thesis20", None, "test")
+
+
+# ---------------------------------------------------------------- hand-made banks
+
+
+def pose(viseme: int) -> np.ndarray:
+    """A distinct (n, 3) pose per viseme (0 = neutral at the origin)."""
+    if viseme == 0:
+        return np.zeros((N, 3))
+    rng = np.random.default_rng(viseme)
+    return rng.normal(0.0, 0.1, (N, 3))
+
+
+def unit(a: int, b: int, length: int = 13, jitter: float = 0.02, seed: int = 0) -> Unit:
+    """a -> b along a cosine, its two end poses off by a recording's own jitter."""
+    u = (1 - np.cos(np.pi * np.linspace(0, 1, length))) / 2
+    frames = pose(a)[None] + u[:, None, None] * (pose(b) - pose(a))[None]
+    rng = np.random.default_rng(1000 * a + b + seed)
+    frames = frames + rng.normal(0.0, jitter, (1, N, 3))  # per recording offset
+    frames[0] = frames[0] if a else 0.0
+    frames[-1] = frames[-1] if b else 0.0
+    status = np.full((length, N), "seen", dtype="<U7")
+    inst = Instance("t_" + f"{a}_{b}", 1, 0, length - 1, "vtu.xml", 1.0, True, "T01")
+    return Unit((a, b), "dtw-medoid", IDS, frames, status, [inst], representative=f"t_{a}_{b}_1")
+
+
+def bank(transitions, coverage=None, participant="T01", kind="speaker", **unit_args) -> Bank:
+    attrs = {
+        "kind": kind, "participant": participant, "study": "tiny", "map": "thesis20",
+        "fps": "30", "units": "lip-relative", "mode": "orthogonal", "markers": str(N),
+        "method": "dtw-medoid", "min_seen_fraction": "0.800000", "participants": participant,
+    }  # fmt: skip
+    units = {t: unit(*t, **unit_args) for t in transitions}
+    return Bank(attrs, units, dict(coverage or {}))
+
+
+def chain_of(*banks: Bank) -> BankChain:
+    labels = ["T01", "merged", "other"]
+    return BankChain([prepare_bank(b, labels[i], f"{labels[i]}.xml") for i, b in enumerate(banks)])
+
+
+MAP = [(0, 19), (19, 1), (1, 19), (19, 0)]  # "map" = M AE P under thesis20
+
+
+def provenance(path):
+    element = safe_parse(path).getroot().find("synthesis")
+    return element, element.findall("segment"), element.findall("joint")
+
+
+# ---------------------------------------------------------------- front end
+
+
+def test_cmudict_front_end_gives_the_dictionary_phones(vmap):
+    word = "antidisestablishmentarianism"
+    # CMUdict: AE2 N T AY0 D IH2 S AH0 S T AE2 B L IH0 SH M AH0 N T EH1 R IY0 AH0 N IH2 Z AH0 M
+    expected = [
+        "AE",
+        "N",
+        "T",
+        "AY",
+        "D",
+        "IH",
+        "S",
+        "AH",
+        "S",
+        "T",
+        "AE",
+        "B",
+        "L",
+        "IH",
+        "SH",
+        "M",
+        "AH",
+        "N",
+        "T",
+        "EH",
+        "R",
+        "IY",
+        "AH",
+        "N",
+        "IH",
+        "Z",
+        "AH",
+        "M",
+    ]
+    phones = pronounce_text(word)
+    assert len(expected) == 28 and phones == [expected]
+    assert pronounce_text("Map, WASH!") == [["M", "AE", "P"], ["W", "AA", "SH"]]
+    utterance = from_text("map", vmap)
+    assert utterance.phones == ("M", "AE", "P") and utterance.visemes == (0, 19, 1, 19, 0)
+
+
+def test_lexicon_takes_precedence_over_cmudict(tmp_path, vmap):
+    lexicon = tmp_path / "words.dict"
+    lexicon.write_text(
+        ";;; comment\nmap  M EY1 P\nvtukit(2)  V IY1\nvtukit  V IY1 T IY1 K IH1 T # ours\n"
+    )
+    words = load_lexicon(lexicon)
+    assert words == {"map": ["M", "EY", "P"], "vtukit": ["V", "IY", "T", "IY", "K", "IH", "T"]}
+    assert pronounce_text("map vtukit wash", words)[0] == ["M", "EY", "P"]
+    assert from_text("map", vmap, words).visemes == (0, 19, 3, 19, 0)
+    (tmp_path / "bad.dict").write_text("map M QQ P\n")
+    with pytest.raises(FrontEndError, match=r"bad.dict:1: 'QQ'"):
+        load_lexicon(tmp_path / "bad.dict")
+
+
+def test_unknown_words_raise_one_error_listing_them_all(vmap):
+    with pytest.raises(OovError) as error:
+        from_text("xyzzy map qwzxv, xyzzy", vmap)
+    assert error.value.words == ["xyzzy", "qwzxv"]
+    assert "'xyzzy', 'qwzxv'" in str(error.value) and "--lexicon" in str(error.value)
+
+
+def test_a_map_other_than_the_banks_is_an_error():
+    with pytest.raises(FrontEndError, match="sapi22.*thesis20"):
+        map_for_bank("thesis20", PROJECT_DIR / "config/visemes/sapi22.yaml", "merged.xml")
+    other = bank(MAP)
+    other.attrs["map"] = "sapi22"
+    with pytest.raises(SynthError, match="map 'sapi22'"):
+        chain_of(bank(MAP), other)
+
+
+def test_phone_and_viseme_inputs_merge_repeats_and_end_in_silence(vmap):
+    assert from_phones("HH AH0 L OW1", vmap).visemes == (0, 1, 12, 7, 0)
+    assert from_visemes("0 13 18 6 12 0", vmap).visemes == (0, 13, 18, 6, 12, 0)
+    assert from_visemes("19 19 1", vmap).visemes == (0, 19, 1, 0)
+    with pytest.raises(FrontEndError, match="99"):
+        from_visemes("1 99", vmap)
+    with pytest.raises(FrontEndError, match="QQ"):
+        from_phones("M QQ", vmap)
+
+
+# ---------------------------------------------------------------- concatenation
+
+
+def test_joints_are_continuous_after_blending(vmap):
+    chain = chain_of(bank(MAP, jitter=0.03))
+    synth = synthesize(from_text("map", vmap), chain, "vtu", blend_ms=100)
+    joints = synth.provenance["joints"]
+    assert len(joints) == 3
+    for joint in joints:
+        assert float(joint["position_before"]) > 0.01  # different recordings disagree
+        assert float(joint["position_after"]) < TOLERANCE
+        assert joint["window"] == "3"  # 100 ms at 30 fps, units of 13 frames
+        assert float(joint["velocity_after"]) < 1e-6 < float(joint["velocity_before"])
+    frames = synth.motion.frames
+    steps = np.linalg.norm(np.diff(frames, axis=0), axis=2).max(axis=1)
+    assert steps.max() < 0.1  # no frame-to-frame jump anywhere in the track
+
+
+def test_joints_on_the_demo_bank_are_continuous(vmap):
+    chain = load_chain([DEMO_BANK], ["P01"])
+    for word in ("map", "wash"):
+        synth = synthesize(from_text(word, vmap), chain, "vtu")
+        attrs = synth.provenance["attrs"]
+        assert float(attrs["max_position_before"]) > 0.05  # units cut from different takes
+        assert float(attrs["max_position_after"]) < TOLERANCE
+        assert all(s["source"] == UNIT for s in synth.provenance["segments"])
+
+
+def test_missing_units_fall_back_and_say_so(tmp_path, vmap):
+    speaker = bank([(0, 19), (1, 19), (19, 0)], {(19, 1): LOST_TO_QC})
+    merged = bank(MAP + [(0, 5), (1, 0)], participant="", kind="merged", seed=1)
+    merged.coverage = {(5, 1): VOWEL_TO_VOWEL}
+    chain = chain_of(speaker, merged)
+    synth = synthesize(from_visemes("19 1 19 0 5 1 0", vmap), chain, "vtu")
+    segments = synth.provenance["segments"]
+    by = {(int(s["from"]), int(s["to"])): s for s in segments}
+    assert by[19, 1]["source"] == FALLBACK_BANK and by[19, 1]["bank"] == "merged"
+    assert by[19, 1]["reason"] == LOST_TO_QC
+    assert by[0, 19]["source"] == UNIT and by[0, 19]["bank"] == "T01"
+    assert by[0, 19]["instances"] == "T01:t_0_19_1"
+    assert by[5, 1]["source"] == INTERPOLATION and by[5, 1]["reason"] == VOWEL_TO_VOWEL
+    assert "bank" not in by[5, 1]
+    # the interpolation runs from the neighbouring units' joint poses: no jump there either
+    assert float(synth.provenance["attrs"]["max_position_after"]) < TOLERANCE
+    write_synthesis(tmp_path / "s.xml", synth)
+    _, written, _ = provenance(tmp_path / "s.xml")
+    assert [s.get("source") for s in written] == [s["source"] for s in segments]
+
+
+def test_an_empty_chain_and_an_unknown_viseme_pose_are_errors(vmap):
+    with pytest.raises(SynthError, match="viseme 6 has no pose"):
+        synthesize(from_text("wash", vmap), chain_of(bank(MAP)), "linear")
+
+
+# ---------------------------------------------------------------- methods, timing, outputs
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_every_method_writes_valid_identical_xml_csv_json(tmp_path, vmap, method):
+    chain = chain_of(bank(MAP))
+    synth = synthesize(from_text("map", vmap), chain, method)
+    for run in ("a", "b"):
+        for form in ("xml", "csv", "json"):
+            write_synthesis(tmp_path / f"{run}.{form}", synth, form)
+    for form in ("xml", "csv", "json"):
+        assert (tmp_path / f"a.{form}").read_bytes() == (tmp_path / f"b.{form}").read_bytes()
+    motion = read_motion(tmp_path / "a.xml")  # validated against vtu.xsd
+    assert motion.attrs["kind"] == "synth" and motion.ids == IDS
+    np.testing.assert_allclose(motion.frames, synth.motion.frames, atol=1e-6)
+    element, segments, _ = provenance(tmp_path / "a.xml")
+    assert element.get("method") == method and len(segments) == 4
+    rows = list(csv.DictReader((tmp_path / "a.csv").open()))
+    assert len(rows) == len(motion.frames) * N
+    assert float(rows[N + 2]["y"]) == pytest.approx(motion.frames[1, 2, 1], abs=1e-6)
+    data = json.loads((tmp_path / "a.json").read_text())
+    assert data["synthesis"]["attrs"]["method"] == method
+    assert np.allclose(np.array(data["frames"], dtype=float), motion.frames, atol=1e-6)
+
+
+def test_baselines_hit_the_static_visemes_at_the_shared_centres(vmap):
+    chain = chain_of(bank(MAP))
+    utterance = from_text("map", vmap)
+    centres = {m: synthesize(utterance, chain, m).provenance["attrs"]["centres"] for m in METHODS}
+    assert len(set(centres.values())) == 1  # same timing for every method
+    frames = [int(c) for c in centres["vtu"].split()]
+    for method in ("linear", "cosine"):
+        track = synthesize(utterance, chain, method).motion.frames
+        for frame, viseme in zip(frames, utterance.visemes, strict=True):
+            np.testing.assert_allclose(track[frame], chain.pose(viseme), atol=1e-12)
+
+
+def test_cohen_massaro_fit_recovers_the_dominance_that_made_the_units():
+    truth = Dominance(theta=20.0, c=1.0, alpha=1.0, rms=0.0, samples=0)
+    made = bank(MAP, jitter=0.0)
+    for (a, b), u in made.units.items():
+        length = len(u.frames)
+        times = np.arange(length) / 30.0
+        targets = np.stack([pose(a), pose(b)])
+        u.frames = cohen_massaro(targets, np.array([0.0, times[-1]]), times, truth)
+    # the fit's targets are the bank's static poses: the units' own ends
+    fitted = chain_of(made).dominance
+    assert fitted.c == 1.0 and fitted.theta == pytest.approx(20.0, rel=0.1)
+
+
+def test_textgrid_timing_puts_viseme_centres_within_half_a_frame(tmp_path, vmap):
+    grid = tmp_path / "map.TextGrid"
+    phones = [(0.0, 0.12, ""), (0.12, 0.31, "M"), (0.31, 0.52, "AE1"), (0.52, 0.6, "P"),
+              (0.6, 0.9, "sil")]  # fmt: skip
+    write_textgrid(grid, {"phones": phones}, 0.0, 0.9)
+    utterance = from_textgrid(grid, vmap)
+    assert utterance.visemes == (0, 19, 1, 19, 0)
+    given = [0.0, 0.215, 0.415, 0.56, 0.9]  # silence: time 0 and the end of the last phone
+    assert utterance.centres == pytest.approx(given)
+    chain = chain_of(bank(MAP))
+    for fps in (30.0, 25.0, 100.0):
+        for method in ("vtu", "cohen-massaro"):
+            synth = synthesize(utterance, chain, method, fps=fps)
+            centres = [int(c) for c in synth.provenance["attrs"]["centres"].split()]
+            assert np.abs(np.array(centres) / fps - given).max() <= 0.5 / fps + 1e-12
+            assert len(synth.motion.frames) == centres[-1] + 1
+    with pytest.raises(SynthError, match="--rate"):
+        synthesize(utterance, chain, "vtu", rate=2.0)
+
+
+def test_rate_and_fps_change_timing_not_shape(vmap):
+    chain = chain_of(bank(MAP))
+    utterance = from_text("map", vmap)
+    base = synthesize(utterance, chain, "vtu").motion.frames
+    fast = synthesize(utterance, chain, "vtu", rate=2.0).motion.frames
+    fine = synthesize(utterance, chain, "vtu", fps=60.0).motion.frames
+    assert len(base) == 49 and len(fast) == 25 and len(fine) == 97  # 4 units of 12 spans
+    np.testing.assert_allclose(fine[::2][[0, 12, 24, 36, 48]], base[[0, 12, 24, 36, 48]])
+
+
+# ---------------------------------------------------------------- rig
+
+
+def test_rig_equations_round_trip(tmp_path, vmap):
+    rig_file = tmp_path / "rig.yaml"
+    controllers = "\n".join(f"  {i}: [{i * 0.5}, {-i * 0.1}, 1.0]" for i in IDS)
+    lips = "lips: {width: 5.0, height: 2.0, depth: 1.5}"
+    rig_file.write_text(f"name: test-rig\n{lips}\ncontrollers:\n{controllers}\n")
+    rig = load_rig(rig_file)
+    relative = synthesize(from_text("map", vmap), chain_of(bank(MAP)), "vtu").motion.frames
+    absolute = to_absolute(relative, IDS, rig)
+    # thesis 4.3.2: newPositionX = defaultCtrlPosX + relativePositionX * widthOfLips
+    assert absolute[5, 2, 0] == pytest.approx(1.5 + relative[5, 2, 0] * 5.0)
+    assert absolute[5, 2, 1] == pytest.approx(-0.3 + relative[5, 2, 1] * 2.0)
+    assert absolute[5, 2, 2] == pytest.approx(1.0 + relative[5, 2, 2] * 1.5)
+    np.testing.assert_allclose(to_relative(absolute, IDS, rig), relative, atol=1e-12)
+    with pytest.raises(ValueError, match=r"no controller for marker\(s\) \[18\]"):
+        to_absolute(relative[:, :1], (18,), rig)
+
+
+# ---------------------------------------------------------------- CLI and workflow names
+
+
+def test_cli_synthesizes_text_phones_and_visemes(tmp_path, capsys):
+    path = tmp_path / "bank.xml"
+    write_bank(path, bank(MAP))
+    base = ["synth", "--bank", str(path)]
+    assert main([*base, "map", "--out", str(tmp_path / "a.xml")]) == 0
+    assert main([*base, "--phones", "M AE1 P", "--out", str(tmp_path / "b.xml")]) == 0
+    assert main([*base, "--visemes", "19 1 19", "--out", str(tmp_path / "c.json")]) == 0
+    assert (tmp_path / "a.xml").read_bytes().replace(b'input="text"', b"") != b""
+    frames = [read_motion(tmp_path / f"{n}.xml").frames for n in "ab"]
+    np.testing.assert_array_equal(frames[0], frames[1])
+    assert json.loads((tmp_path / "c.json").read_text())["motion"]["kind"] == "synth"
+    assert main([*base, "qqqzz", "--out", str(tmp_path / "d.xml")]) == 2
+    assert "'qqqzz'" in capsys.readouterr().err and not (tmp_path / "d.xml").exists()
+
+
+def test_workflow_bank_names_and_files():
+    config = {"participants": {"P01": {}, "P02": {}}}
+    assert bank_names(config) == ["P01", "P02", "merged", "loso_P01", "loso_P02"]
+    assert bank_files("P01") == ["results/P01/bank.xml", "results/bank/merged.xml"]
+    assert bank_files("loso_P02") == ["results/bank/loso/P02.xml"]
+    assert bank_names({"participants": {"T01": {}}}) == ["T01", "merged"]
+    assert SETTINGS["methods"] == list(METHODS) and SETTINGS["blend_ms"] == 100
