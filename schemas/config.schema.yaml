@@ -320,6 +320,11 @@ properties:
         type: number
         minimum: 0
         default: 100
+      velocity_weight:
+        description: weight of the joints' velocity jumps against the curvature of their correction (0 = no velocity blending)
+        type: number
+        minimum: 0
+        default: 10.0
       lexicon:
         description: CMUdict-format lexicon file asked before CMUdict (null = none)
         oneOf:

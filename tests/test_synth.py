@@ -190,17 +190,24 @@ def test_phone_and_viseme_inputs_merge_repeats_and_end_in_silence(vmap):
 
 def test_joints_are_continuous_after_blending(vmap):
     chain = chain_of(bank(MAP, jitter=0.03))
-    synth = synthesize(from_text("map", vmap), chain, "vtu", blend_ms=100)
-    joints = synth.provenance["joints"]
-    assert len(joints) == 3
-    for joint in joints:
+    utterance = from_text("map", vmap)
+    default = synthesize(utterance, chain, "vtu", blend_ms=100)
+    exact = synthesize(utterance, chain, "vtu", blend_ms=100, velocity_weight=1e8)
+    off = synthesize(utterance, chain, "vtu", blend_ms=100, velocity_weight=0)
+    joints = (s.provenance["joints"] for s in (default, exact, off))
+    for joint, hard, none in zip(*joints, strict=True):
         assert float(joint["position_before"]) > 0.01  # different recordings disagree
         assert float(joint["position_after"]) < TOLERANCE
-        assert joint["window"] == "3"  # 100 ms at 30 fps, units of 13 frames
-        assert float(joint["velocity_after"]) < 1e-6 < float(joint["velocity_before"])
-    frames = synth.motion.frames
-    steps = np.linalg.norm(np.diff(frames, axis=0), axis=2).max(axis=1)
+        assert joint["window"] == "3"  # 100 ms at 30 fps
+        before, after = float(joint["velocity_before"]), float(joint["velocity_after"])
+        assert after < 0.3 * before and float(none["velocity_after"]) > 0.8 * before
+        assert float(joint["acceleration_after"]) < float(joint["acceleration_before"])
+        assert float(hard["velocity_after"]) < 1e-6 < before
+    assert len(default.provenance["joints"]) == 3
+    steps = np.linalg.norm(np.diff(default.motion.frames, axis=0), axis=2).max(axis=1)
     assert steps.max() < 0.1  # no frame-to-frame jump anywhere in the track
+    centres = [int(c) for c in default.provenance["attrs"]["centres"].split()]
+    np.testing.assert_allclose(default.motion.frames[centres], off.motion.frames[centres])
 
 
 def test_joints_on_the_demo_bank_are_continuous(vmap):
@@ -210,6 +217,8 @@ def test_joints_on_the_demo_bank_are_continuous(vmap):
         attrs = synth.provenance["attrs"]
         assert float(attrs["max_position_before"]) > 0.05  # units cut from different takes
         assert float(attrs["max_position_after"]) < TOLERANCE
+        velocity = [float(attrs[f"max_velocity_{w}"]) for w in ("before", "after")]
+        assert velocity[1] < 0.7 * velocity[0]
         assert all(s["source"] == UNIT for s in synth.provenance["segments"])
 
 

@@ -19,9 +19,10 @@ dropped). Adjacent units share their joint frame.
 Joints. The end of a->b and the start of b->c both stand for viseme b but come from different
 recordings. Rule: (1) position: both units move to the midpoint P of their two joint poses, the
 correction spread over the whole unit with a smoothstep weight 3u^2 - 2u^3 (zero slope at both
-ends, so it adds no velocity at any joint); (2) velocity: within `blend_ms` of the joint (at most
-half of either unit) a cubic bump s (1 - s/h)^2 on each side, zero at the joint and at distance
-h with zero slope there, sets both one-sided velocities at the joint to their mean. Measured at
+ends, so it adds no velocity at any joint); (2) velocity: a smooth correction, zero at every viseme
+centre and moving only frames within `blend_ms` of a joint, that trades the velocity jump at
+the joints (weight `velocity_weight`) against its own curvature (one least-squares solve per
+track, so short units between two joints are handled together; see _smooth_joints). Measured at
 every joint, before and after: position jump (largest marker distance between the two joint
 poses), velocity jump (largest marker difference of the one-sided velocities, units/s) and
 acceleration peak (largest second difference within the blend window, units/s^2).
@@ -254,7 +255,7 @@ class Joint:
     velocity_after: float
     acceleration_before: float
     acceleration_after: float
-    window: int  # frames of velocity blending each side (0 = unit too short, not blended)
+    window: int  # frames each side of the joint the velocity correction may move
 
 
 def resample_unit(unit: PreparedUnit, length: int) -> tuple[np.ndarray, np.ndarray]:
@@ -268,7 +269,11 @@ def resample_unit(unit: PreparedUnit, length: int) -> tuple[np.ndarray, np.ndarr
 
 
 def vtu_track(
-    chain: BankChain, segments: list[Segment], fps: float, blend_ms: float
+    chain: BankChain,
+    segments: list[Segment],
+    fps: float,
+    blend_ms: float,
+    velocity_weight: float = 1.0,
 ) -> tuple[np.ndarray, np.ndarray, list[Joint]]:
     """(F, n, 3) frames, (F, n) status and the measured joints of the concatenation."""
     pieces = [
@@ -281,14 +286,14 @@ def vtu_track(
     track = _assemble(segments, blended)
     status = _assemble(segments, [p[1] for p in pieces])
     window = max(0, int(np.floor(blend_ms / 1000.0 * fps + 0.5)))
-    joints = []
-    for k in range(len(segments) - 1):
-        left, right = segments[k], segments[k + 1]
-        h = min(window, (left.length - 1) // 2, (right.length - 1) // 2)
-        h = h if h >= 2 else 0
-        if h:
-            _blend_velocity(track, right.start, h)
-        joints.append(_measure(raw, track, pieces, blended, k, right.start, right.a, h, fps))
+    centres = [s.start for s in segments] + [segments[-1].end]
+    _smooth_joints(track, centres, window, velocity_weight)
+    joints = [
+        _measure(
+            raw, track, pieces, blended, k, segments[k + 1].start, segments[k + 1].a, window, fps
+        )
+        for k in range(len(segments) - 1)
+    ]
     return track, status, joints
 
 
@@ -335,15 +340,34 @@ def _blend_positions(pieces: list[np.ndarray], joints) -> list[np.ndarray]:
     return out
 
 
-def _blend_velocity(track: np.ndarray, joint: int, h: int) -> None:
-    """Cubic bumps either side of `joint` so both one-sided velocities become their mean."""
-    v_left = track[joint] - track[joint - 1]
-    v_right = track[joint + 1] - track[joint]
-    target = (v_left + v_right) / 2
-    s = np.arange(1, h)[:, None, None]
-    shape = s * (1.0 - s / h) ** 2 / (1.0 - 1.0 / h) ** 2
-    track[joint - s[:, 0, 0]] += np.nan_to_num(v_left - target) * shape
-    track[joint + s[:, 0, 0]] += np.nan_to_num(target - v_right) * shape
+def _smooth_joints(track: np.ndarray, centres: list[int], window: int, weight: float) -> None:
+    """Shrink the velocity jump at every joint with a smooth correction delta: minimise
+    sum ||D2 delta||^2 + weight * sum_joints ||D2 (track + delta)||^2 (D2: second difference;
+    at a joint it is the velocity jump), delta free only within `window` frames of a joint and
+    zero at every viseme centre, so the centres keep their poses. One small linear solve for
+    all marker-axes. weight 1 treats the joint's kink like the correction's own curvature; a
+    large weight removes the jump exactly but, between centres 2-3 frames apart, pushes the
+    curvature onto the neighbouring frames."""
+    n_frames = len(track)
+    joints = centres[1:-1]
+    if window < 1 or weight <= 0 or not joints or n_frames < 3:
+        return
+    fixed = np.ones(n_frames, dtype=bool)
+    for c in joints:
+        fixed[max(c - window + 1, 0) : c + window] = False
+    fixed[centres] = True
+    free = np.flatnonzero(~fixed)
+    if not free.size:
+        return
+    second = np.zeros((n_frames - 2, n_frames))
+    rows = np.arange(n_frames - 2)
+    second[rows, rows], second[rows, rows + 1], second[rows, rows + 2] = 1.0, -2.0, 1.0
+    at_joints = second[np.asarray(joints) - 1]
+    a, j = second[:, free], at_joints[:, free]
+    values = track.reshape(n_frames, -1)
+    # NaN (a marker no unit has) zeroed before the products: BLAS may spread NaN across columns
+    rhs = -weight * j.T @ (at_joints @ np.nan_to_num(values))
+    values[free] += np.linalg.solve(a.T @ a + weight * j.T @ j, rhs)
 
 
 def _largest(values: np.ndarray) -> float:

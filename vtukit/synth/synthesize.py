@@ -14,6 +14,7 @@ bank: the merged bank contains the held-out speaker).
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import json
 import re
@@ -101,9 +102,16 @@ def synthesize(
     chain: BankChain,
     method: str = "vtu",
     fps: float | None = None,
-    rate: float = 1.0,
-    blend_ms: float = 100.0,
+    rate: float | None = None,
+    blend_ms: float | None = None,
+    velocity_weight: float | None = None,
 ) -> Synthesis:
+    """`method` from `chain`; options left None take the synth.* defaults of the schema."""
+    defaults = synth_settings()
+    rate = defaults["rate"] if rate is None else rate
+    blend_ms = defaults["blend_ms"] if blend_ms is None else blend_ms
+    if velocity_weight is None:
+        velocity_weight = defaults["velocity_weight"]
     if method not in METHODS:
         raise SynthError(f"method {method!r} is not one of {METHODS}")
     if not rate > 0:
@@ -115,7 +123,7 @@ def synthesize(
     joints: list[Joint] = []
     dominance = None
     if method == "vtu":
-        frames, status, joints = vtu_track(chain, segments, fps, blend_ms)
+        frames, status, joints = vtu_track(chain, segments, fps, blend_ms, velocity_weight)
     else:
         centres = np.array([s.start for s in segments] + [segments[-1].end])
         targets = np.stack([chain.pose(v) for v in utterance.visemes])
@@ -128,7 +136,8 @@ def synthesize(
         status = np.where(np.isfinite(frames).all(axis=2), "filled", "missing").astype("<U7")
     frames[status == "missing"] = np.nan
     motion = _motion(chain, utterance, frames, status, fps)
-    attrs = _attrs(utterance, chain, method, fps, rate, blend_ms, segments, joints)
+    attrs = _attrs(utterance, chain, method, fps, rate, segments, joints)
+    attrs.update(blend_ms=fmt(blend_ms), velocity_weight=fmt(velocity_weight))
     provenance = {
         "attrs": attrs,
         "dominance": _dominance(dominance),
@@ -149,7 +158,7 @@ def _motion(chain: BankChain, utterance: Utterance, frames, status, fps: float) 
     return Motion(attrs, chain.ids, frames, status, np.arange(len(frames)))
 
 
-def _attrs(utterance, chain, method, fps, rate, blend_ms, segments, joints) -> dict[str, str]:
+def _attrs(utterance, chain, method, fps, rate, segments, joints) -> dict[str, str]:
     attrs = {
         "method": method,
         "input": utterance.source,
@@ -162,7 +171,6 @@ def _attrs(utterance, chain, method, fps, rate, blend_ms, segments, joints) -> d
         "fallback_banks": " ".join(b.label for b in chain.banks[1:]),
         "fps": fmt(fps),
         "rate": fmt(rate),
-        "blend_ms": fmt(blend_ms),
     }
     if joints:
         for name in ("position", "velocity", "acceleration"):
@@ -289,8 +297,11 @@ def format_of(path: str | Path, asked: str | None) -> str:
 
 def synth_settings(config: dict | None = None) -> dict:
     """config `synth` (validated, defaults filled); without a config, the schema's defaults."""
-    if config is not None:
-        return config["synth"]
+    return config["synth"] if config is not None else dict(_schema_defaults())
+
+
+@functools.cache
+def _schema_defaults() -> dict:
     from vtukit.core.config import PROJECT_DIR
     from vtukit.speech.visemes import read_yaml
 
@@ -333,7 +344,9 @@ def run_cli(args) -> int:
     utterance = utterance_for(args, vmap, lexicon)
     rate = args.rate if args.rate is not None else settings["rate"]
     fps = args.fps if args.fps is not None else settings["fps"]
-    synth = synthesize(utterance, chain, args.method, fps, rate, settings["blend_ms"])
+    synth = synthesize(
+        utterance, chain, args.method, fps, rate, settings["blend_ms"], settings["velocity_weight"]
+    )
     if args.rig:
         synth = apply_rig(synth, load_rig(args.rig))
     form = format_of(args.out, args.format)
@@ -372,6 +385,11 @@ def add_cli(subparsers) -> None:
     cmd.set_defaults(func=run_cli)
 
 
+def synthesis_options(settings: dict) -> dict:
+    keys = ("fps", "rate", "blend_ms", "velocity_weight")
+    return {key: settings[key] for key in keys}
+
+
 def run_stage(
     config: dict, bank_paths: Sequence[str], name: str, out_dir: str | Path
 ) -> list[Synthesis]:
@@ -388,9 +406,7 @@ def run_stage(
     for word in synth_words(config):
         utterance = from_text(word, vmap, lexicon)
         for method in settings["methods"]:
-            synth = synthesize(
-                utterance, chain, method, settings["fps"], settings["rate"], settings["blend_ms"]
-            )
+            synth = synthesize(utterance, chain, method, **synthesis_options(settings))
             write_synthesis(Path(out_dir) / method / f"{word_slug(word)}.xml", synth)
             done.append(synth)
     return done
