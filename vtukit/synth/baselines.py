@@ -61,11 +61,12 @@ def interpolate(start: np.ndarray, end: np.ndarray, length: int, curve: str) -> 
 
 def piecewise(targets: np.ndarray, centres: np.ndarray, curve: str) -> np.ndarray:
     """(F, n, 3) through targets (K, n, 3) at integer frames `centres` (K,), F = centres[-1]+1."""
-    frames = np.empty((int(centres[-1]) + 1, *targets.shape[1:]))
-    for k in range(len(centres) - 1):
-        start, end = int(centres[k]), int(centres[k + 1])
-        frames[start : end + 1] = interpolate(targets[k], targets[k + 1], end - start + 1, curve)
-    return frames
+    frames = np.arange(int(centres[-1]) + 1)
+    k = np.minimum(np.searchsorted(centres, frames, side="right") - 1, len(centres) - 2)
+    u = (frames - centres[k]) / (centres[k + 1] - centres[k])
+    if curve == "cosine":
+        u = (1.0 - np.cos(np.pi * u)) / 2.0
+    return targets[k] + u[:, None, None] * (targets[k + 1] - targets[k])
 
 
 def dominance_weights(times: np.ndarray, centres: np.ndarray, dom: Dominance) -> np.ndarray:

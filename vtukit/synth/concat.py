@@ -30,6 +30,7 @@ acceleration peak (largest second difference within the blend window, units/s^2)
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -146,6 +147,15 @@ class BankChain:
 
     def pose(self, viseme: int) -> np.ndarray:
         """Static pose: the primary bank's, markers it lacks from the fallbacks."""
+        if viseme not in self._poses:
+            self._poses[viseme] = self._pose(viseme)
+        return self._poses[viseme]
+
+    @cached_property
+    def _poses(self) -> dict[int, np.ndarray]:
+        return {}
+
+    def _pose(self, viseme: int) -> np.ndarray:
         pose = np.full((len(self.ids), 3), np.nan)
         for bank in self.banks:
             if viseme in bank.poses:
@@ -258,14 +268,20 @@ class Joint:
     window: int  # frames each side of the joint the velocity correction may move
 
 
+@functools.cache
+def _resample_index(n_frames: int, length: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    t = np.linspace(0.0, n_frames - 1, length)
+    lo = np.minimum(t.astype(int), n_frames - 2)
+    return lo, (t - lo)[:, None, None], np.floor(t + 0.5).astype(int)
+
+
 def resample_unit(unit: PreparedUnit, length: int) -> tuple[np.ndarray, np.ndarray]:
     """Linear resampling of a prepared unit to `length` frames (status of the nearest frame)."""
-    frames, status = unit.frames, unit.status
-    t = np.linspace(0.0, len(frames) - 1, length)
-    lo = np.minimum(t.astype(int), len(frames) - 2)
-    w = (t - lo)[:, None, None]
-    out = frames[lo] + w * (frames[lo + 1] - frames[lo])
-    return out, status[np.floor(t + 0.5).astype(int)]
+    frames = unit.frames
+    if length == len(frames):  # the bank's own timing: nothing to resample (never mutated)
+        return frames, unit.status
+    lo, w, nearest = _resample_index(len(frames), length)
+    return frames[lo] + w * (frames[lo + 1] - frames[lo]), unit.status[nearest]
 
 
 def vtu_track(
@@ -280,21 +296,32 @@ def vtu_track(
         resample_unit(s.unit, s.length) if s.unit is not None else (None, None) for s in segments
     ]
     pieces = [_interpolated(chain, segments, pieces, k) for k in range(len(segments))]
-    raw = _assemble(segments, [p[0] for p in pieces])
-    before = [(pieces[k][0][-1], pieces[k + 1][0][0]) for k in range(len(segments) - 1)]
-    blended = _blend_positions([p[0] for p in pieces], before)
-    track = _assemble(segments, blended)
+    frames = [p[0] for p in pieces]
+    raw = _assemble(segments, frames)
     status = _assemble(segments, [p[1] for p in pieces])
+    sides = _JointSides(frames)
+    track = _assemble(segments, _blend_positions(frames, sides))
     window = max(0, int(np.floor(blend_ms / 1000.0 * fps + 0.5)))
     centres = [s.start for s in segments] + [segments[-1].end]
-    _smooth_joints(track, centres, window, velocity_weight)
-    joints = [
-        _measure(
-            raw, track, pieces, blended, k, segments[k + 1].start, segments[k + 1].a, window, fps
+    _smooth_joints(track, tuple(centres), window, velocity_weight)
+    return track, status, _measure(raw, track, sides, segments, window, fps)
+
+
+class _JointSides:
+    """Per joint (stacked): the left unit's last two frames, the right unit's first two, and
+    the offsets that move both joint poses to their midpoint (0 where a side has no marker)."""
+
+    def __init__(self, frames: list[np.ndarray]) -> None:
+        self.end = np.stack([f[-1] for f in frames[:-1]])
+        self.before_end = np.stack([f[-2] for f in frames[:-1]])
+        self.start = np.stack([f[0] for f in frames[1:]])
+        self.after_start = np.stack([f[1] for f in frames[1:]])
+        end_nan, start_nan = np.isnan(self.end), np.isnan(self.start)
+        mid = np.where(
+            end_nan, self.start, np.where(start_nan, self.end, (self.end + self.start) / 2)
         )
-        for k in range(len(segments) - 1)
-    ]
-    return track, status, joints
+        self.end_offset = np.where(end_nan | np.isnan(mid), 0.0, mid - self.end)
+        self.start_offset = np.where(start_nan | np.isnan(mid), 0.0, mid - self.start)
 
 
 def _interpolated(chain: BankChain, segments, pieces, k: int):
@@ -319,28 +346,24 @@ def _assemble(segments: list[Segment], pieces: list[np.ndarray]) -> np.ndarray:
     return out
 
 
+@functools.cache
 def _smoothstep(length: int) -> np.ndarray:
     u = np.linspace(0.0, 1.0, length)
     return (u * u * (3.0 - 2.0 * u))[:, None, None]
 
 
-def _blend_positions(pieces: list[np.ndarray], joints) -> list[np.ndarray]:
+def _blend_positions(pieces: list[np.ndarray], sides: _JointSides) -> list[np.ndarray]:
     """Move both sides of every joint to the midpoint of their poses (smoothstep-spread)."""
-    zero = np.zeros_like(pieces[0][0])
-    offsets = []
-    for end, start in joints:
-        mid = np.where(np.isnan(end), start, np.where(np.isnan(start), end, (end + start) / 2))
-        offsets.append((np.nan_to_num(mid - end), np.nan_to_num(mid - start)))
     out = []
+    last = len(pieces) - 1
     for k, piece in enumerate(pieces):
-        at_start = offsets[k - 1][1] if k > 0 else zero
-        at_end = offsets[k][0] if k < len(offsets) else zero
         u = _smoothstep(len(piece))
-        out.append(piece + (1.0 - u) * at_start + u * at_end)
+        moved = piece + (1.0 - u) * sides.start_offset[k - 1] if k > 0 else piece
+        out.append(moved + u * sides.end_offset[k] if k < last else moved)
     return out
 
 
-def _smooth_joints(track: np.ndarray, centres: list[int], window: int, weight: float) -> None:
+def _smooth_joints(track: np.ndarray, centres: tuple[int, ...], window: int, weight: float) -> None:
     """Shrink the velocity jump at every joint with a smooth correction delta: minimise
     sum ||D2 delta||^2 + weight * sum_joints ||D2 (track + delta)||^2 (D2: second difference;
     at a joint it is the velocity jump), delta free only within `window` frames of a joint and
@@ -348,56 +371,67 @@ def _smooth_joints(track: np.ndarray, centres: list[int], window: int, weight: f
     all marker-axes. weight 1 treats the joint's kink like the correction's own curvature; a
     large weight removes the jump exactly but, between centres 2-3 frames apart, pushes the
     curvature onto the neighbouring frames."""
-    n_frames = len(track)
-    joints = centres[1:-1]
-    if window < 1 or weight <= 0 or not joints or n_frames < 3:
+    if window < 1 or weight <= 0 or len(centres) < 3:
         return
+    free, operator = _correction(centres, window, float(weight))
+    if free.size:
+        values = track.reshape(len(track), -1)
+        # NaN (a marker no unit has) zeroed first: BLAS may spread NaN across columns
+        values[free] += operator @ np.where(np.isnan(values), 0.0, values)
+
+
+@functools.lru_cache(maxsize=1024)
+def _correction(centres: tuple[int, ...], window: int, weight: float):
+    """(free frames, operator): delta[free] = operator @ track, for one timing layout."""
+    n_frames, joints = centres[-1] + 1, np.asarray(centres[1:-1])
     fixed = np.ones(n_frames, dtype=bool)
     for c in joints:
         fixed[max(c - window + 1, 0) : c + window] = False
-    fixed[centres] = True
+    fixed[list(centres)] = True
     free = np.flatnonzero(~fixed)
     if not free.size:
-        return
+        return free, None
     second = np.zeros((n_frames - 2, n_frames))
     rows = np.arange(n_frames - 2)
     second[rows, rows], second[rows, rows + 1], second[rows, rows + 2] = 1.0, -2.0, 1.0
-    at_joints = second[np.asarray(joints) - 1]
+    at_joints = second[joints - 1]
     a, j = second[:, free], at_joints[:, free]
-    values = track.reshape(n_frames, -1)
-    # NaN (a marker no unit has) zeroed before the products: BLAS may spread NaN across columns
-    rhs = -weight * j.T @ (at_joints @ np.nan_to_num(values))
-    values[free] += np.linalg.solve(a.T @ a + weight * j.T @ j, rhs)
+    operator = -weight * np.linalg.solve(a.T @ a + weight * j.T @ j, j.T @ at_joints)
+    return free, operator
 
 
-def _largest(values: np.ndarray) -> float:
-    norms = np.sqrt(np.nansum(values * values, axis=-1))
-    finite = np.isfinite(values).all(axis=-1)
-    return float(norms[finite].max()) if finite.any() else 0.0
+def _largest(values: np.ndarray) -> np.ndarray:
+    """Largest marker distance per row of (..., n, 3) values (missing markers ignored)."""
+    norms = np.sqrt(np.sum(values * values, axis=-1))
+    return np.max(np.where(np.isnan(norms), 0.0, norms), axis=-1)
 
 
-def _measure(raw, track, pieces, blended, k: int, frame: int, viseme: int, h: int, fps) -> Joint:
-    """Jumps at the joint between segment k and k+1: the raw units (their own joint poses and
-    one-sided velocities) against the blended track."""
-    left, right = pieces[k][0], pieces[k + 1][0]
-    v_before = (right[1] - right[0]) - (left[-1] - left[-2])
-    v_after = (track[frame + 1] - track[frame]) - (track[frame] - track[frame - 1])
-    span = max(h, 1)
-    lo, hi = max(frame - span, 1), min(frame + span, len(track) - 2)
-    return Joint(
-        frame=frame,
-        viseme=viseme,
-        position_before=_largest(left[-1] - right[0]),
-        position_after=_largest(blended[k][-1] - blended[k + 1][0]),
-        velocity_before=_largest(v_before) * fps,
-        velocity_after=_largest(v_after) * fps,
-        acceleration_before=_peak(raw, lo, hi) * fps * fps,
-        acceleration_after=_peak(track, lo, hi) * fps * fps,
-        window=h,
-    )
-
-
-def _peak(track: np.ndarray, lo: int, hi: int) -> float:
-    """Largest second difference (per frame^2) at frames lo..hi."""
-    values = track[lo - 1 : hi + 2]
-    return _largest(values[2:] - 2 * values[1:-1] + values[:-2])
+def _measure(raw, track, sides: _JointSides, segments, window: int, fps: float) -> list[Joint]:
+    """Jumps at every joint: the raw units (their own joint poses and one-sided velocities)
+    against the blended track; acceleration: largest second difference within the window."""
+    c = np.array([s.start for s in segments[1:]])
+    position_before = _largest(sides.end - sides.start)
+    moved_end, moved_start = sides.end + sides.end_offset, sides.start + sides.start_offset
+    position_after = _largest(moved_end - moved_start)
+    v_before = (sides.after_start - sides.start) - (sides.end - sides.before_end)
+    velocity_before = _largest(v_before) * fps
+    velocity_after = _largest(track[c + 1] - 2 * track[c] + track[c - 1]) * fps
+    peaks = [_largest(x[2:] - 2 * x[1:-1] + x[:-2]) * fps * fps for x in (raw, track)]
+    span = max(window, 1)
+    joints = []
+    for k, frame in enumerate(c.tolist()):
+        lo, hi = max(frame - span, 1) - 1, min(frame + span, len(track) - 2)  # rows of peaks
+        joints.append(
+            Joint(
+                frame=frame,
+                viseme=segments[k + 1].a,
+                position_before=float(position_before[k]),
+                position_after=float(position_after[k]),
+                velocity_before=float(velocity_before[k]),
+                velocity_after=float(velocity_after[k]),
+                acceleration_before=float(peaks[0][lo:hi].max()),
+                acceleration_after=float(peaks[1][lo:hi].max()),
+                window=window,
+            )
+        )
+    return joints

@@ -13,6 +13,7 @@ silence is pinned to time 0 and to the end of the last phone (as vtukit.vtu.segm
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -102,17 +103,24 @@ def pronounce_text(text: str, lexicon: dict[str, list[str]] | None = None) -> li
     if not words:
         raise FrontEndError(f"no words in {text!r}")
     lexicon = lexicon or {}
-    out, missing = [], []
+    out: list[list[str]] = []
+    missing: list[str] = []
     for word in words:
-        phones = lexicon.get(word) or cmudict_phones(word)
+        phones = lexicon.get(word) or _cmudict(word)
         if phones is None:
             if word not in missing:
                 missing.append(word)
             continue
-        out.append(phones)
+        out.append(list(phones))
     if missing:
         raise OovError(missing)
     return out
+
+
+@functools.lru_cache(maxsize=4096)
+def _cmudict(word: str) -> tuple[str, ...] | None:
+    phones = cmudict_phones(word)
+    return None if phones is None else tuple(phones)
 
 
 # ---------------------------------------------------------------- viseme chains
