@@ -243,9 +243,15 @@ def test_missing_units_fall_back_and_say_so(tmp_path, vmap):
     assert [s.get("source") for s in written] == [s["source"] for s in segments]
 
 
-def test_an_empty_chain_and_an_unknown_viseme_pose_are_errors(vmap):
-    with pytest.raises(SynthError, match="viseme 6 has no pose"):
-        synthesize(from_text("wash", vmap), chain_of(bank(MAP)), "linear")
+def test_visemes_without_any_unit_are_missing_and_named(tmp_path, vmap):
+    synth = synthesize(from_text("wash", vmap), chain_of(bank(MAP)), "linear")
+    assert synth.provenance["attrs"]["unposed_visemes"] == "2 6 14"
+    assert (synth.motion.status[1:-1] == "missing").all()  # nothing between the neutrals
+    empty = bank([])
+    for method in METHODS:  # a bank without a single unit: an all-missing track, not a crash
+        nothing = synthesize(from_text("map", vmap), chain_of(empty), method)
+        assert (nothing.motion.status == "missing").all() and len(nothing.motion.frames) == 5
+        write_synthesis(tmp_path / f"{method}.xml", nothing)  # still schema-valid
 
 
 # ---------------------------------------------------------------- methods, timing, outputs

@@ -32,6 +32,7 @@ class Dominance:
     alpha: float
     rms: float  # fit residual over the bank's units (lip-relative units)
     samples: int  # marker-axis values the fit used
+    fitted: bool = True  # False: the bank chain has no unit to fit on
 
 
 def static_poses(units) -> dict[int, np.ndarray]:

@@ -132,7 +132,10 @@ class BankChain:
         for bank in self.banks:
             if bank.bank.units:
                 return self.ids_of(bank)
-        raise SynthError(f"no bank of {[b.path for b in self.banks]} has a single unit")
+        count = int(self.primary.bank.attrs.get("markers", "0"))
+        if count < 1:
+            raise SynthError(f"{self.primary.path}: no unit and no marker count: nothing to say")
+        return tuple(range(1, count + 1))
 
     @property
     def fps(self) -> float:
@@ -156,30 +159,32 @@ class BankChain:
         return {}
 
     def _pose(self, viseme: int) -> np.ndarray:
+        """NaN where no bank has the marker at that viseme; all NaN (its frames are then
+        missing, see `unposed`) when no unit of any bank starts or ends in the viseme."""
         pose = np.full((len(self.ids), 3), np.nan)
         for bank in self.banks:
             if viseme in bank.poses:
                 pose = np.where(np.isnan(pose), bank.poses[viseme], pose)
-        if np.isnan(pose).all():
-            banks = ", ".join(b.path for b in self.banks)
-            raise SynthError(
-                f"viseme {viseme} has no pose in {banks}: no unit starts or ends in it"
-            )
         return pose
+
+    def unposed(self, visemes) -> list[int]:
+        return sorted({v for v in visemes if np.isnan(self.pose(v)).all()})
 
     @cached_property
     def default_duration(self) -> float:
         """Seconds of an interpolated transition: the median unit duration of the first bank
-        that has units."""
+        that has units; one frame when no bank has a unit (the track is then all missing)."""
         for bank in self.banks:
             if bank.units:
                 lengths = [u.length for u in bank.units.values()]
                 return float(np.median(lengths) - 1) / bank.fps
-        raise SynthError(f"no bank of {[b.path for b in self.banks]} has a single unit")
+        return 1.0 / self.fps
 
     @cached_property
     def dominance(self) -> Dominance:
-        bank = next((b for b in self.banks if b.bank.units), self.primary)
+        bank = next((b for b in self.banks if b.bank.units), None)
+        if bank is None:  # no unit to fit on; every target is missing anyway
+            return Dominance(theta=1.0, c=1.0, alpha=1.0, rms=0.0, samples=0, fitted=False)
         return fit_dominance(bank.bank.units, bank.poses, bank.fps)
 
 

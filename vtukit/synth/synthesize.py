@@ -138,6 +138,9 @@ def synthesize(
     motion = _motion(chain, utterance, frames, status, fps)
     attrs = _attrs(utterance, chain, method, fps, rate, segments, joints)
     attrs.update(blend_ms=fmt(blend_ms), velocity_weight=fmt(velocity_weight))
+    unposed = chain.unposed(utterance.visemes)
+    if unposed:  # no unit of any bank starts or ends in these: their frames are missing
+        attrs["unposed_visemes"] = " ".join(map(str, unposed))
     provenance = {
         "attrs": attrs,
         "dominance": _dominance(dominance),
@@ -184,6 +187,7 @@ def _dominance(dom: Dominance | None) -> dict[str, str] | None:
     if dom is None:
         return None
     fitted = "fitted on the bank's units (least squares); alpha fixed"
+    fitted = fitted if dom.fitted else "not fitted: no unit in the banks"
     return {
         "alpha": fmt(dom.alpha), "theta": fmt(dom.theta), "c": fmt(dom.c),
         "rms": fmt(dom.rms), "samples": str(dom.samples), "source": fitted,
