@@ -23,7 +23,7 @@ STAGES = {  # rule(s) -> the module its script imports
     "reconstruct": "vtukit.motion3d.reconstruct",
     "segment": "vtukit.vtu.segment",
     "speaker_bank, loso_bank, merged_bank": "vtukit.vtu.bank",
-    "synth_speaker, synth": "vtukit.synth.synthesize",
+    "synth": "vtukit.synth.synthesize",
 }
 # what a track job imports on its first non-obvious assignment (side cameras, merged markers)
 LAZY = {"track + scipy.optimize": "vtukit.capture.track, scipy.optimize"}

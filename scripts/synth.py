@@ -5,7 +5,7 @@ from vtukit.synth.synthesize import run_stage
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:
-    done = run_stage(sm.config, list(sm.input.banks), sm.params.bank, sm.params.out_dir)
+    done = run_stage(sm.config, list(sm.input.banks), sm.wildcards.bank, sm.params.out_dir)
     worst = max(
         (float(s.provenance["attrs"].get("max_position_after", 0)) for s in done), default=0.0
     )

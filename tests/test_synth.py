@@ -374,8 +374,11 @@ def test_cli_synthesizes_text_phones_and_visemes(tmp_path, capsys):
 
 def test_workflow_bank_names_and_files():
     config = {"participants": {"P01": {}, "P02": {}}}
-    assert bank_names(config) == ["P01", "P02", "merged", "loso_P01", "loso_P02"]
-    assert bank_files("P01") == ["results/P01/bank.xml", "results/bank/merged.xml"]
+    names = ["P01+merged", "P02+merged", "merged", "loso_P01", "loso_P02"]
+    assert bank_names(config) == names
+    assert bank_files("P01+merged") == ["results/P01/bank.xml", "results/bank/merged.xml"]
     assert bank_files("loso_P02") == ["results/bank/loso/P02.xml"]
-    assert bank_names({"participants": {"T01": {}}}) == ["T01", "merged"]
+    assert bank_names({"participants": {"T01": {}}}) == ["T01+merged", "merged"]
+    with pytest.raises(SynthError, match="P01"):
+        bank_files("P01")
     assert SETTINGS["methods"] == list(METHODS) and SETTINGS["blend_ms"] == 100

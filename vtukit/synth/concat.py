@@ -239,7 +239,9 @@ def _source(chain: BankChain, transition: Transition):
     if found is None:
         return transition, None, None, INTERPOLATION, reason or "not in bank"
     index, unit = found
-    return transition, index, unit, UNIT if index == 0 else FALLBACK_BANK, reason
+    if index == 0:
+        return transition, index, unit, UNIT, ""
+    return transition, index, unit, FALLBACK_BANK, reason
 
 
 def _frames(times: np.ndarray, fps: float, strict: bool) -> list[int]:

@@ -6,9 +6,9 @@ the same output frames) and writes the same schema: `vtu` concatenates bank unit
 (vtukit.synth.baselines). Outputs: motion XML valid against schemas/vtu.xsd with a <synthesis>
 provenance element, CSV (frame, marker, x, y, z, status) or JSON (the same content as the XML).
 
-Workflow banks (rule synth): <participant> = results/<p>/bank.xml (falls back to the merged
-bank), merged = results/bank/merged.xml, loso_<p> = results/bank/loso/<p>.xml (no fallback
-bank: the merged bank contains the held-out speaker).
+Workflow bank chains (rule synth): <p>+merged = results/<p>/bank.xml, falling back to
+results/bank/merged.xml; merged; loso_<p> = results/bank/loso/<p>.xml (no fallback bank: the
+merged bank contains the held-out speaker).
 """
 
 from __future__ import annotations
@@ -35,6 +35,7 @@ from vtukit.vtu.bank import MERGED_BANK, RESULTS, loso_bank_path, read_bank, spe
 
 FORMATS = ("xml", "csv", "json")
 LOSO_PREFIX = "loso_"
+WITH_MERGED = "+merged"  # a speaker bank asked first, the merged bank for what it lacks
 
 
 @dataclass
@@ -55,19 +56,24 @@ def load_chain(paths: Sequence[str | Path], labels: Sequence[str] | None = None)
 
 
 def bank_names(config: dict) -> list[str]:
-    """Names of the workflow's synthesis banks: each participant, merged, loso_<p>."""
+    """Names of the workflow's synthesis bank chains: <p>+merged (the speaker's bank, then
+    the merged bank), merged, loso_<p>. All are study-wide products: <p>+merged depends on every
+    speaker through the merged bank."""
     participants = list(config["participants"])
     loso = [f"{LOSO_PREFIX}{p}" for p in participants] if len(participants) > 1 else []
-    return [*participants, "merged", *loso]  # one speaker: its loso bank has no unit
+    speakers = [f"{p}{WITH_MERGED}" for p in participants]
+    return [*speakers, "merged", *loso]  # one speaker: its loso bank has no unit
 
 
 def bank_files(name: str) -> list[str]:
-    """The bank file of a workflow bank name, then its fallback banks."""
+    """The bank file of a workflow bank chain name, then its fallback banks."""
     if name == "merged":
         return [MERGED_BANK]
     if name.startswith(LOSO_PREFIX):
         return [loso_bank_path(name[len(LOSO_PREFIX) :])]
-    return [speaker_bank_path(name), MERGED_BANK]
+    if name.endswith(WITH_MERGED):
+        return [speaker_bank_path(name[: -len(WITH_MERGED)]), MERGED_BANK]
+    raise SynthError(f"{name!r} is not a synthesis bank name (<p>+merged, merged, loso_<p>)")
 
 
 def word_slug(text: str) -> str:
@@ -402,7 +408,7 @@ def run_stage(
     from vtukit.synth.frontend import from_text, load_lexicon, map_for_bank
 
     settings = config["synth"]
-    labels = [name, *("merged" for _ in bank_paths[1:])]
+    labels = [name.removesuffix(WITH_MERGED), *("merged" for _ in bank_paths[1:])]
     chain = load_chain(bank_paths, labels)
     vmap = map_for_bank(chain.primary.map_name, None, str(bank_paths[0]))
     lexicon = load_lexicon(settings["lexicon"]) if settings["lexicon"] else None
