@@ -25,12 +25,23 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
+from vtukit.core.config import PROJECT_DIR
 from vtukit.core.fsutil import atomic_file
 from vtukit.core.motionxml import Motion, fmt, motion_element, write_validated
+from vtukit.speech.visemes import read_yaml
 from vtukit.synth.baselines import METHODS, Dominance, cohen_massaro, piecewise
 from vtukit.synth.concat import BankChain, Joint, Segment, SynthError, plan, prepare_bank, vtu_track
-from vtukit.synth.frontend import Utterance
-from vtukit.synth.rig import Rig, to_absolute
+from vtukit.synth.frontend import (
+    FrontEndError,
+    Utterance,
+    from_phones,
+    from_text,
+    from_textgrid,
+    from_visemes,
+    load_lexicon,
+    map_for_bank,
+)
+from vtukit.synth.rig import Rig, load_rig, to_absolute
 from vtukit.vtu.bank import MERGED_BANK, RESULTS, loso_bank_path, read_bank, speaker_bank_path
 
 FORMATS = ("xml", "csv", "json")
@@ -312,23 +323,12 @@ def synth_settings(config: dict | None = None) -> dict:
 
 @functools.cache
 def _schema_defaults() -> dict:
-    from vtukit.core.config import PROJECT_DIR
-    from vtukit.speech.visemes import read_yaml
-
     schema = read_yaml(PROJECT_DIR / "schemas" / "config.schema.yaml")
     props = schema["properties"]["synth"]["properties"]
     return {key: spec.get("default") for key, spec in props.items()}
 
 
 def utterance_for(args, vmap, lexicon) -> Utterance:
-    from vtukit.synth.frontend import (
-        FrontEndError,
-        from_phones,
-        from_text,
-        from_textgrid,
-        from_visemes,
-    )
-
     given = [x for x in (args.text, args.phones, args.visemes, args.textgrid) if x]
     if len(given) != 1:
         raise FrontEndError("give exactly one of TEXT, --phones, --visemes, --textgrid")
@@ -343,8 +343,6 @@ def utterance_for(args, vmap, lexicon) -> Utterance:
 
 def run_cli(args) -> int:
     from vtukit.core.config import load_config
-    from vtukit.synth.frontend import load_lexicon, map_for_bank
-    from vtukit.synth.rig import load_rig
 
     settings = synth_settings(load_config(args.config) if args.config else None)
     chain = load_chain([args.bank, *(args.fallback_bank or [])])
@@ -372,26 +370,24 @@ def run_cli(args) -> int:
 
 def add_cli(subparsers) -> None:
     """Register `vtu synth TEXT --bank B --out F [...]`."""
-    from pathlib import Path as _Path
-
     cmd = subparsers.add_parser("synth", help="text (or phones, visemes, a TextGrid) -> lip track")
     cmd.add_argument("text", nargs="?", help="words to say (punctuation and case ignored)")
-    cmd.add_argument("--bank", type=_Path, required=True, help="a bank XML (results/bank/...)")
+    cmd.add_argument("--bank", type=Path, required=True, help="a bank XML (results/bank/...)")
     cmd.add_argument(
-        "--fallback-bank", type=_Path, action="append", help="asked when BANK lacks a unit"
+        "--fallback-bank", type=Path, action="append", help="asked when BANK lacks a unit"
     )
-    cmd.add_argument("--out", type=_Path, required=True, help="output file (.xml, .csv, .json)")
+    cmd.add_argument("--out", type=Path, required=True, help="output file (.xml, .csv, .json)")
     cmd.add_argument("--method", choices=METHODS, default="vtu")
     cmd.add_argument("--phones", help='ARPAbet instead of text, e.g. "HH AH0 L OW1"')
     cmd.add_argument("--visemes", help='viseme ids instead of text, e.g. "0 13 18 6 12 0"')
-    cmd.add_argument("--textgrid", type=_Path, help="a TextGrid whose phones tier sets the timing")
-    cmd.add_argument("--lexicon", type=_Path, help="CMUdict-format words, before CMUdict")
-    cmd.add_argument("--map", type=_Path, help="viseme map YAML (must be the bank's own)")
+    cmd.add_argument("--textgrid", type=Path, help="a TextGrid whose phones tier sets the timing")
+    cmd.add_argument("--lexicon", type=Path, help="CMUdict-format words, before CMUdict")
+    cmd.add_argument("--map", type=Path, help="viseme map YAML (must be the bank's own)")
     cmd.add_argument("--fps", type=float, help="output frame rate (default: the bank's)")
     cmd.add_argument("--rate", type=float, help="speaking rate, 2 = twice as fast (default 1)")
-    cmd.add_argument("--rig", type=_Path, help="rig YAML: write absolute controller positions")
+    cmd.add_argument("--rig", type=Path, help="rig YAML: write absolute controller positions")
     cmd.add_argument("--format", choices=FORMATS, help="default: from the --out suffix, else xml")
-    cmd.add_argument("--config", type=_Path, help="take synth.* settings from this config")
+    cmd.add_argument("--config", type=Path, help="take synth.* settings from this config")
     cmd.set_defaults(func=run_cli)
 
 
@@ -405,8 +401,6 @@ def run_stage(
 ) -> list[Synthesis]:
     """Rule synth: every configured word x method from one bank chain, written under
     <out_dir>/<method>/<word>.xml."""
-    from vtukit.synth.frontend import from_text, load_lexicon, map_for_bank
-
     settings = config["synth"]
     labels = [name.removesuffix(WITH_MERGED), *("merged" for _ in bank_paths[1:])]
     chain = load_chain(bank_paths, labels)
