@@ -1,0 +1,33 @@
+# Issue 12: synthesis from every bank chain (logic in vtukit.synth). One job per chain writes
+# every configured word x method: results/synth/<bank>/<method>/<word>.xml, bank = <p>+merged
+# (the speaker's bank, then the merged bank for what it lacks), merged or loso_<p>. All are
+# study-wide: <p>+merged depends on every speaker through the merged bank.
+
+
+import re
+
+from vtukit.synth.synthesize import bank_files, bank_names, synth_outputs, synth_targets
+
+
+rule synth:
+    input:
+        banks=lambda w: bank_files(w.bank),
+    output:
+        synth_outputs(config, f"{RESULTS}/synth/{{bank}}"),
+    log:
+        log_path("synth", "{bank}"),
+    benchmark:
+        bench_path("synth", "{bank}")
+    wildcard_constraints:
+        bank="|".join(re.escape(b) for b in bank_names(config)),
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=10,
+    params:
+        out_dir=lambda w: f"{RESULTS}/synth/{w.bank}",
+        settings=config["synth"],
+    script:
+        "../../scripts/synth.py"
