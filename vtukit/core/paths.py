@@ -20,6 +20,7 @@ VTU_DIR = RESULTS + "/{participant}/vtu"
 SPEAKER_BANK = RESULTS + "/{participant}/bank.xml"
 MERGED_BANK = RESULTS + "/bank/merged.xml"
 LOSO_BANK = RESULTS + "/bank/loso/{participant}.xml"
+SYNTH_DIR = RESULTS + "/synth/{bank}"  # <method>/<word>.xml below it
 LOGS = RESULTS + "/logs"
 BENCHMARKS = RESULTS + "/benchmarks"
 

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vtukit.speech.visemes import read_yaml
+from vtukit.core.yamlio import read_yaml
 
 _NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
 

@@ -13,8 +13,6 @@ merged bank contains the held-out speaker).
 
 from __future__ import annotations
 
-import csv
-import functools
 import io
 import json
 import re
@@ -25,10 +23,10 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
-from vtukit.core.config import PROJECT_DIR
+from vtukit.core import csvio, paths
+from vtukit.core.config import section_defaults
 from vtukit.core.fsutil import atomic_file
 from vtukit.core.motionxml import Motion, fmt, motion_element, write_validated
-from vtukit.speech.visemes import read_yaml
 from vtukit.synth.baselines import METHODS, Dominance, cohen_massaro, piecewise
 from vtukit.synth.concat import BankChain, Joint, Segment, SynthError, plan, prepare_bank, vtu_track
 from vtukit.synth.frontend import (
@@ -42,7 +40,7 @@ from vtukit.synth.frontend import (
     map_for_bank,
 )
 from vtukit.synth.rig import Rig, load_rig, to_absolute
-from vtukit.vtu.bank import MERGED_BANK, RESULTS, loso_bank_path, read_bank, speaker_bank_path
+from vtukit.vtu.bank import MERGED_BANK, loso_bank_path, read_bank, speaker_bank_path
 
 FORMATS = ("xml", "csv", "json")
 LOSO_PREFIX = "loso_"
@@ -102,7 +100,7 @@ def synth_targets(config: dict) -> list[str]:
     return [
         path
         for name in bank_names(config)
-        for path in synth_outputs(config, f"{RESULTS}/synth/{name}")
+        for path in synth_outputs(config, paths.SYNTH_DIR.format(bank=name))
     ]
 
 
@@ -277,7 +275,7 @@ def write_synthesis(path: str | Path, synth: Synthesis, form: str = "xml") -> No
 
 def _csv(motion: Motion) -> str:
     out = io.StringIO()
-    writer = csv.writer(out, lineterminator="\n")
+    writer = csvio.writer(out)
     writer.writerow(["frame", "marker", "x", "y", "z", "status"])
     for f in range(len(motion.frames)):
         for j, marker in enumerate(motion.ids):
@@ -318,14 +316,7 @@ def format_of(path: str | Path, asked: str | None) -> str:
 
 def synth_settings(config: dict | None = None) -> dict:
     """config `synth` (validated, defaults filled); without a config, the schema's defaults."""
-    return config["synth"] if config is not None else dict(_schema_defaults())
-
-
-@functools.cache
-def _schema_defaults() -> dict:
-    schema = read_yaml(PROJECT_DIR / "schemas" / "config.schema.yaml")
-    props = schema["properties"]["synth"]["properties"]
-    return {key: spec.get("default") for key, spec in props.items()}
+    return config["synth"] if config is not None else section_defaults("synth")
 
 
 def utterance_for(args, vmap, lexicon) -> Utterance:

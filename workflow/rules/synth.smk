@@ -1,4 +1,4 @@
-# Issue 12: synthesis from every bank chain (logic in vtukit.synth). One job per chain writes
+# Synthesis from every bank chain (logic in vtukit.synth). One job per chain writes
 # every configured word x method: results/synth/<bank>/<method>/<word>.xml, bank = <p>+merged
 # (the speaker's bank, then the merged bank for what it lacks), merged or loso_<p>. All are
 # study-wide: <p>+merged depends on every speaker through the merged bank.
@@ -13,7 +13,7 @@ rule synth:
     input:
         banks=lambda w: bank_files(w.bank),
     output:
-        synth_outputs(config, f"{RESULTS}/synth/{{bank}}"),
+        synth_outputs(config, paths.SYNTH_DIR),
     log:
         log_path("synth", "{bank}"),
     benchmark:
@@ -27,7 +27,7 @@ rule synth:
         mem_mb=500,
         runtime=10,
     params:
-        out_dir=lambda w: f"{RESULTS}/synth/{w.bank}",
+        out_dir=lambda w: paths.SYNTH_DIR.format(bank=w.bank),
         settings=config["synth"],
     script:
         "../../scripts/synth.py"
