@@ -14,6 +14,9 @@ if not config:
 validate(config, "schemas/config.schema.yaml")
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/calibrate.smk"
@@ -24,6 +27,7 @@ include: "workflow/rules/reconstruct.smk"
 include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
 include: "workflow/rules/synth.smk"
+include: "workflow/rules/evaluate.smk"
 
 
 rule all:
@@ -35,3 +39,4 @@ rule all:
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
         synth_targets(config),
+        evaluation_targets(config),

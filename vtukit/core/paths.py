@@ -21,6 +21,13 @@ SPEAKER_BANK = RESULTS + "/{participant}/bank.xml"
 MERGED_BANK = RESULTS + "/bank/merged.xml"
 LOSO_BANK = RESULTS + "/bank/loso/{participant}.xml"
 SYNTH_DIR = RESULTS + "/synth/{bank}"  # <method>/<word>.xml below it
+REPORTS = RESULTS + "/reports"
+ACCURACY_CSV = REPORTS + "/accuracy.csv"
+ACCURACY_JSON = REPORTS + "/accuracy.json"
+SUMMARY_MD = REPORTS + "/summary.md"
+SUMMARY_CSV = REPORTS + "/summary.csv"
+PLOTS = REPORTS + "/plots"
+REPORT_HTML = RESULTS + "/report.html"
 LOGS = RESULTS + "/logs"
 BENCHMARKS = RESULTS + "/benchmarks"
 

@@ -11,6 +11,7 @@ from vtukit.speech.study import participant_takes, take_spec
 from vtukit.capture.track import missing_inputs
 from vtukit.motion3d.reconstruct import motion_targets
 from vtukit.vtu.bank import bank_targets
+from vtukit.evaluate.evaluate import evaluation_targets
 
 DATA = config["data_dir"]
 TRUTH = config["truth_dir"]
