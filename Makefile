@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= 2
 
-.PHONY: demo test test-slurm lint format clean dryrun
+.PHONY: demo report test test-slurm lint format clean dryrun
 
 $(STAMP): requirements.txt requirements-dev.txt requirements.lock pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -16,6 +16,12 @@ $(STAMP): requirements.txt requirements-dev.txt requirements.lock pyproject.toml
 
 demo: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml
+	$(MAKE) --no-print-directory report
+
+# The self-contained HTML report of the last run (plots, tables, captions): open it in a browser.
+report: $(STAMP)
+	$(BIN)/snakemake --cores 1 --configfile config/config.yaml --report results/report.html
+	@echo "report: $(CURDIR)/results/report.html (summary table: results/reports/summary.md)"
 
 dryrun: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml -n

@@ -14,9 +14,6 @@ if not config:
 validate(config, "schemas/config.schema.yaml")
 
 
-report: "workflow/report/workflow.rst"
-
-
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/calibrate.smk"
@@ -28,6 +25,10 @@ include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
 include: "workflow/rules/synth.smk"
 include: "workflow/rules/evaluate.smk"
+
+
+# The report's front page: the evaluation's overview (intro + summary table) once it exists.
+report: overview_page()
 
 
 rule all:

@@ -331,6 +331,23 @@ properties:
           - {type: "null"}
           - {$ref: "#/$defs/path"}
         default: null
+  evaluate:
+    description: synthesis against direct recordings (vtukit/evaluate, rules evaluate and plots)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      recordings:
+        description: >-
+          {word: [take, ...]}: the direct recordings of each evaluated word (every participant
+          that has one of these takes is evaluated on it); empty = the simulator's direct takes
+          w_<word>_<k> of the synth words
+        type: object
+        additionalProperties:
+          type: array
+          items: {$ref: "#/$defs/id"}
+          minItems: 1
+        default: {}
   hsv:
     $ref: "#/$defs/hsv_range"
     default: {low: [89, 90, 40], high: [160, 255, 255]}

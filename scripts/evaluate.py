@@ -7,5 +7,6 @@ from vtukit.evaluate.evaluate import run_stage
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:
-    rows = run_stage(sm.config, load_layout(resolve(sm.config["layout"])), dict(sm.output))
+    out = {**dict(sm.output), "intro": sm.input.intro}
+    rows = run_stage(sm.config, load_layout(resolve(sm.config["layout"])), out)
     log.info("%d comparisons -> %s", len(rows), sm.output.summary_md)

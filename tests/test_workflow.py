@@ -100,3 +100,49 @@ def test_missing_take_folder_is_an_error_at_dag_construction(workdir, tmp_path):
     result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
     assert result.returncode != 0
     assert "no_such_take" in result.stdout + result.stderr
+
+
+def test_evaluation_compares_every_method_with_the_recording(workdir):
+    """Rule evaluate: one row per bank role x method for the direct take, numbers in range."""
+    import csv
+
+    with (workdir / "results/reports/accuracy.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    methods = {"vtu", "linear", "cosine", "cohen-massaro"}
+    assert {(r["role"], r["method"]) for r in rows} == {
+        (role, m) for role in ("own", "merged") for m in methods
+    }  # one participant: no leave-one-out bank, one recording: no noise floor
+    for row in rows:
+        assert row["participant"] == "T01" and row["recording"] == "w_map_1"
+        assert float(row["rom"]) > 0 and 0 <= float(row["thesis_error_pct"]) < 100
+        assert float(row["accuracy_pct"]) == pytest.approx(100 - float(row["thesis_error_pct"]))
+        assert float(row["dtw_error_pct"]) <= float(row["thesis_error_pct"]) + 1e-9
+    summary = (workdir / "results/reports/summary.md").read_text()
+    assert "| map | own | vtu |" in summary
+    for name in ("qc.png", "units.png", "words/map.png"):
+        assert (workdir / "results/reports/plots/T01" / name).stat().st_size > 10_000
+
+
+def test_html_report_builds_and_shows_the_summary(workdir):
+    """snakemake --report: a self-contained HTML file holding every report() output; opened in
+    headless Chromium (when installed) the way a person would, its page lists the summary."""
+    import shutil
+    import subprocess
+
+    report = workdir / "results/report.html"
+    snakemake(workdir, "--cores", "1", "--report", str(report))
+    html = report.read_text()
+    assert "summary.csv" in html and "accuracy.csv" in html and "qc.png" in html
+    chromium = shutil.which("chromium")
+    if chromium is None:
+        pytest.skip("chromium is not installed (make test-report installs it)")
+    dom = subprocess.run(
+        [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+         "--no-first-run", "--disable-background-networking", "--disable-component-update",
+         "--disable-sync", f"--user-data-dir={workdir / 'chromium'}",
+         "--virtual-time-budget=15000", "--dump-dom", report.as_uri()],
+        capture_output=True, text=True, timeout=120, check=True,
+    ).stdout  # fmt: skip
+    # the front page renders the overview table (cells exist only once the page has run)
+    assert dom.count("<td") >= 2 * 7 > html.count("<td")
+    assert "VTU acc. %" in dom and "<td>map</td>" in dom

@@ -27,6 +27,7 @@ ACCURACY_JSON = REPORTS + "/accuracy.json"
 SUMMARY_MD = REPORTS + "/summary.md"
 SUMMARY_CSV = REPORTS + "/summary.csv"
 PLOTS = REPORTS + "/plots"
+OVERVIEW_RST = REPORTS + "/overview.rst"  # the HTML report's front page
 REPORT_HTML = RESULTS + "/report.html"
 LOGS = RESULTS + "/logs"
 BENCHMARKS = RESULTS + "/benchmarks"

@@ -281,17 +281,50 @@ def write_summary(lines: list[dict], md_path: str | Path, csv_path: str | Path) 
         handle.write("\n".join(text) + "\n")
 
 
+def write_overview(lines: list[dict], intro: str, path: str | Path) -> None:
+    """The HTML report's front page: `intro` (reStructuredText), then per word and bank role the
+    VTU method against the best static baseline, beside the noise floor."""
+    header = ["word", "bank", "VTU acc. %", "baseline", "VTU DTW %", "its DTW %", "floor DTW %"]
+    table = [".. list-table:: VTU against the best baseline (DTW errors: % of range of motion)",
+             "   :header-rows: 1", ""]  # fmt: skip
+    for cells in [header, *_overview_rows(lines)]:
+        table += [f"   * - {cells[0]}", *(f"     - {c}" for c in cells[1:])]
+    with atomic_file(path) as handle:
+        handle.write(intro.rstrip() + "\n\n" + "\n".join(table) + "\n")
+
+
+def _overview_rows(lines: list[dict]) -> list[list[str]]:
+    rows = []
+    for word, role in dict.fromkeys((line["word"], line["role"]) for line in lines):
+        group = {
+            line["method"]: line for line in lines if (line["word"], line["role"]) == (word, role)
+        }
+        if "vtu" not in group:
+            continue
+        vtu = group.pop("vtu")
+        best = min(group.values(), key=lambda g: g["dtw_error_pct"], default=None)
+        rows.append([
+            word, role, _fixed(vtu["accuracy_pct"]), best["method"] if best else "n/a",
+            _fixed(vtu["dtw_error_pct"]), _fixed(best["dtw_error_pct"]) if best else "n/a",
+            _fixed(vtu["floor_dtw_error_pct"]),
+        ])  # fmt: skip
+    return rows
+
+
 def _fixed(value: float) -> str:
-    return "-" if not np.isfinite(value) else f"{value:.2f}"
+    return "n/a" if not np.isfinite(value) else f"{value:.2f}"
 
 
 def run_stage(config: dict, layout: MarkerLayout, out: dict[str, str]) -> list[dict]:
-    """Rule evaluate: the accuracy table (CSV + JSON) and the summary (Markdown + CSV)."""
+    """Rule evaluate: the accuracy table (CSV + JSON), the summary (Markdown + CSV) and the
+    report's front page (out["intro"] followed by the summary table)."""
     rows = list(comparisons(config, layout))
     if not rows:
         raise EvaluationError("no participant has a recording of an evaluated word")
     write_accuracy(rows, out["accuracy_csv"], out["accuracy_json"])
-    write_summary(summary_rows(rows), out["summary_md"], out["summary_csv"])
+    lines = summary_rows(rows)
+    write_summary(lines, out["summary_md"], out["summary_csv"])
+    write_overview(lines, Path(out["intro"]).read_text(), out["overview"])
     return rows
 
 

@@ -21,6 +21,7 @@ z / lip depth), NaN where a marker is missing. Definitions, used everywhere in t
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -49,7 +50,8 @@ class Scores:
 
 def range_of_motion(track: np.ndarray) -> float:
     """Mean over markers of the diagonal of the marker's motion box (see the module doc)."""
-    with np.errstate(invalid="ignore"):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a marker missing in every frame
         extent = np.nanmax(track, axis=0) - np.nanmin(track, axis=0)  # (n, 3)
     diagonal = np.sqrt((extent**2).sum(axis=1))
     return float(np.nanmean(diagonal)) if np.isfinite(diagonal).any() else float("nan")
@@ -77,7 +79,8 @@ def marker_distances(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def frame_distance_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """(La, Lb) mean marker distance between every frame of a and every frame of b."""
     dist = np.sqrt(((a[:, None] - b[None, :]) ** 2).sum(axis=3))  # (La, Lb, n)
-    with np.errstate(invalid="ignore"):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # frames with no marker in common
         mean = np.nanmean(np.where(np.isfinite(dist), dist, np.nan), axis=2)
     finite = np.isfinite(mean)
     return np.where(finite, mean, np.nanmax(mean) if finite.any() else 0.0)
@@ -112,7 +115,8 @@ def dtw_distance(a: np.ndarray, b: np.ndarray) -> float:
 def lip_error(a: np.ndarray, b: np.ndarray, lip_rows: list[int]) -> float:
     """Per frame the largest marker distance over the lip markers, averaged over frames."""
     dist = marker_distances(a[:, lip_rows], b[:, lip_rows])
-    with np.errstate(invalid="ignore"):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # frames with no marker in common
         per_frame = np.nanmax(np.where(np.isfinite(dist), dist, np.nan), axis=1)
     return float(np.nanmean(per_frame))
 
@@ -139,7 +143,8 @@ def compare(
     dist = marker_distances(synthesized, stretched)
     mean = float(np.nanmean(dist))
     dtw = dtw_distance(synthesized, recorded)
-    with np.errstate(invalid="ignore"):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a marker missing in every frame
         rmse = tuple(float(x) for x in np.sqrt(np.nanmean(dist**2, axis=0)))
     thesis = 100.0 * mean / rom
     return Scores(

@@ -29,6 +29,13 @@ wildcard_constraints:
 ENV = "../envs/vtu.yaml"
 
 
+def overview_page():
+    """Front page of `snakemake --report`: the evaluation's overview once written, else the
+    static introduction."""
+    overview = Path(paths.OVERVIEW_RST).resolve()
+    return str(overview) if overview.is_file() else "workflow/report/workflow.rst"
+
+
 def log_path(rule_name, *parts):
     return str(Path(paths.LOGS, rule_name, *parts)) + ".log"
 

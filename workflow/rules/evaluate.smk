@@ -9,6 +9,7 @@ EVALUATION = evaluation_inputs(config)
 rule evaluate:
     input:
         **EVALUATION,
+        intro=workflow.source_path("../report/workflow.rst"),
     output:
         accuracy_csv=report(
             paths.ACCURACY_CSV, caption="../report/accuracy.rst", category="1 Accuracy"
@@ -18,6 +19,7 @@ rule evaluate:
         summary_csv=report(
             paths.SUMMARY_CSV, caption="../report/summary.rst", category="1 Accuracy"
         ),
+        overview=paths.OVERVIEW_RST,
     log:
         log_path("evaluate"),
     benchmark:
