@@ -144,5 +144,5 @@ def test_html_report_builds_and_shows_the_summary(workdir):
         capture_output=True, text=True, timeout=120, check=True,
     ).stdout  # fmt: skip
     # the front page renders the overview table (cells exist only once the page has run)
-    assert dom.count("<td") >= 2 * 7 > html.count("<td")
+    assert dom.count("<td") >= html.count("<td") + 2 * 7  # 2 rows (own, merged) x 7 cells
     assert "VTU acc. %" in dom and "<td>map</td>" in dom
