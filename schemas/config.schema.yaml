@@ -173,9 +173,38 @@ properties:
     type: object
     additionalProperties: false
     default: {}
+    # a ChArUco board must state its squares and marker size
+    if: {properties: {board: {const: charuco}}, required: [board]}
+    then: {required: [squares, marker_mm]}
     properties:
-      board: {type: string, pattern: "^[0-9]+x[0-9]+$", default: "9x6"}
+      board:
+        description: chessboard inner corners COLSxROWS, or charuco (the keys below)
+        type: string
+        pattern: "^([0-9]+x[0-9]+|charuco)$"
+        default: "9x6"
       square_mm: {type: number, exclusiveMinimum: 0, default: 10.0}
+      squares:
+        description: ChArUco squares across, down
+        type: array
+        items: {type: integer, minimum: 3}
+        minItems: 2
+        maxItems: 2
+      marker_mm:
+        description: ChArUco marker side (smaller than square_mm)
+        type: number
+        exclusiveMinimum: 0
+      dictionary:
+        description: OpenCV predefined ArUco dictionary of the ChArUco markers
+        enum: [DICT_4X4_50, DICT_4X4_100, DICT_4X4_250, DICT_4X4_1000, DICT_5X5_50, DICT_5X5_100,
+               DICT_5X5_250, DICT_5X5_1000, DICT_6X6_50, DICT_6X6_100, DICT_6X6_250, DICT_6X6_1000,
+               DICT_7X7_50, DICT_7X7_100, DICT_7X7_250, DICT_7X7_1000, DICT_ARUCO_ORIGINAL,
+               DICT_APRILTAG_16h5, DICT_APRILTAG_25h9, DICT_APRILTAG_36h10, DICT_APRILTAG_36h11]
+        default: DICT_5X5_100
+      min_corners:
+        description: a ChArUco view with fewer detected corners is rejected
+        type: integer
+        minimum: 4
+        default: 6
       min_views: {type: integer, minimum: 3, default: 8}
       max_blur_px:
         description: views whose corner edges are blurrier than this (px) are rejected

@@ -1,8 +1,19 @@
-"""Camera intrinsics from chessboard views (Zhang's method through OpenCV), with view rejection.
+"""Camera intrinsics from chessboard or ChArUco views (Zhang's method through OpenCV), with view
+rejection.
+
+Two board kinds (config `calibration.board`):
+- a chessboard, `9x6` inner corners: cv2.findChessboardCorners needs the whole board, so a view
+  where it runs off the image edge is rejected;
+- `charuco`: a ChArUco board (`squares` across x down, `square_mm`, `marker_mm`, an OpenCV
+  predefined `dictionary`), detected by cv2.aruco.CharucoDetector. Every corner carries its id, so
+  a view with the board partly outside the image or partly hidden still counts when at least
+  `min_corners` (default 6) corners are found and they do not all lie on one line.
 
 A view is rejected, and listed with its reason, when
 - it cannot be read, or its size differs from the first readable view's;
-- the board is not found (cv2.findChessboardCorners with adaptive threshold + normalisation);
+- the board is not found (chessboard: cv2.findChessboardCorners with adaptive threshold +
+  normalisation), or, for ChArUco, fewer than `min_corners` corners are found or they all lie on
+  one board row, column or diagonal line (no homography then);
 - it is blurred: the estimated edge blur (below) exceeds `max_blur_px`;
 - its reprojection error is an outlier: above max(outlier_factor x median, outlier_floor_px)
   over the views in use; such views are dropped and the camera recalibrated without them.
@@ -18,13 +29,16 @@ the measure near 2.6 px - still well above the threshold.
 Images are read by vtukit.capture.frames.read_frame (PNG/JPEG through OpenCV; TIFF, EXR and DPX
 through OpenImageIO, scaled to 8 bits as documented there), then cv2.COLOR_BGR2GRAY.
 
-The distortion model is OpenCV's five coefficients (k1, k2, p1, p2, k3). Output floats are rounded
-so that the same views give a byte-identical YAML file.
+The distortion model is OpenCV's five coefficients (k1, k2, p1, p2, k3). Every file records one
+standard deviation of each intrinsic (`uncertainty`: fx, fy, cx, cy in px and the five
+coefficients, from calibrateCameraExtended) and each used view's reprojection error. Output floats
+are rounded so that the same views give a byte-identical YAML file.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 import sys
 from collections.abc import Iterator, Sequence
@@ -65,6 +79,69 @@ class Board:
         points = np.zeros((self.cols * self.rows, 3), np.float32)
         points[:, :2] = grid * self.square_mm
         return points
+
+
+@dataclass(frozen=True)
+class CharucoBoard:
+    """A ChArUco board: squares_x x squares_y squares (the top-left one black, OpenCV's layout
+    since 4.6), an ArUco marker of marker_mm in every white square."""
+
+    squares_x: int
+    squares_y: int
+    square_mm: float
+    marker_mm: float
+    dictionary: str
+    min_corners: int = DEFAULTS["min_corners"]
+
+    def __post_init__(self) -> None:
+        if self.squares_x < 3 or self.squares_y < 3:
+            raise ValueError(f"ChArUco board {self.squares}: needs at least 3x3 squares")
+        if not 0 < self.marker_mm < self.square_mm:
+            raise ValueError(
+                f"ChArUco board: marker_mm {self.marker_mm} must be between 0 and square_mm "
+                f"{self.square_mm}"
+            )
+        if not isinstance(getattr(cv2.aruco, self.dictionary, None), int):
+            raise ValueError(f"ChArUco dictionary {self.dictionary!r}: not an OpenCV DICT_ name")
+        markers = self.squares_x * self.squares_y // 2
+        if markers > _dictionary(self.dictionary).bytesList.shape[0]:
+            raise ValueError(
+                f"ChArUco board {self.squares}: {markers} markers, more than {self.dictionary} has"
+            )
+
+    @property
+    def squares(self) -> str:
+        return f"{self.squares_x}x{self.squares_y}"
+
+    @property
+    def inner(self) -> tuple[int, int]:
+        """Inner corners along a row, along a column (as a chessboard's `9x6`)."""
+        return (self.squares_x - 1, self.squares_y - 1)
+
+    def opencv(self) -> cv2.aruco.CharucoBoard:
+        return _opencv_board(self.squares_x, self.squares_y, self.square_mm, self.marker_mm,
+                             self.dictionary)  # fmt: skip
+
+    def object_points(self, ids: np.ndarray) -> np.ndarray:
+        """Board coordinates (mm, float32) of the corners with these ids; id k is the inner
+        corner (k % inner_x, k // inner_x), at ((k % inner_x + 1) square, (k // inner_x + 1)
+        square): the board's outer corner is the origin."""
+        return self.opencv().getChessboardCorners()[np.asarray(ids).ravel()].astype(np.float32)
+
+
+@functools.cache
+def _dictionary(name: str) -> cv2.aruco.Dictionary:
+    return cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, name))
+
+
+@functools.cache
+def _opencv_board(sx: int, sy: int, square: float, marker: float, name: str):
+    return cv2.aruco.CharucoBoard((sx, sy), square, marker, _dictionary(name))
+
+
+@functools.cache
+def _charuco_detector(board: CharucoBoard) -> cv2.aruco.CharucoDetector:
+    return cv2.aruco.CharucoDetector(board.opencv())
 
 
 def parse_board(text: str) -> tuple[int, int]:
@@ -109,9 +186,53 @@ def _subpix_half_window(corners: np.ndarray, board: Board) -> int:
     return int(np.clip(0.4 * _square_px(corners, board), 2, 11))
 
 
+def find_charuco(gray: np.ndarray, board: CharucoBoard) -> tuple[np.ndarray, np.ndarray] | None:
+    """(corners (n, 1, 2) float32, ids (n,) int) of the ChArUco corners found, ids ascending;
+    None when no corner is found. The detector refines the corners with cornerSubPix itself."""
+    with _single_thread():
+        corners, ids, _, _ = _charuco_detector(board).detectBoard(gray)
+    if ids is None or len(ids) == 0:
+        return None
+    ids = ids.ravel().astype(int)
+    order = np.argsort(ids, kind="stable")
+    return corners[order].astype(np.float32), ids[order]
+
+
+def charuco_square_px(corners: np.ndarray, ids: np.ndarray, board: CharucoBoard) -> float:
+    """The smallest distance between corners that are neighbours along a board row (the nearest
+    two corners when no two row neighbours were found)."""
+    uv = corners.reshape(-1, 2)
+    inner_x = board.inner[0]
+    at = {int(k): i for i, k in enumerate(ids)}
+    steps = [
+        float(np.linalg.norm(uv[at[k + 1]] - uv[i]))
+        for k, i in at.items()
+        if k % inner_x != inner_x - 1 and k + 1 in at
+    ]
+    if steps:
+        return min(steps)
+    gaps = np.linalg.norm(uv[:, None] - uv[None], axis=2) + np.diag(np.full(len(uv), np.inf))
+    return float(gaps.min()) if len(uv) > 1 else float("inf")
+
+
+def charuco_problem(ids: np.ndarray | None, board: CharucoBoard) -> str | None:
+    """Why these detected corners cannot calibrate (too few, or all on one line), or None."""
+    count = 0 if ids is None else len(ids)
+    if count < board.min_corners:
+        return f"too few ChArUco corners ({count} found, at least {board.min_corners} needed)"
+    points = board.object_points(ids)[:, :2].astype(float)
+    if np.linalg.matrix_rank(points - points.mean(0), tol=1e-6 * board.square_mm) < 2:
+        return f"ChArUco corners all on one line ({count} found)"
+    return None
+
+
 def edge_blur_px(gray: np.ndarray, corners: np.ndarray, board: Board) -> float:
     """Median over corners of the Gaussian sigma that explains contrast vs steepest gradient."""
-    half = max(2, int(round(0.35 * _square_px(corners, board))))
+    return _edge_blur(gray, corners, _square_px(corners, board))
+
+
+def _edge_blur(gray: np.ndarray, corners: np.ndarray, square_px: float) -> float:
+    half = max(2, int(round(0.35 * square_px)))
     image = gray.astype(np.float32)
     gx = cv2.Sobel(image, cv2.CV_32F, 1, 0, ksize=3) / 8.0
     gy = cv2.Sobel(image, cv2.CV_32F, 0, 1, ksize=3) / 8.0
@@ -132,6 +253,7 @@ def edge_blur_px(gray: np.ndarray, corners: np.ndarray, board: Board) -> float:
 class _View:
     name: str
     corners: np.ndarray
+    objects: np.ndarray  # board coordinates (mm) of the corners, float32 (n, 3)
 
 
 # ----------------------------------------------------------------------------- calibration
@@ -146,8 +268,10 @@ def calibrate_views(
     max_blur_px: float = DEFAULTS["max_blur_px"],
     outlier_factor: float = DEFAULTS["outlier_factor"],
     outlier_floor_px: float = DEFAULTS["outlier_floor_px"],
+    charuco: CharucoBoard | None = None,
 ) -> dict[str, Any]:
-    """Calibrate one camera from its chessboard views; see the module docstring for rejection.
+    """Calibrate one camera from its chessboard views, or its ChArUco views when `charuco` is
+    given (then `board` and `square_mm` are not used); see the module docstring for rejection.
 
     Raises CalibrationError (naming the folder) when no view shows the board or fewer than
     `min_views` views survive rejection."""
@@ -155,15 +279,18 @@ def calibrate_views(
     source = _source_label(paths)
     if not paths:
         raise CalibrationError(f"{source}: no calibration images")
-    board = board or parse_board(DEFAULTS["board"])
-    spec = Board(int(board[0]), int(board[1]), float(square_mm))
+    if charuco is None:
+        board = board or parse_board(DEFAULTS["board"])
+        spec: Board | CharucoBoard = Board(int(board[0]), int(board[1]), float(square_mm))
+    else:
+        spec = charuco
     views, rejected, size = _detect_all(paths, spec, max_blur_px)
     if not views:
         raise CalibrationError(
-            f"{source}: no {spec.cols}x{spec.rows} chessboard found in any of {len(paths)} images"
+            f"{source}: no {_board_label(spec)} found in any of {len(paths)} images"
         )
     _require(views, rejected, min_views, source)
-    fit = _fit(views, spec, size)
+    fit = _fit(views, size)
     while outliers := _outliers(fit["errors"], outlier_factor, outlier_floor_px):
         for i in sorted(outliers, reverse=True):
             limit = _outlier_limit(fit["errors"], outlier_factor, outlier_floor_px)
@@ -171,9 +298,15 @@ def calibrate_views(
             rejected.append({"view": views[i].name, "reason": reason})
             del views[i]
         _require(views, rejected, min_views, source)
-        fit = _fit(views, spec, size)
+        fit = _fit(views, size)
     name = camera if camera is not None else (paths[0].parent.name or "camera")
     return _result(name, size, spec, fit, views, rejected, paths)
+
+
+def _board_label(board: Board | CharucoBoard) -> str:
+    if isinstance(board, CharucoBoard):
+        return f"{board.squares} ChArUco board ({board.dictionary})"
+    return f"{board.cols}x{board.rows} chessboard"
 
 
 def _source_label(paths: Sequence[Path]) -> str:
@@ -185,7 +318,7 @@ def _source_label(paths: Sequence[Path]) -> str:
 
 
 def _detect_all(
-    paths: Sequence[Path], board: Board, max_blur_px: float
+    paths: Sequence[Path], board: Board | CharucoBoard, max_blur_px: float
 ) -> tuple[list[_View], list[dict], tuple[int, int] | None]:
     views: list[_View] = []
     rejected: list[dict] = []
@@ -198,24 +331,44 @@ def _detect_all(
             continue
         here = (gray.shape[1], gray.shape[0])
         size = size or here
-        reason, corners = _judge(gray, here, size, board, max_blur_px)
+        if here != size:
+            reason = f"image size {here[0]}x{here[1]} differs from {size[0]}x{size[1]}"
+            rejected.append({"view": path.name, "reason": reason})
+            continue
+        judge = _judge_charuco if isinstance(board, CharucoBoard) else _judge
+        reason, view = judge(path.name, gray, board, max_blur_px)
         if reason:
             rejected.append({"view": path.name, "reason": reason})
         else:
-            views.append(_View(path.name, corners))
+            views.append(view)
     return views, rejected, size
 
 
-def _judge(gray, here, size, board, max_blur_px) -> tuple[str | None, np.ndarray | None]:
-    if here != size:
-        return f"image size {here[0]}x{here[1]} differs from {size[0]}x{size[1]}", None
+def _blur_reason(blur: float, max_blur_px: float) -> str | None:
+    return (
+        f"blurred (edge blur {blur:.2f} px > {max_blur_px:.2f} px)" if blur > max_blur_px else None
+    )
+
+
+def _judge(name, gray, board: Board, max_blur_px) -> tuple[str | None, _View | None]:
     corners = find_corners(gray, board)
     if corners is None:
         return "board not found", None
-    blur = edge_blur_px(gray, corners, board)
-    if blur > max_blur_px:
-        return f"blurred (edge blur {blur:.2f} px > {max_blur_px:.2f} px)", None
-    return None, corners
+    reason = _blur_reason(edge_blur_px(gray, corners, board), max_blur_px)
+    return (reason, None) if reason else (None, _View(name, corners, board.object_points()))
+
+
+def _judge_charuco(name, gray, board: CharucoBoard, max_blur_px) -> tuple[str | None, _View | None]:
+    found = find_charuco(gray, board)
+    if found is None:
+        return "board not found", None
+    corners, ids = found
+    if reason := charuco_problem(ids, board):
+        return reason, None
+    blur = _edge_blur(gray, corners, charuco_square_px(corners, ids, board))
+    if reason := _blur_reason(blur, max_blur_px):
+        return reason, None
+    return None, _View(name, corners, board.object_points(ids))
 
 
 def _require(views: list[_View], rejected: list[dict], min_views: int, source: str) -> None:
@@ -223,13 +376,13 @@ def _require(views: list[_View], rejected: list[dict], min_views: int, source: s
         return
     reasons = sorted({r["reason"].split(" (")[0] for r in rejected})
     raise CalibrationError(
-        f"{source}: {len(views)} usable chessboard views, at least {min_views} needed "
+        f"{source}: {len(views)} usable calibration views, at least {min_views} needed "
         f"({len(rejected)} rejected: {'; '.join(reasons) or 'none'})"
     )
 
 
-def _fit(views: list[_View], board: Board, size: tuple[int, int]) -> dict[str, Any]:
-    objects = [board.object_points() for _ in views]
+def _fit(views: list[_View], size: tuple[int, int]) -> dict[str, Any]:
+    objects = [v.objects for v in views]
     images = [v.corners for v in views]
     with _single_thread():
         rms, K, dist, _, _, std, _, errors = cv2.calibrateCameraExtended(
@@ -268,9 +421,20 @@ def _round(values, digits: int) -> list:
     return np.round(np.asarray(values, dtype=float), digits).tolist()
 
 
+UNCERTAINTY_NAMES = ("fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3")
+
+
+def _uncertainty(std: np.ndarray) -> dict[str, float]:
+    """One standard deviation of each intrinsic by name (px for fx..cy), as the fit gives it."""
+    digits = [4] * 4 + [8] * 5
+    return {
+        name: round(float(s), d) for name, s, d in zip(UNCERTAINTY_NAMES, std, digits, strict=True)
+    }
+
+
 def _result(name, size, board, fit, views, rejected, paths) -> dict[str, Any]:
     order = {p.name: i for i, p in enumerate(paths)}
-    return {
+    result = {
         "camera": name,
         "image_size": [int(size[0]), int(size[1])],
         "K": _round(fit["K"], 4),
@@ -278,12 +442,28 @@ def _result(name, size, board, fit, views, rejected, paths) -> dict[str, Any]:
         "rms": round(fit["rms"], 4),
         # one standard deviation of fx, fy, cx, cy and of the five coefficients, from the fit
         "std": {"fx_fy_cx_cy": _round(fit["std"][:4], 4), "dist": _round(fit["std"][4:9], 8)},
+        "uncertainty": _uncertainty(fit["std"]),
         "per_view_errors": {v.name: round(e, 4) for v, e in zip(views, fit["errors"], strict=True)},
         "views_used": [v.name for v in views],
         "views_rejected": sorted(rejected, key=lambda r: order[r["view"]]),
-        "board": f"{board.cols}x{board.rows}",
-        "square_mm": board.square_mm,
+        **board_description(board),
         "model": "opencv k1 k2 p1 p2 k3",
+    }
+    if isinstance(board, CharucoBoard):
+        result["corners_per_view"] = {v.name: len(v.objects) for v in views}
+    return result
+
+
+def board_description(board: Board | CharucoBoard) -> dict[str, Any]:
+    """How the board is recorded in calibration and stereo files."""
+    if isinstance(board, Board):
+        return {"board": f"{board.cols}x{board.rows}", "square_mm": board.square_mm}
+    return {
+        "board": "charuco",
+        "squares": [board.squares_x, board.squares_y],
+        "square_mm": board.square_mm,
+        "marker_mm": board.marker_mm,
+        "dictionary": board.dictionary,
     }
 
 
@@ -330,6 +510,17 @@ def _expand_images(items: Sequence[Path]) -> list[Path]:
     return paths
 
 
+def _cli_charuco(args: argparse.Namespace) -> CharucoBoard | None:
+    if args.charuco is None:
+        return None
+    if args.marker is None:
+        raise ValueError("--charuco needs --marker (the marker side, mm)")
+    squares_x, squares_y = parse_board(args.charuco)
+    return CharucoBoard(
+        squares_x, squares_y, args.square, args.marker, args.dictionary, args.min_corners
+    )
+
+
 def _run_cli(args: argparse.Namespace) -> int:
     try:
         result = calibrate_views(
@@ -339,6 +530,7 @@ def _run_cli(args: argparse.Namespace) -> int:
             min_views=args.min_views,
             camera=args.camera,
             max_blur_px=args.max_blur,
+            charuco=_cli_charuco(args),
         )
     except (CalibrationError, ValueError) as exc:
         print(f"vtu calibrate: error: {exc}", file=sys.stderr)
@@ -353,11 +545,29 @@ def _run_cli(args: argparse.Namespace) -> int:
 
 
 def add_cli(subparsers: argparse._SubParsersAction) -> None:
-    """Register `calibrate --board 9x6 --square S IMAGE... --out FILE [--min-views N]`."""
-    cal = subparsers.add_parser("calibrate", help="camera intrinsics from chessboard images")
+    """Register `calibrate --board 9x6 --square S IMAGE... --out FILE [--min-views N]` and its
+    ChArUco form `calibrate --charuco 7x5 --square 40 --marker 30 --dictionary D IMAGE...`."""
+    cal = subparsers.add_parser(
+        "calibrate", help="camera intrinsics from chessboard or ChArUco images"
+    )
     cal.add_argument("images", nargs="+", type=Path, metavar="IMAGE", help="images or folders")
     board, views = DEFAULTS["board"], DEFAULTS["min_views"]
     cal.add_argument("--board", default=board, help=f"inner corners COLSxROWS (default {board})")
+    cal.add_argument(
+        "--charuco", metavar="XxY", help="a ChArUco board of X x Y squares instead of --board"
+    )
+    cal.add_argument("--marker", type=float, help="ChArUco marker side, mm")
+    cal.add_argument(
+        "--dictionary",
+        default=DEFAULTS["dictionary"],
+        help=f"ChArUco OpenCV dictionary (default {DEFAULTS['dictionary']})",
+    )
+    cal.add_argument(
+        "--min-corners",
+        type=int,
+        default=DEFAULTS["min_corners"],
+        help=f"ChArUco corners a view needs (default {DEFAULTS['min_corners']})",
+    )
     cal.add_argument("--square", type=float, required=True, help="square size, mm")
     cal.add_argument("--out", type=Path, required=True, help="calibration YAML to write")
     cal.add_argument(
@@ -373,14 +583,31 @@ def add_cli(subparsers: argparse._SubParsersAction) -> None:
     cal.set_defaults(func=_run_cli)
 
 
+def charuco_board(section: dict[str, Any]) -> CharucoBoard | None:
+    """The ChArUco board of config["calibration"], or None for a chessboard."""
+    section = {**DEFAULTS, **section}
+    if section["board"] != "charuco":
+        return None
+    try:
+        squares_x, squares_y = (int(n) for n in section["squares"])
+        return CharucoBoard(
+            squares_x, squares_y, float(section["square_mm"]), float(section["marker_mm"]),
+            str(section["dictionary"]), int(section["min_corners"]),
+        )  # fmt: skip
+    except KeyError as exc:
+        raise ValueError(f"calibration: board charuco needs the key {exc.args[0]!r}") from None
+
+
 def calibration_options(section: dict[str, Any]) -> dict[str, Any]:
     """calibrate_views keyword arguments from config["calibration"] (defaults for absent keys)."""
     section = {**DEFAULTS, **section}
-    return {
-        "board": parse_board(str(section["board"])),
-        "square_mm": float(section["square_mm"]),
+    common = {
         "min_views": int(section["min_views"]),
         "max_blur_px": float(section["max_blur_px"]),
         "outlier_factor": float(section["outlier_factor"]),
         "outlier_floor_px": float(section["outlier_floor_px"]),
     }
+    if (charuco := charuco_board(section)) is not None:
+        return {"charuco": charuco, **common}
+    board = {"board": parse_board(str(section["board"])), "square_mm": float(section["square_mm"])}
+    return {**board, **common}

@@ -1,4 +1,5 @@
-"""Synthetic camera images: a deformable face with blue dome markers, and chessboard views.
+"""Synthetic camera images: a deformable face with blue dome markers, and chessboard / ChArUco
+views.
 
 Face: a height field z(x, y) over the head frame (mm) with lips, chin and a nose, built so that it
 passes exactly through the markers' neutral positions; it deforms with the markers through an
@@ -26,6 +27,7 @@ the blurred blob), area_px is the mean per sub-frame and projected_uv the mean p
 
 from __future__ import annotations
 
+import functools
 from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Any
@@ -1116,6 +1118,62 @@ def render_chessboard(
     image = cv2.merge([image * 0.97, image, image * 1.02])  # a faint colour cast
     add_sensor_noise(image, noise_sigma, rng)
     return image
+
+
+def render_charuco(
+    camera: Camera,
+    board: Any,
+    pose: tuple,
+    rng: np.random.Generator,
+    blur_sigma: float = 0.0,
+    noise_sigma: float = 2.0 / 255,
+    supersample: int = 4,
+) -> np.ndarray:
+    """A ChArUco view of `board` (vtukit.capture.calibrate.CharucoBoard), rendered as
+    render_chessboard renders a chessboard: `pose` maps the same board frame (origin at the first
+    inner corner, x along a row, mm) to the world, the squares lie inside a white margin one square
+    wide, and the printed pattern is OpenCV's own (CharucoBoard.generateImage)."""
+    rotation, translation = _board_to_camera(camera, pose)
+    to_board = np.linalg.inv(np.column_stack([rotation[:, 0], rotation[:, 1], translation]))
+    to_board[:2] /= board.square_mm
+    x, y = _full_image_rays(camera, supersample)
+    image = _charuco_value(x, y, to_board.astype(np.float32), board).mean(0)
+    image = cv2.GaussianBlur(image, (0, 0), float(np.hypot(LENS_PSF_SIGMA_PX, blur_sigma)))
+    image = cv2.merge([image * 0.97, image, image * 1.02])
+    add_sensor_noise(image, noise_sigma, rng)
+    return image
+
+
+_CHARUCO_TEXELS_PER_SQUARE = 200  # printed pattern resolution (1/200 square)
+
+
+@functools.cache
+def _charuco_texture(board: Any) -> np.ndarray:
+    """The printed squares area, float32 (squares_y * t, squares_x * t) board black / white."""
+    t = _CHARUCO_TEXELS_PER_SQUARE
+    size = (board.squares_x * t, board.squares_y * t)
+    printed = board.opencv().generateImage(size, marginSize=0, borderBits=1)
+    return np.where(printed > 127, _BOARD_WHITE, _BOARD_BLACK).astype(np.float32)
+
+
+def _charuco_value(x: np.ndarray, y: np.ndarray, to_board: np.ndarray, board: Any) -> np.ndarray:
+    """As _board_value, with the printed texture: board coordinates in squares from the first inner
+    corner, so the squares span [-1, squares - 1) and the paper one square more."""
+    m = to_board
+    w = m[2, 0] * x + m[2, 1] * y + m[2, 2]
+    inv = 1.0 / np.where(w > 0, w, 1.0)
+    qx = (m[0, 0] * x + m[0, 1] * y + m[0, 2]) * inv
+    qy = (m[1, 0] * x + m[1, 1] * y + m[1, 2]) * inv
+    texture = _charuco_texture(board)
+    t = _CHARUCO_TEXELS_PER_SQUARE
+    on_paper = (w > 0) & (qx >= -2) & (qx < board.squares_x) & (qy >= -2) & (qy < board.squares_y)
+    tx = np.floor((np.clip(qx, -1.0, board.squares_x - 1) + 1.0) * t).astype(np.int32)
+    ty = np.floor((np.clip(qy, -1.0, board.squares_y - 1) + 1.0) * t).astype(np.int32)
+    tx = np.minimum(tx, texture.shape[1] - 1)
+    ty = np.minimum(ty, texture.shape[0] - 1)
+    printed = (qx >= -1) & (qx < board.squares_x - 1) & (qy >= -1) & (qy < board.squares_y - 1)
+    value = np.where(printed, texture[ty, tx], _BOARD_WHITE)
+    return np.where(on_paper, value, _BOARD_BACKGROUND).astype(np.float32)
 
 
 _BOARD_BLACK, _BOARD_WHITE, _BOARD_BACKGROUND = 0.08, 0.86, 0.42

@@ -27,6 +27,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from vtukit.capture.calibrate import CharucoBoard, board_description, charuco_board
 from vtukit.capture.frames import write_frame
 from vtukit.core.config import resolve
 from vtukit.core.csvio import write_csv
@@ -35,7 +36,13 @@ from vtukit.core.layout import MarkerLayout, load_layout
 from vtukit.core.lipscale import lip_scale, to_lip_relative
 from vtukit.sim.articulation import Speaker, articulate, make_speaker, plan_timing
 from vtukit.sim.optics import Camera, build_rig
-from vtukit.sim.render import FaceScene, board_corners_px, chessboard_poses, render_chessboard
+from vtukit.sim.render import (
+    FaceScene,
+    board_corners_px,
+    chessboard_poses,
+    render_charuco,
+    render_chessboard,
+)
 from vtukit.speech.study import TakeSpec
 from vtukit.speech.textgrid import write_textgrid
 
@@ -70,10 +77,17 @@ def session(config: dict, participant: str) -> Session:
 
 
 def simulate_calibration(config: dict, participant: str, raw_dir: Path, truth_dir: Path) -> None:
-    """Chessboard views per camera (some meant to be rejected) and synchronized pair views."""
+    """Board views per camera (some meant to be rejected) and synchronized pair views. The board
+    is config["calibration"]'s: a chessboard, or a ChArUco board with `board: charuco` (its
+    cut_off views are then partial views a calibrator can use)."""
     sim = config["simulate"]
-    cols, rows = (int(n) for n in config["calibration"]["board"].split("x"))
+    charuco = charuco_board(config["calibration"])
+    if charuco is None:
+        cols, rows = (int(n) for n in config["calibration"]["board"].split("x"))
+    else:
+        cols, rows = charuco.inner
     square = float(config["calibration"]["square_mm"])
+    draw = _board_renderer(charuco, cols, rows, square)
     ses = session(config, participant)
     views: dict[str, list[dict]] = {}
     with atomic_dir(raw_dir) as out:
@@ -86,32 +100,37 @@ def simulate_calibration(config: dict, participant: str, raw_dir: Path, truth_di
             views[name] = []
             for k, (rvec, tvec, kind) in enumerate(poses):
                 blur = rng.uniform(2.5, 4.0) if kind == "blurred" else 0.0
-                image = render_chessboard(
-                    camera,
-                    cols,
-                    rows,
-                    square,
-                    (rvec, tvec),
-                    rng,
-                    blur_sigma=blur,
-                    noise_sigma=sim["noise_sigma"] / 255.0,
-                )
+                image = draw(camera, (rvec, tvec), rng, blur, sim["noise_sigma"] / 255.0)
                 view = f"view{k:02d}"
                 _write(out / name / view, image, sim)
                 views[name].append(_view_truth(view, kind, rvec, tvec))
         views["extrinsics"] = _simulate_extrinsics(
-            config, participant, ses, out, cols, rows, square
+            config, participant, ses, out, (cols, rows, square), draw
         )
-    truth = {
-        "board": {"cols": cols, "rows": rows, "square_mm": square},
-        "views": views,
-    }
+    board = {"cols": cols, "rows": rows, "square_mm": square}
+    if charuco is not None:
+        board = {**board_description(charuco), "inner_corners": [cols, rows]}
+    truth = {"board": board, "views": views}
     write_yaml(truth_dir / "calibration.yaml", truth)
     write_yaml(truth_dir / "cameras.yaml", {n: c.to_dict() for n, c in ses.cameras.items()})
     write_yaml(truth_dir / "speaker.yaml", _speaker_truth(ses))
 
 
-def _simulate_extrinsics(config, participant, ses, out, cols, rows, square) -> list[dict]:
+def _board_renderer(charuco: CharucoBoard | None, cols: int, rows: int, square: float):
+    """draw(camera, pose, rng, blur_sigma, noise_sigma) -> image of the study's board."""
+
+    def draw(camera, pose, rng, blur_sigma, noise_sigma):
+        if charuco is not None:
+            return render_charuco(camera, charuco, pose, rng, blur_sigma, noise_sigma)
+        return render_chessboard(
+            camera, cols, rows, square, pose, rng, blur_sigma=blur_sigma, noise_sigma=noise_sigma
+        )
+
+    return draw
+
+
+def _simulate_extrinsics(config, participant, ses, out, geometry, draw) -> list[dict]:
+    cols, rows, square = geometry
     sim = config["simulate"]
     n_views = sim["calibration"]["extrinsic_views"]
     records = []
@@ -123,15 +142,7 @@ def _simulate_extrinsics(config, participant, ses, out, cols, rows, square) -> l
             rvec, tvec = _shared_board_pose(ses.cameras[a], ses.cameras[b], rng, cols, rows, square)
             view = f"{a}_{b}_{k:02d}"
             for name in (a, b):
-                image = render_chessboard(
-                    ses.cameras[name],
-                    cols,
-                    rows,
-                    square,
-                    (rvec, tvec),
-                    rng,
-                    noise_sigma=sim["noise_sigma"] / 255.0,
-                )
+                image = draw(ses.cameras[name], (rvec, tvec), rng, 0.0, sim["noise_sigma"] / 255.0)
                 _write(out / "extrinsics" / name / view, image, sim)
             records.append(_view_truth(view, f"pair:{a}+{b}", rvec, tvec))
     return records
