@@ -75,6 +75,129 @@ def _qc(args: argparse.Namespace) -> int:
     return 0
 
 
+def _stereo(args: argparse.Namespace) -> int:
+    """What rule stereo does, for one camera pair (scripts/stereo.py)."""
+    from vtukit.capture.stereo import Intrinsics, stereo_calibrate, stereo_options, write_stereo
+
+    config = load_config(args.config)
+    a, b = args.cameras
+    extrinsics = args.views / "extrinsics"
+    result = stereo_calibrate(
+        extrinsics / a, extrinsics / b,
+        Intrinsics.load(args.intrinsics[0]), Intrinsics.load(args.intrinsics[1]),
+        (a, b), **stereo_options(config["calibration"]),
+    )  # fmt: skip
+    write_stereo(args.out, result)
+    print(
+        f"{a}+{b}: rms {result['rms']} px, baseline {result['baseline_mm']:.2f} mm, "
+        f"{len(result['views_used'])} views used, {len(result['views_rejected'])} rejected "
+        f"-> {args.out}",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _reconstruct(args: argparse.Namespace) -> int:
+    """What rule reconstruct does for one take (scripts/reconstruct.py): the config's cameras'
+    <camera>.csv in --tracks, <camera>.yaml (and stereo_front_<side>.yaml when triangulating) in
+    --calibration."""
+    from vtukit.motion3d.reconstruct import stereo_inputs, write_take
+
+    config = load_config(args.config)
+    cameras = config["cameras"]
+    stereo = [args.calibration / Path(s).name for s in stereo_inputs(config, args.participant)]
+    text = write_take(
+        config, args.participant, args.take,
+        [args.tracks / f"{c}.csv" for c in cameras],
+        [args.calibration / f"{c}.yaml" for c in cameras],
+        stereo, args.out, args.participant_yaml,
+    )  # fmt: skip
+    print(f"{text}\n-> {args.out}", file=sys.stderr)
+    return 0
+
+
+def _segment(args: argparse.Namespace) -> int:
+    """What rule segment does (scripts/segment.py): each motion XML <take>.xml is cut with the
+    alignment in --takes/<take>/."""
+    from vtukit.speech.study import viseme_map
+    from vtukit.vtu.segment import segment_participant
+
+    config = load_config(args.config)
+    take_dirs = [args.takes / Path(m).stem for m in args.motion]
+    written = segment_participant(args.motion, take_dirs, viseme_map(config), args.out)
+    print(f"{len(written)} VTU files in {args.out}", file=sys.stderr)
+    return 0
+
+
+def _bank(args: argparse.Namespace) -> int:
+    """What rules speaker_bank / merged_bank / loso_bank do (scripts/bank.py): one VTU folder ->
+    a speaker bank; speaker bank XMLs -> the merged bank, or with --held-out a leave-one-out one."""
+    from vtukit.vtu.bank import build_speaker_bank, merge_banks, read_bank, write_bank
+
+    config = load_config(args.config)
+    if len(args.inputs) == 1 and args.inputs[0].is_dir():
+        participant = args.participant or args.inputs[0].resolve().parent.name
+        bank = build_speaker_bank(args.inputs[0], config, participant)
+    else:
+        if not_files := [str(p) for p in args.inputs if not p.is_file()]:
+            raise FileNotFoundError(f"not a bank file: {', '.join(not_files)}")
+        kind = "loso" if args.held_out else "merged"
+        banks = [read_bank(p) for p in args.inputs]
+        bank = merge_banks(banks, config, kind, args.held_out or "")
+    write_bank(args.out, bank)
+    print(
+        f"{len(bank.units)} units, {len(bank.coverage)} transitions missing -> {args.out}",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _config_arg(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+
+
+def _add_stage_cli(sub: argparse._SubParsersAction) -> None:
+    """stereo, reconstruct, segment, bank: each rule's job with the rule's inputs and outputs."""
+    stereo = sub.add_parser("stereo", help="stereo extrinsics of a camera pair (rule stereo)")
+    stereo.add_argument("views", type=Path, help="a calibration folder with extrinsics/<camera>/")
+    stereo.add_argument("--cameras", nargs=2, required=True, metavar=("A", "B"))
+    stereo.add_argument(
+        "--intrinsics", nargs=2, type=Path, required=True, metavar=("A.yaml", "B.yaml")
+    )
+    stereo.add_argument("--out", type=Path, required=True, help="stereo YAML to write")
+    _config_arg(stereo)
+    stereo.set_defaults(func=_stereo)
+
+    rec = sub.add_parser("reconstruct", help="3D motion XML of one take (rule reconstruct)")
+    rec.add_argument("--participant", required=True)
+    rec.add_argument("--take", required=True)
+    rec.add_argument("--tracks", type=Path, required=True, help="folder of <camera>.csv")
+    rec.add_argument(
+        "--calibration", type=Path, required=True, help="folder of <camera>.yaml, stereo_*.yaml"
+    )
+    rec.add_argument("--participant-yaml", type=Path, help="the participant's participant.yaml")
+    rec.add_argument("--out", type=Path, required=True, help="motion XML to write")
+    _config_arg(rec)
+    rec.set_defaults(func=_reconstruct)
+
+    seg = sub.add_parser("segment", help="cut takes' motion into VTU files (rule segment)")
+    seg.add_argument("motion", nargs="+", type=Path, metavar="MOTION.xml")
+    seg.add_argument("--takes", type=Path, required=True, help="raw takes folder: <take>/ each")
+    seg.add_argument("--out", type=Path, required=True, help="VTU folder to write (whole)")
+    _config_arg(seg)
+    seg.set_defaults(func=_segment)
+
+    bank = sub.add_parser(
+        "bank", help="speaker bank from a VTU folder, or merged / leave-one-out bank (bank rules)"
+    )
+    bank.add_argument("inputs", nargs="+", type=Path, metavar="VTU_DIR|BANK.xml")
+    bank.add_argument("--participant", help="speaker bank: default the VTU folder's parent name")
+    bank.add_argument("--held-out", help="merged banks: the left-out participant (loso bank)")
+    bank.add_argument("--out", type=Path, required=True, help="bank XML to write")
+    _config_arg(bank)
+    bank.set_defaults(func=_bank)
+
+
 def _add_track_cli(sub: argparse._SubParsersAction) -> None:
     track = sub.add_parser(
         "track", help="threshold, blobs and marker identities of one take folder and camera"
@@ -115,6 +238,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_calibrate_cli(sub)
     _add_track_cli(sub)
+    _add_stage_cli(sub)
     return parser
 
 

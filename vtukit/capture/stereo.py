@@ -1,17 +1,21 @@
-"""Stereo extrinsics of a camera pair from synchronized chessboard views (cv2.stereoCalibrate).
+"""Stereo extrinsics of a camera pair from synchronized chessboard or ChArUco views
+(cv2.stereoCalibrate).
 
 Views are the files of <calibration>/extrinsics/<camera>/ with the same name in both cameras'
 folders (same name = same instant). A view pair is rejected, with its reason, when either image is
-unreadable or either camera does not find the whole board, and, after a first fit, when its
-reprojection error is an outlier (above max(outlier_factor x median, outlier_floor_px)).
+unreadable or either camera does not find the whole board (chessboard), or when the two cameras
+share fewer than `min_corners` ChArUco corner ids or only ids on one line (ChArUco: the corners
+both cameras found, matched by id, so two partial views of the board still make a pair); and,
+after a first fit, when its reprojection error is an outlier (above max(outlier_factor x median,
+outlier_floor_px)).
 
 The intrinsics are the per-camera calibrations, held fixed (CALIB_FIX_INTRINSIC). The result maps
 camera a's coordinates into camera b's: x_b = R x_a + T (mm).
 
-Corner order: for a 9x6 board findChessboardCorners may start at either end (the board looks the
-same turned by 180 degrees). Both cameras stand upright, so each camera's corners are put in the
-order whose first corner is higher in the image than its last one; the same physical corner then
-comes first in both views.
+Corner order (chessboard): for a 9x6 board findChessboardCorners may start at either end (the
+board looks the same turned by 180 degrees). Both cameras stand upright, so each camera's corners
+are put in the order whose first corner is higher in the image than its last one; the same
+physical corner then comes first in both views. ChArUco corners carry their ids: no such rule.
 """
 
 from __future__ import annotations
@@ -23,7 +27,18 @@ from typing import Any
 import cv2
 import numpy as np
 
-from vtukit.capture.calibrate import Board, find_corners, load_calibration, parse_board, read_gray
+from vtukit.capture.calibrate import (
+    Board,
+    CharucoBoard,
+    board_description,
+    charuco_board,
+    charuco_problem,
+    find_charuco,
+    find_corners,
+    load_calibration,
+    parse_board,
+    read_gray,
+)
 from vtukit.capture.frames import FrameError, list_frames
 from vtukit.core.config import section_defaults
 from vtukit.core.fsutil import write_yaml
@@ -54,6 +69,7 @@ class _Pair:
     view: str
     corners_a: np.ndarray
     corners_b: np.ndarray
+    objects: np.ndarray  # board coordinates (mm) of the corners, float32 (n, 3)
 
 
 def upright_order(corners: np.ndarray) -> np.ndarray:
@@ -68,13 +84,27 @@ def paired_views(folder_a: Path, folder_b: Path) -> tuple[list[str], list[str]]:
     return sorted(stems_a.keys() & stems_b.keys()), sorted(stems_a.keys() ^ stems_b.keys())
 
 
-def _find(path: Path, board: Board) -> tuple[np.ndarray | None, str | None]:
+def _find(path: Path, board: Board | CharucoBoard) -> tuple[Any, str | None]:
+    """Chessboard: upright corners; ChArUco: (corners, ids). Or (None, the reason)."""
     try:
         gray = read_gray(path)
     except FrameError as exc:
         return None, f"unreadable ({exc})"
+    if isinstance(board, CharucoBoard):
+        found = find_charuco(gray, board)
+        return (None, "board not found") if found is None else (found, None)
     corners = find_corners(gray, board)
     return (None, "board not found") if corners is None else (upright_order(corners), None)
+
+
+def _charuco_pair(view: str, found: list, board: CharucoBoard) -> tuple[_Pair | None, str | None]:
+    """The corners both cameras found, matched by id; or the reason there are too few."""
+    (corners_a, ids_a), (corners_b, ids_b) = found
+    common, in_a, in_b = np.intersect1d(ids_a, ids_b, return_indices=True)
+    if reason := charuco_problem(common, board):
+        return None, f"both cameras: {reason.replace('ChArUco corners', 'common ChArUco corners')}"
+    pair = _Pair(view, corners_a[in_a], corners_b[in_b], board.object_points(common))
+    return pair, None
 
 
 def _frame_path(folder: Path, stem: str) -> Path:
@@ -82,26 +112,36 @@ def _frame_path(folder: Path, stem: str) -> Path:
 
 
 def detect_pairs(
-    folder_a: Path, folder_b: Path, names: tuple[str, str], board: Board
+    folder_a: Path, folder_b: Path, names: tuple[str, str], board: Board | CharucoBoard
 ) -> tuple[list[_Pair], list[dict]]:
     views, _ = paired_views(folder_a, folder_b)  # a view in one folder belongs to another pair
     rejected: list[dict] = []
     pairs = []
     for view in views:
-        found = {}
+        found = []
         for name, folder in zip(names, (folder_a, folder_b), strict=True):
             corners, reason = _find(_frame_path(folder, view), board)
             if reason:
                 rejected.append({"view": view, "reason": f"{name}: {reason}"})
                 break
-            found[name] = corners
+            found.append(corners)
         else:
-            pairs.append(_Pair(view, found[names[0]], found[names[1]]))
+            pair, reason = _pair(view, found, board)
+            if reason:
+                rejected.append({"view": view, "reason": reason})
+            else:
+                pairs.append(pair)
     return pairs, rejected
 
 
-def _fit(pairs: list[_Pair], board: Board, a: Intrinsics, b: Intrinsics) -> dict[str, Any]:
-    objects = [board.object_points() for _ in pairs]
+def _pair(view: str, found: list, board: Board | CharucoBoard) -> tuple[_Pair | None, str | None]:
+    if isinstance(board, CharucoBoard):
+        return _charuco_pair(view, found, board)
+    return _Pair(view, found[0], found[1], board.object_points()), None
+
+
+def _fit(pairs: list[_Pair], a: Intrinsics, b: Intrinsics) -> dict[str, Any]:
+    objects = [p.objects for p in pairs]
     rms, _, _, _, _, R, T, _, _, _, _, errors = cv2.stereoCalibrateExtended(
         objects,
         [p.corners_a for p in pairs],
@@ -129,21 +169,23 @@ def stereo_calibrate(
     square_mm: float = DEFAULTS["square_mm"],
     outlier_factor: float = DEFAULTS["outlier_factor"],
     outlier_floor_px: float = DEFAULTS["outlier_floor_px"],
+    charuco: CharucoBoard | None = None,
 ) -> dict[str, Any]:
-    """R, T (x_b = R x_a + T), rms and the views used/rejected for cameras a, b."""
+    """R, T (x_b = R x_a + T), rms and the views used/rejected for cameras a, b, from chessboard
+    views, or ChArUco views when `charuco` is given (then `board` and `square_mm` are unused)."""
     folder_a, folder_b = Path(folder_a), Path(folder_b)
-    board = board or parse_board(DEFAULTS["board"])
-    spec = Board(int(board[0]), int(board[1]), float(square_mm))
+    if charuco is None:
+        board = board or parse_board(DEFAULTS["board"])
+        spec: Board | CharucoBoard = Board(int(board[0]), int(board[1]), float(square_mm))
+    else:
+        spec = charuco
     pairs, rejected = detect_pairs(folder_a, folder_b, names, spec)
     if not pairs:
-        raise StereoError(
-            f"{folder_a} + {folder_b}: no synchronized view shows the whole "
-            f"{spec.cols}x{spec.rows} board in both cameras ({len(rejected)} rejected)"
-        )
+        raise StereoError(f"{folder_a} + {folder_b}: {_no_pair(spec)} ({len(rejected)} rejected)")
     previous = cv2.getNumThreads()
     cv2.setNumThreads(1)  # deterministic sums
     try:
-        fit = _fit(pairs, spec, intrinsics_a, intrinsics_b)
+        fit = _fit(pairs, intrinsics_a, intrinsics_b)
         while (
             len(pairs) > 1
             and (found := _outliers(fit["errors"], outlier_factor, outlier_floor_px))[0]
@@ -153,15 +195,24 @@ def stereo_calibrate(
                 reason = f"reprojection error {fit['errors'][i]:.3f} px > {limit:.3f} px"
                 rejected.append({"view": pairs[i].view, "reason": reason})
                 del pairs[i]
-            fit = _fit(pairs, spec, intrinsics_a, intrinsics_b)
+            fit = _fit(pairs, intrinsics_a, intrinsics_b)
     finally:
         cv2.setNumThreads(previous)
     return _result(names, fit, pairs, rejected, spec)
 
 
-def _result(names, fit, pairs, rejected, board: Board) -> dict[str, Any]:
+def _no_pair(board: Board | CharucoBoard) -> str:
+    if isinstance(board, CharucoBoard):
+        return (
+            f"no synchronized view shows {board.min_corners} common corners of the "
+            f"{board.squares} ChArUco board in both cameras"
+        )
+    return f"no synchronized view shows the whole {board.cols}x{board.rows} board in both cameras"
+
+
+def _result(names, fit, pairs, rejected, board: Board | CharucoBoard) -> dict[str, Any]:
     rvec = cv2.Rodrigues(fit["R"])[0].ravel()
-    return {
+    result = {
         "cameras": list(names),
         "convention": f"x_{names[1]} = R x_{names[0]} + T (mm)",
         "R": np.round(fit["R"], 9).tolist(),
@@ -172,10 +223,12 @@ def _result(names, fit, pairs, rejected, board: Board) -> dict[str, Any]:
         "per_view_errors": {p.view: round(e, 4) for p, e in zip(pairs, fit["errors"], strict=True)},
         "views_used": [p.view for p in pairs],
         "views_rejected": sorted(rejected, key=lambda r: r["view"]),
-        "board": f"{board.cols}x{board.rows}",
-        "square_mm": board.square_mm,
+        **board_description(board),
         "intrinsics": "fixed (CALIB_FIX_INTRINSIC)",
     }
+    if isinstance(board, CharucoBoard):
+        result["corners_per_view"] = {p.view: len(p.objects) for p in pairs}
+    return result
 
 
 def write_stereo(path: str | Path, result: dict[str, Any]) -> None:
@@ -194,12 +247,14 @@ def load_stereo(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
 def stereo_options(section: dict[str, Any]) -> dict[str, Any]:
     """stereo_calibrate keyword arguments from config["calibration"]."""
     section = {**DEFAULTS, **section}
-    return {
-        "board": parse_board(str(section["board"])),
-        "square_mm": float(section["square_mm"]),
+    outliers = {
         "outlier_factor": float(section["outlier_factor"]),
         "outlier_floor_px": float(section["outlier_floor_px"]),
     }
+    if (charuco := charuco_board(section)) is not None:
+        return {"charuco": charuco, **outliers}
+    board = {"board": parse_board(str(section["board"])), "square_mm": float(section["square_mm"])}
+    return {**board, **outliers}
 
 
 def stereo_pairs(cameras: list[str], reference: str = "front") -> list[tuple[str, str]]:

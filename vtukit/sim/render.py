@@ -1314,18 +1314,20 @@ def chessboard_poses(
     cols: int = 9,
     rows: int = 6,
     square_mm: float = 10.0,
+    n_cut_off: int | None = None,
 ) -> list[tuple[np.ndarray, np.ndarray, str]]:
     """Board->world poses in front of `camera`: n_good fully visible views spread over the image
     (tilts up to MAX_BOARD_TILT_DEG), then n_bad alternating "cut_off" (a third to a half of the
     corners outside the image) and "blurred" (fully visible; render it with blur_sigma =
     BLURRED_VIEW_SIGMA_PX: cv2.findChessboardCorners then fails, or finds corners ~1 px off, a
-    per-view outlier)."""
+    per-view outlier). n_cut_off of the n_bad are cut off (default: every other one, the first
+    included); when one kind runs out the rest are of the other kind."""
     whole = _board_extent(cols, rows, square_mm, 0.5 * square_mm)
     corners = board_object_points(cols, rows, square_mm)
     targets = _spread_targets(camera, n_good, rng)
     poses = [(*_good_pose(camera, rng, t, whole, cols, rows, square_mm), "good") for t in targets]
-    for k in range(n_bad):
-        if k % 2 == 0:
+    for cut_off in _bad_kinds(n_bad, (n_bad + 1) // 2 if n_cut_off is None else n_cut_off):
+        if cut_off:
             poses.append((*_cut_off_pose(camera, rng, corners, cols, rows, square_mm), "cut_off"))
         else:
             target = np.array(camera.size, float) / 2 + rng.uniform(-60, 60, 2)
@@ -1333,6 +1335,16 @@ def chessboard_poses(
                 (*_good_pose(camera, rng, target, whole, cols, rows, square_mm), "blurred")
             )
     return poses
+
+
+def _bad_kinds(n_bad: int, n_cut_off: int) -> list[bool]:
+    """True = cut off, False = blurred: alternating from a cut-off one while both kinds last."""
+    cut, blurred, kinds = min(n_cut_off, n_bad), n_bad - min(n_cut_off, n_bad), []
+    while cut or blurred:
+        take_cut = cut > 0 and (blurred == 0 or not kinds or not kinds[-1])
+        kinds.append(take_cut)
+        cut, blurred = (cut - 1, blurred) if take_cut else (cut, blurred - 1)
+    return kinds
 
 
 def _spread_targets(camera: Camera, n: int, rng: np.random.Generator) -> list[np.ndarray]:

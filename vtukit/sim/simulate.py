@@ -95,8 +95,9 @@ def simulate_calibration(config: dict, participant: str, raw_dir: Path, truth_di
             rng = rng_for(sim["seed"], participant, "calibration", name)
             n_bad = sim["calibration"]["cut_off_views"] + sim["calibration"]["blurred_views"]
             poses = chessboard_poses(
-                camera, sim["calibration"]["good_views"], n_bad, rng, cols, rows, square
-            )
+                camera, sim["calibration"]["good_views"], n_bad, rng, cols, rows, square,
+                n_cut_off=sim["calibration"]["cut_off_views"],
+            )  # fmt: skip
             views[name] = []
             for k, (rvec, tvec, kind) in enumerate(poses):
                 blur = rng.uniform(2.5, 4.0) if kind == "blurred" else 0.0
