@@ -515,7 +515,10 @@ def _cli_charuco(args: argparse.Namespace) -> CharucoBoard | None:
         return None
     if args.marker is None:
         raise ValueError("--charuco needs --marker (the marker side, mm)")
-    squares_x, squares_y = parse_board(args.charuco)
+    try:
+        squares_x, squares_y = (int(n) for n in args.charuco.lower().split("x"))
+    except ValueError:
+        raise ValueError(f"--charuco {args.charuco!r}: expected XxY squares, e.g. 7x5") from None
     return CharucoBoard(
         squares_x, squares_y, args.square, args.marker, args.dictionary, args.min_corners
     )
