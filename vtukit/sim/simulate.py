@@ -169,7 +169,12 @@ def _shared_board_pose(cam_a: Camera, cam_b: Camera, rng, cols, rows, square):
         rvec = cv2.Rodrigues(rotation)[0].ravel()
         if all(_board_inside(cam, (rvec, tvec), cols, rows, square) for cam in (cam_a, cam_b)):
             return rvec, tvec
-    raise RuntimeError(f"no board pose is visible to both {cam_a.name} and {cam_b.name}")
+    raise RuntimeError(
+        f"no board pose is visible to both {cam_a.name} and {cam_b.name}: a board of "
+        f"{(cols + 1) * square:g} x {(rows + 1) * square:g} mm may be too large for the rig's "
+        "field at the face (the demo's is 100 x 70 mm); set a smaller calibration board or "
+        "simulate.calibration.extrinsic_views: 0"
+    )
 
 
 def _board_inside(camera: Camera, pose, cols, rows, square, margin=25.0) -> bool:
