@@ -23,10 +23,10 @@ from vtukit.capture.calibrate import (
     read_gray,
     write_calibration,
 )
-from vtukit.capture.frames import list_frames, write_frame
+from vtukit.capture.frames import list_frames
 from vtukit.capture.stereo import Intrinsics, StereoError, stereo_calibrate, stereo_options
 from vtukit.core.config import ConfigError, load_config, validate_config
-from vtukit.sim.render import board_corners_px, render_charuco
+from vtukit.sim.render import board_corners_px
 from vtukit.sim.simulate import session
 from vtukit.sim.truth import pose_error, true_relative_pose
 
@@ -43,7 +43,7 @@ GOOD, CUT_OFF = 12, 6
 @pytest.fixture(scope="module")
 def study(tmp_path_factory) -> tuple[dict, Path]:
     """Demo-resolution (640x480) ChArUco views of two cameras: GOOD whole boards, CUT_OFF with a
-    third to a half of the corners outside the image, 3 synchronized pairs."""
+    third to a half of the corners outside the image, 4 synchronized pairs (2 partial)."""
     from vtukit.sim.simulate import simulate_calibration
 
     root = tmp_path_factory.mktemp("charuco")
@@ -51,7 +51,7 @@ def study(tmp_path_factory) -> tuple[dict, Path]:
     config["cameras"] = list(CAMERAS)
     config["calibration"] = validate_config({**config, "calibration": BOARD})["calibration"]
     config["simulate"]["calibration"].update(
-        good_views=GOOD, cut_off_views=CUT_OFF, blurred_views=0, extrinsic_views=3
+        good_views=GOOD, cut_off_views=CUT_OFF, blurred_views=0, extrinsic_views=4
     )
     simulate_calibration(config, "P01", root / "raw", root / "truth")
     return config, root
@@ -178,72 +178,51 @@ def intrinsics(study, results, tmp_path_factory) -> dict[str, Intrinsics]:
     return {camera: Intrinsics.load(out / f"{camera}.yaml") for camera in results}
 
 
-def test_stereo_from_charuco_pairs_matches_truth(study, intrinsics):
+def _pair_kinds(root: Path) -> dict[str, str]:
+    views = yaml.safe_load((root / "truth/calibration.yaml").read_text())["views"]["extrinsics"]
+    return {v["view"]: v["kind"] for v in views}
+
+
+def _stereo_error(root: Path, result: dict) -> dict:
+    R_true, T_true = true_relative_pose(root / "truth/cameras.yaml", "front", "left")
+    return pose_error(np.array(result["R"]), np.array(result["T_mm"]), R_true, T_true)
+
+
+def test_stereo_from_whole_and_partial_charuco_pairs_matches_truth(study, intrinsics):
     config, root = study
     folder = root / "raw/extrinsics"
     result = stereo_calibrate(
         folder / "front", folder / "left", intrinsics["front"], intrinsics["left"],
         ("front", "left"), **stereo_options(config["calibration"]),
     )  # fmt: skip
-    assert len(result["views_used"]) == 3 and result["rms"] < 0.3
-    assert result["board"] == "charuco" and min(result["corners_per_view"].values()) > 40
-    R_true, T_true = true_relative_pose(root / "truth/cameras.yaml", "front", "left")
-    error = pose_error(np.array(result["R"]), np.array(result["T_mm"]), R_true, T_true)
+    kinds = _pair_kinds(root)
+    assert sorted(kinds.values()) == ["pair:front+left"] * 2 + ["partial_pair:front+left"] * 2
+    assert result["views_used"] == sorted(kinds) and result["rms"] < 0.3
+    assert result["board"] == "charuco"
+    for view, kind in kinds.items():
+        corners = result["corners_per_view"][view]
+        assert corners > 40 if kind.startswith("pair") else 8 <= corners < 40, (view, corners)
+    error = _stereo_error(root, result)
     assert error["rotation_deg"] < 1.0 and error["translation_pct"] < 2.0, error
-
-
-def _slid_pose(cameras: dict, board: CharucoBoard, rvec: np.ndarray, tvec: np.ndarray):
-    """The pose slid along the board's x axis until a third to a half of the corners leave the
-    left camera's image while both cameras still see at least 8 of the same corners."""
-    x_axis = cv2.Rodrigues(rvec)[0][:, 0]
-    for shift in np.arange(5.0, 400.0, 5.0):
-        for sign in (1.0, -1.0):
-            pose = (rvec, tvec + sign * shift * x_axis)
-            inside = {
-                name: cameras[name].in_image(
-                    board_corners_px(cameras[name], pose, *board.inner, board.square_mm), 6.0
-                )
-                for name in CAMERAS
-            }
-            shared = int((inside["left"] & inside["front"]).sum())
-            if 0.5 <= inside["left"].mean() <= 0.67 and shared >= 8:
-                return pose
-    raise AssertionError("no partial pose found")
-
-
-def _partial_pairs(config: dict, root: Path, out: Path) -> list[str]:
-    """Each simulated pair's pose slid sideways (_slid_pose), rendered for both cameras."""
-    cameras = session(config, "P01").cameras
-    board = charuco_board(config["calibration"])
-    views = yaml.safe_load((root / "truth/calibration.yaml").read_text())["views"]["extrinsics"]
-    rng = np.random.default_rng(5)
-    names = []
-    for view in views:
-        pose = _slid_pose(cameras, board, np.array(view["rvec"]), np.array(view["tvec_mm"]))
-        name = f"partial_{view['view']}"
-        for camera in CAMERAS:
-            image = render_charuco(cameras[camera], board, pose, rng, noise_sigma=2.0 / 255)
-            (out / camera).mkdir(parents=True, exist_ok=True)
-            write_frame(out / camera / name, image, "png")
-        names.append(name)
-    return names
 
 
 def test_stereo_from_partial_view_pairs_alone(study, intrinsics, tmp_path):
     """Pairs whose board runs off the side camera's image: matched ids make them usable."""
     config, root = study
-    names = _partial_pairs(config, root, tmp_path)
-    for name in names:
-        gray = read_gray(tmp_path / "left" / f"{name}.png")
-        assert find_corners(gray, Board(9, 6, 10.0)) is None
+    partial = [v for v, kind in _pair_kinds(root).items() if kind.startswith("partial")]
+    for camera in CAMERAS:
+        (tmp_path / camera).mkdir()
+        for view in partial:
+            source = root / "raw/extrinsics" / camera / f"{view}.png"
+            (tmp_path / camera / source.name).write_bytes(source.read_bytes())
+    for view in partial:
+        assert find_corners(read_gray(tmp_path / "left" / f"{view}.png"), Board(9, 6, 10.0)) is None
     result = stereo_calibrate(
         tmp_path / "front", tmp_path / "left", intrinsics["front"], intrinsics["left"],
         ("front", "left"), **stereo_options(config["calibration"]),
     )  # fmt: skip
-    assert result["views_used"] == names and result["rms"] < 0.3
-    assert all(8 <= n < CORNERS for n in result["corners_per_view"].values())
-    R_true, T_true = true_relative_pose(root / "truth/cameras.yaml", "front", "left")
-    error = pose_error(np.array(result["R"]), np.array(result["T_mm"]), R_true, T_true)
+    assert result["views_used"] == partial and result["rms"] < 0.3
+    error = _stereo_error(root, result)
     assert error["rotation_deg"] < 1.0 and error["translation_pct"] < 2.0, error
 
 

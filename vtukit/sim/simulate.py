@@ -131,22 +131,47 @@ def _board_renderer(charuco: CharucoBoard | None, cols: int, rows: int, square: 
 
 
 def _simulate_extrinsics(config, participant, ses, out, geometry, draw) -> list[dict]:
+    """Synchronized views of one board pose per pair. With a ChArUco board every other pair is
+    partial (kind partial_pair): the board slid off camera b's image edge (_slid_pose)."""
     cols, rows, square = geometry
+    charuco = config["calibration"]["board"] == "charuco"
     sim = config["simulate"]
     n_views = sim["calibration"]["extrinsic_views"]
     records = []
     for a, b in EXTRINSIC_PAIRS:
         if n_views == 0 or a not in ses.cameras or b not in ses.cameras:
             continue
+        cam_a, cam_b = ses.cameras[a], ses.cameras[b]
         rng = rng_for(sim["seed"], participant, "extrinsics", a, b)
         for k in range(n_views):
-            rvec, tvec = _shared_board_pose(ses.cameras[a], ses.cameras[b], rng, cols, rows, square)
+            rvec, tvec = _shared_board_pose(cam_a, cam_b, rng, cols, rows, square)
+            kind = f"pair:{a}+{b}"
+            if charuco and k % 2 == 1:
+                rvec, tvec = _slid_pose(cam_a, cam_b, (rvec, tvec), cols, rows, square)
+                kind = f"partial_pair:{a}+{b}"
             view = f"{a}_{b}_{k:02d}"
             for name in (a, b):
                 image = draw(ses.cameras[name], (rvec, tvec), rng, 0.0, sim["noise_sigma"] / 255.0)
                 _write(out / "extrinsics" / name / view, image, sim)
-            records.append(_view_truth(view, f"pair:{a}+{b}", rvec, tvec))
+            records.append(_view_truth(view, kind, rvec, tvec))
     return records
+
+
+def _slid_pose(cam_a: Camera, cam_b: Camera, pose, cols, rows, square) -> tuple:
+    """The pose slid along the board's x axis until a third to a half of its corners leave
+    camera b's image while both cameras still see at least 8 of the same corners."""
+    rvec, tvec = np.asarray(pose[0], float), np.asarray(pose[1], float)
+    x_axis = cv2.Rodrigues(rvec)[0][:, 0]
+    for shift in np.arange(0.25, 40.0, 0.25) * square:
+        for sign in (1.0, -1.0):
+            slid = (rvec, tvec + sign * shift * x_axis)
+            inside = [
+                cam.in_image(board_corners_px(cam, slid, cols, rows, square), 6.0)
+                for cam in (cam_a, cam_b)
+            ]
+            if 0.5 <= inside[1].mean() <= 0.67 and (inside[0] & inside[1]).sum() >= 8:
+                return slid
+    raise RuntimeError(f"no partial board pose for {cam_a.name} and {cam_b.name}")
 
 
 def _shared_board_pose(cam_a: Camera, cam_b: Camera, rng, cols, rows, square):
