@@ -239,6 +239,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_calibrate_cli(sub)
     _add_track_cli(sub)
     _add_stage_cli(sub)
+    from vtukit.synth.synthesize import add_cli as add_synth_cli
+
+    add_synth_cli(sub)
     return parser
 
 

@@ -31,7 +31,7 @@ from vtukit.capture.calibrate import (
     Board,
     CharucoBoard,
     board_description,
-    charuco_board,
+    calibration_options,
     charuco_problem,
     find_charuco,
     find_corners,
@@ -245,16 +245,11 @@ def load_stereo(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
 
 
 def stereo_options(section: dict[str, Any]) -> dict[str, Any]:
-    """stereo_calibrate keyword arguments from config["calibration"]."""
-    section = {**DEFAULTS, **section}
-    outliers = {
-        "outlier_factor": float(section["outlier_factor"]),
-        "outlier_floor_px": float(section["outlier_floor_px"]),
-    }
-    if (charuco := charuco_board(section)) is not None:
-        return {"charuco": charuco, **outliers}
-    board = {"board": parse_board(str(section["board"])), "square_mm": float(section["square_mm"])}
-    return {**board, **outliers}
+    """stereo_calibrate keyword arguments from config["calibration"] (the board and outlier
+    settings that calibration uses too: board + square_mm, or charuco)."""
+    options = calibration_options(section)
+    keys = ("board", "square_mm", "charuco", "outlier_factor", "outlier_floor_px")
+    return {k: options[k] for k in keys if k in options}
 
 
 def stereo_pairs(cameras: list[str], reference: str = "front") -> list[tuple[str, str]]:
