@@ -286,6 +286,35 @@ properties:
           - {type: string, enum: [median]}
           - {type: integer, minimum: 2}
         default: median
+  align:
+    description: forced alignment of take audio to its text (vtukit/speech/align.py, rule align)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      lexicon:
+        description: CMUdict-format lexicon (WORD  PH1 PH2 ...) asked before the dictionaries (null = none)
+        oneOf:
+          - {type: "null"}
+          - {$ref: "#/$defs/path"}
+        default: null
+      text:
+        description: what a take says, by take id (default = its capture-script entry or direct word)
+        type: object
+        propertyNames: {$ref: "#/$defs/id"}
+        additionalProperties: {type: string, minLength: 1}
+        default: {}
+      min_score:
+        description: >-
+          the lowest mean acoustic score per speech frame (PocketSphinx log-likelihood units)
+          accepted; below it the text does not fit the audio
+        type: number
+        default: -60
+      max_phone_s:
+        description: the longest phone (seconds) accepted; longer = the text does not fit the audio
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
   hsv:
     $ref: "#/$defs/hsv_range"
     default: {low: [89, 90, 40], high: [160, 255, 255]}
