@@ -42,7 +42,11 @@ AUDIO_NAMES = tuple(f"audio{suffix}" for suffix in AUDIO_SUFFIXES)
 SILENCE_PHONE = "sil"
 SILENCE_WORD = ""
 PAD_S = 0.3
-UNCOVERED_SPEECH_S = 0.12  # this much loud audio in a silence = words missing in the text
+# this much loud audio in a pause, away from its edges (the words' boundaries are not exact),
+# means words are missing from the text
+UNCOVERED_SPEECH_S = 0.1
+PAUSE_EDGE_S = 0.08
+MAX_QUIET_ONSET_S = 0.05  # quiet lead (a stop's closure) a word keeps after a pause
 _EDGE_PUNCTUATION = '.,;:!?"()[]'
 _VARIANT = re.compile(r"\(\d+\)$")
 
@@ -177,9 +181,12 @@ class Aligner:
         duration = len(samples) / rate
         if duration < 0.1:
             raise AlignmentError(f"{source}: the audio is {duration:.3f} s long, too short")
-        entries = self._decode(_pcm(audio), names, source)
+        pcm = _pcm(audio)
+        entries = self._decode(pcm, names, source)
+        loud = _loud_frames(_frame_levels(pcm), entries)
+        entries = _trim_quiet_onsets(entries, loud)
         alignment = _alignment(entries, names, words, duration, source)
-        self._check_fit(alignment, audio, source)
+        self._check_fit(alignment, entries, loud, source)
         return alignment
 
     # -- dictionary
@@ -261,13 +268,15 @@ class Aligner:
 
     # -- fit
 
-    def _check_fit(self, alignment: Alignment, audio: np.ndarray, source: str) -> None:
+    def _check_fit(
+        self, alignment: Alignment, entries: Sequence[_Entry], loud: np.ndarray, source: str
+    ) -> None:
         if alignment.score < self.min_score:
             raise AlignmentError(
                 f"{source}: the text does not fit the audio (mean acoustic score "
                 f"{alignment.score:.1f} per speech frame, below align.min_score {self.min_score})"
             )
-        stretch = _uncovered_speech(alignment, audio)
+        stretch = _uncovered_speech(entries, loud)
         if stretch:
             raise AlignmentError(
                 f"{source}: the text does not fit the audio: {stretch[0]:.2f}-{stretch[1]:.2f} s "
@@ -359,25 +368,72 @@ def _tile(spans: Sequence[Interval], duration: float, silence: str) -> list[Inte
     return out
 
 
-def _uncovered_speech(alignment: Alignment, audio: np.ndarray) -> tuple[float, float] | None:
-    """A stretch labelled silence with at least UNCOVERED_SPEECH_S of frames as loud as the
-    words (above halfway, in dB, from the clip's quiet floor to the words' median level)."""
+def _frame_levels(pcm: bytes) -> np.ndarray:
+    """Level (dB) of every 10 ms frame of the padded PCM, indexed like PocketSphinx frames."""
+    samples = np.frombuffer(pcm, dtype="<i2").astype(np.float64) / 32768.0
     hop = SAMPLE_RATE // FRAME_RATE
-    count = len(audio) // hop
-    power = np.square(audio[: count * hop].astype(np.float64)).reshape(count, hop).mean(axis=1)
-    level = 10 * np.log10(power + 1e-12)
-    spans = [
-        (round(start * FRAME_RATE), round(end * FRAME_RATE), label != SILENCE_WORD)
-        for start, end, label in alignment.words
-    ]
-    spoken = np.concatenate([level[a:b] for a, b, is_word in spans if is_word])
-    if count == 0 or spoken.size == 0:
-        return None
-    threshold = (np.percentile(level, 5) + np.median(spoken)) / 2
-    need = round(UNCOVERED_SPEECH_S * FRAME_RATE)
-    for a, b, is_word in spans:
-        if not is_word and np.count_nonzero(level[a:b] > threshold) >= need:
-            return a / FRAME_RATE, b / FRAME_RATE
+    count = len(samples) // hop
+    power = np.square(samples[: count * hop]).reshape(count, hop).mean(axis=1)
+    return 10 * np.log10(power + 1e-12)
+
+
+def _word_frames(entries: Sequence[_Entry], count: int) -> np.ndarray:
+    inside = np.zeros(count, dtype=bool)
+    for entry in entries:
+        if not _is_filler(entry.name):
+            inside[entry.start : entry.start + entry.duration] = True
+    return inside
+
+
+def _loud_frames(levels: np.ndarray, entries: Sequence[_Entry]) -> np.ndarray:
+    """Frames louder than halfway (in dB) from the clip's quiet floor to the words' median."""
+    inside = _word_frames(entries, len(levels))
+    if not inside.any():
+        return np.zeros(len(levels), dtype=bool)
+    return levels > (np.percentile(levels, 5) + np.median(levels[inside])) / 2
+
+
+def _trim_quiet_onsets(entries: Sequence[_Entry], loud: np.ndarray) -> list[_Entry]:
+    """A word after a pause may start with a stop whose closure the aligner stretches over the
+    pause (up to 0.3 s early on espeak-ng speech): keep at most MAX_QUIET_ONSET_S of quiet."""
+    keep = round(MAX_QUIET_ONSET_S * FRAME_RATE)
+    out, after_pause = [], True
+    for entry in entries:
+        if _is_filler(entry.name) or not entry.children:
+            out.append(entry)
+            after_pause = True
+            continue
+        first = entry.children[0]
+        quiet = 0
+        while (
+            quiet < first.duration - 1
+            and first.start + quiet < len(loud)
+            and not loud[first.start + quiet]
+        ):
+            quiet += 1
+        cut = quiet - keep if after_pause else 0
+        if cut > 0:
+            first = first._replace(start=first.start + cut, duration=first.duration - cut)
+            entry = entry._replace(
+                start=entry.start + cut,
+                duration=entry.duration - cut,
+                children=(first, *entry.children[1:]),
+            )
+        out.append(entry)
+        after_pause = False
+    return out
+
+
+def _uncovered_speech(entries: Sequence[_Entry], loud: np.ndarray) -> tuple[float, float] | None:
+    """(start, end) s of a pause between words with UNCOVERED_SPEECH_S of loud frames more than
+    PAUSE_EDGE_S away from the words."""
+    inside = _word_frames(entries, len(loud))
+    need, edge = round(UNCOVERED_SPEECH_S * FRAME_RATE), round(PAUSE_EDGE_S * FRAME_RATE)
+    pad = round(PAD_S * FRAME_RATE)
+    edges = np.flatnonzero(np.diff(np.concatenate([[1], inside.astype(np.int8), [1]])))
+    for start, end in zip(edges[::2], edges[1::2], strict=True):  # runs outside the words
+        if np.count_nonzero(loud[start + edge : end - edge]) >= need:
+            return max(start - pad, 0) / FRAME_RATE, max(end - pad, 0) / FRAME_RATE
     return None
 
 
