@@ -21,6 +21,7 @@ dryrun: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml -n
 
 test: $(STAMP)
+	tests/install_espeak.sh
 	PATH=$(CURDIR)/$(BIN):$$PATH $(BIN)/python -m pytest -n $(CORES) --dist loadgroup -q
 
 # The demo's tiny twin through a real single-node SLURM (root: installs slurmctld, slurmd, munge

@@ -21,6 +21,7 @@ include: "workflow/rules/stereo.smk"
 include: "workflow/rules/track.smk"
 include: "workflow/rules/qc.smk"
 include: "workflow/rules/reconstruct.smk"
+include: "workflow/rules/align.smk"
 include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
 

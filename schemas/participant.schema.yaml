@@ -12,6 +12,13 @@ properties:
     description: the participant's frame rate (replaces the study's fps)
     type: number
     exclusiveMinimum: 0
+  audio_offset:
+    description: >-
+      per take id, the time (s) in the take's audio file at which frame 0 was captured
+      (positive: the audio starts before frame 0; negative: after it). Takes not listed: 0
+    type: object
+    propertyNames: {type: string, pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"}
+    additionalProperties: {type: number}
   hsv:
     description: the marker threshold, OpenCV HSV scale (H 0-180, S and V 0-255); replaces the study's bounds
     type: object

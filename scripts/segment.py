@@ -7,6 +7,10 @@ from vtukit.vtu.segment import segment_participant
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:
     written = segment_participant(
-        list(sm.input.motion), list(sm.input.takes), viseme_map(sm.config), sm.output.vtu
+        list(sm.input.motion),
+        list(sm.input.takes),
+        viseme_map(sm.config),
+        sm.output.vtu,
+        list(sm.input.alignments),
     )
     log.info("%d VTU files in %s", len(written), sm.output.vtu)

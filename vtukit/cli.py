@@ -115,6 +115,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_calibrate_cli(sub)
     _add_track_cli(sub)
+    from vtukit.speech.align import add_cli as add_align_cli
+
+    add_align_cli(sub)
     return parser
 
 

@@ -15,6 +15,7 @@ MASKS = RESULTS + "/{participant}/masks/{take}/{camera}"
 QC_CAMERA = RESULTS + "/{participant}/qc/{take}/{camera}"
 QC_SUMMARY = RESULTS + "/{participant}/qc/{take}/summary.yaml"
 QC_SUMMARY_CSV = RESULTS + "/{participant}/qc/{take}/summary.csv"
+ALIGNMENT = RESULTS + "/{participant}/alignment/{take}.TextGrid"  # from the take's audio
 MOTION = RESULTS + "/{participant}/motion/{take}.xml"
 VTU_DIR = RESULTS + "/{participant}/vtu"
 SPEAKER_BANK = RESULTS + "/{participant}/bank.xml"

@@ -8,6 +8,9 @@ the take's first frame before speech and to its last frame after it, so the firs
 frame 0 and the last ends at the take's end. Centres are rounded to the nearest frame; adjacent
 units share their boundary frame, which is what concatenation needs (the end pose of a->b is the
 start pose of b->c).
+
+A take folder with neither file but with audio gets its alignment from rule align
+(vtukit.speech.align): results/<p>/alignment/<take>.TextGrid; the take's own file wins.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from vtukit.core.fsutil import atomic_dir
 from vtukit.core.motionxml import Motion, read_motion, write_motion
 from vtukit.core.yamlio import StrictLoader, parse_yaml
 from vtukit.speech import textgrid
+from vtukit.speech.align import AUDIO_NAMES, find_audio
 from vtukit.speech.study import participant_takes
 from vtukit.speech.visemes import UnknownPhoneError, VisemeMap, normalise_phone
 
@@ -74,13 +78,19 @@ class Cut:
 # ---------------------------------------------------------------- reading alignments
 
 
-def find_alignment(take_dir: str | Path) -> Path:
-    """The take's alignment file: alignment.TextGrid, else alignment.yaml."""
+def find_alignment(take_dir: str | Path, aligned: dict[str, Path] | None = None) -> Path:
+    """The take's alignment file: alignment.TextGrid, else alignment.yaml, else the one rule
+    align made from its audio (`aligned`: take id -> results/<p>/alignment/<take>.TextGrid)."""
     for name in ALIGNMENT_NAMES:
         path = Path(take_dir) / name
         if path.is_file():
             return path
-    raise SegmentError(f"{take_dir}: no alignment file ({' or '.join(ALIGNMENT_NAMES)})")
+    if aligned and Path(take_dir).name in aligned:
+        return aligned[Path(take_dir).name]
+    raise SegmentError(
+        f"{take_dir}: no alignment file ({' or '.join(ALIGNMENT_NAMES)}) and no audio "
+        f"({', '.join(AUDIO_NAMES)}) to align"
+    )
 
 
 def read_phones(path: str | Path, fps: float) -> list[Phone]:
@@ -271,12 +281,31 @@ def segment_take(
 
 
 def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
-    """Inputs of rule segment: every take's motion XML and raw take folder (its alignment)."""
+    """Inputs of rule segment: every take's motion XML and raw take folder (its alignment), and
+    the alignments rule align makes for the takes that bring audio and no alignment file."""
     takes = participant_takes(config, participant)
     return {
         "motion": [paths.MOTION.format(participant=participant, take=take) for take in takes],
         "takes": [f"{config['data_dir']}/{participant}/takes/{take}" for take in takes],
+        "alignments": [
+            paths.ALIGNMENT.format(participant=participant, take=take)
+            for take in audio_aligned_takes(config, participant)
+        ],
     }
+
+
+def audio_aligned_takes(config: dict, participant: str) -> list[str]:
+    """Takes whose folder has audio and no alignment file (a real study: the simulator writes
+    every take's alignment file itself)."""
+    if config["simulate"]["enabled"]:
+        return []
+    out = []
+    for take in participant_takes(config, participant):
+        take_dir = Path(config["data_dir"]) / participant / "takes" / take
+        own = any((take_dir / name).is_file() for name in ALIGNMENT_NAMES)
+        if not own and find_audio(take_dir) is not None:
+            out.append(take)
+    return out
 
 
 def segment_participant(
@@ -284,12 +313,15 @@ def segment_participant(
     take_dirs: Sequence[str | Path],
     vmap: VisemeMap,
     out_dir: str | Path,
+    alignments: Sequence[str | Path] = (),
 ) -> list[Path]:
-    """Segment every take of a participant into `out_dir` (written whole or not at all)."""
+    """Segment every take of a participant into `out_dir` (written whole or not at all).
+    `alignments`: results/<p>/alignment/<take>.TextGrid files, used for takes without their own."""
     final = Path(out_dir)
+    aligned = {Path(path).stem: Path(path) for path in alignments}
     written = []
     with atomic_dir(final) as tmp:
         for motion_path, take_dir in zip(motion_paths, take_dirs, strict=True):
-            paths = segment_take(motion_path, find_alignment(take_dir), vmap, tmp)
+            paths = segment_take(motion_path, find_alignment(take_dir, aligned), vmap, tmp)
             written += [final / p.relative_to(tmp) for p in paths]
     return written
