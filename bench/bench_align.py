@@ -1,0 +1,110 @@
+"""Forced alignment (vtukit.speech.align) on espeak-ng speech: boundary error and speed.
+
+Boundary error: each word is spoken alone by espeak-ng and the words are joined by pauses of
+known length (vtukit.sim.speech.words_with_pauses), so every word's true start and end is known
+to the sample; the error is aligned minus true, over every word start and end.
+Speed: a 10 s clip of four connected sentences, aligned by a model loaded beforehand, on one core.
+
+    PYTHONPATH=$PWD .venv/bin/python bench/bench_align.py [--repeats 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+import numpy as np
+
+from vtukit.sim.speech import espeak_available, speak, words_with_pauses
+from vtukit.speech.align import Aligner
+
+WORD_SETS = [
+    ("school five mouth", [0.25, 0.4]),
+    ("map wash back cab rat", [0.2, 0.3, 0.15, 0.5]),
+    ("please bring the red book", [0.3, 0.2, 0.35, 0.25]),
+    ("peter piper picked pickled peppers", [0.2, 0.2, 0.3, 0.4]),
+    ("we were away a year ago", [0.3, 0.2, 0.2, 0.3, 0.25]),
+    ("she sells sea shells", [0.4, 0.15, 0.3]),
+    ("vision thought judge yes", [0.25, 0.35, 0.2]),
+]
+SENTENCES = [
+    "the quick brown fox jumps over the lazy dog",
+    "she sells sea shells by the sea shore",
+    "please bring me the red book from the table",
+    "peter piper picked a peck of pickled peppers",
+    "how much wood would a woodchuck chuck",
+    "we were away a year ago",
+]
+
+
+def boundary_errors(aligner: Aligner) -> tuple[np.ndarray, np.ndarray]:
+    """(start errors, end errors) in seconds over every word of WORD_SETS."""
+    starts, ends = [], []
+    for text, pauses in WORD_SETS:
+        words = text.split()
+        samples, rate, truth = words_with_pauses(words, pauses)
+        found = [w for w in aligner.align(samples, rate, words).words if w[2]]
+        assert [w[2] for w in found] == words, (text, found)
+        starts += [f[0] - t[0] for f, t in zip(found, truth, strict=True)]
+        ends += [f[1] - t[1] for f, t in zip(found, truth, strict=True)]
+    return np.array(starts), np.array(ends)
+
+
+def ten_second_clip() -> tuple[np.ndarray, int, str]:
+    """The first four sentences (espeak-ng, 200 words a minute), equal pauses between them,
+    10.0 s in all."""
+    spoken = [speak(sentence, words_per_minute=200) for sentence in SENTENCES[:4]]
+    rate = spoken[0][1]
+    pause = (10.0 * rate - sum(len(s) for s, _ in spoken)) / (len(spoken) - 1)
+    assert pause > 0, "the sentences are longer than 10 s"
+    pieces = []
+    for k, (samples, _) in enumerate(spoken):
+        if k:
+            pieces.append(np.zeros(round(pause * k) - round(pause * (k - 1)), np.float32))
+        pieces.append(samples)
+    return np.concatenate(pieces), rate, " ".join(SENTENCES[:4])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3, help="timed runs of the 10 s clip")
+    args = parser.parse_args()
+    if not espeak_available():
+        raise SystemExit("espeak-ng is not installed (tests/install_espeak.sh)")
+    os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core
+    started = time.perf_counter()
+    aligner = Aligner()
+    load = time.perf_counter() - started
+
+    starts, ends = boundary_errors(aligner)
+    both = np.abs(np.concatenate([starts, ends])) * 1000
+    print(f"words: {len(starts)} in {len(WORD_SETS)} utterances, {both.size} boundaries")
+    print(
+        f"boundary error |aligned - true|: median {np.median(both):.0f} ms, "
+        f"p90 {np.percentile(both, 90):.0f} ms, max {both.max():.0f} ms"
+    )
+    print(
+        f"signed mean: word starts {1000 * starts.mean():+.0f} ms, "
+        f"word ends {1000 * ends.mean():+.0f} ms"
+    )
+
+    samples, rate, text = ten_second_clip()
+    duration = len(samples) / rate
+    times = []
+    for _ in range(args.repeats):
+        started = time.perf_counter()
+        alignment = aligner.align(samples, rate, text)
+        times.append(time.perf_counter() - started)
+    assert alignment.spoken_words() == text.split()
+    best = min(times)
+    print(f"model load: {load:.2f} s (once per process)")
+    print(
+        f"{duration:.1f} s clip, {len(text.split())} words: aligned in {best:.2f} s "
+        f"(best of {args.repeats}; median {np.median(times):.2f} s) on one core; "
+        f"target 2 s: ratio {best / 2.0:.2f}; real-time factor {best / duration:.3f}"
+    )
+
+
+if __name__ == "__main__":
+    main()
