@@ -38,12 +38,14 @@ SENTENCES = [
 ]
 
 
-def boundary_errors(aligner: Aligner) -> tuple[np.ndarray, np.ndarray]:
-    """(start errors, end errors) in seconds over every word of WORD_SETS."""
+def boundary_errors(aligner: Aligner, noise: float) -> tuple[np.ndarray, np.ndarray]:
+    """(start errors, end errors) in seconds over every word of WORD_SETS, with Gaussian noise
+    of standard deviation `noise` (full scale 1) added."""
     starts, ends = [], []
     for text, pauses in WORD_SETS:
         words = text.split()
         samples, rate, truth = words_with_pauses(words, pauses)
+        samples = samples + np.random.default_rng(1).normal(0, noise, samples.size)
         found = [w for w in aligner.align(samples, rate, words).words if w[2]]
         assert [w[2] for w in found] == words, (text, found)
         starts += [f[0] - t[0] for f, t in zip(found, truth, strict=True)]
@@ -77,17 +79,15 @@ def main() -> None:
     aligner = Aligner()
     load = time.perf_counter() - started
 
-    starts, ends = boundary_errors(aligner)
-    both = np.abs(np.concatenate([starts, ends])) * 1000
-    print(f"words: {len(starts)} in {len(WORD_SETS)} utterances, {both.size} boundaries")
-    print(
-        f"boundary error |aligned - true|: median {np.median(both):.0f} ms, "
-        f"p90 {np.percentile(both, 90):.0f} ms, max {both.max():.0f} ms"
-    )
-    print(
-        f"signed mean: word starts {1000 * starts.mean():+.0f} ms, "
-        f"word ends {1000 * ends.mean():+.0f} ms"
-    )
+    for noise, name in ((0.0, "clean"), (0.005, "noise at -46 dBFS")):
+        starts, ends = boundary_errors(aligner, noise)
+        both = np.abs(np.concatenate([starts, ends])) * 1000
+        print(
+            f"{name}: {len(starts)} words in {len(WORD_SETS)} utterances, {both.size} boundaries;"
+            f" |aligned - true| median {np.median(both):.0f} ms, p90 "
+            f"{np.percentile(both, 90):.0f} ms, max {both.max():.0f} ms; signed mean: starts "
+            f"{1000 * starts.mean():+.0f} ms, ends {1000 * ends.mean():+.0f} ms"
+        )
 
     samples, rate, text = ten_second_clip()
     duration = len(samples) / rate

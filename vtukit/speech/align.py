@@ -35,6 +35,7 @@ import numpy as np
 
 from vtukit.core.config import ConfigError, resolve, section_defaults
 from vtukit.speech.capture_script import UnknownWordError, pronounce
+from vtukit.speech.visemes import normalise_phone
 
 SAMPLE_RATE = 16000  # the bundled en-US model's rate
 FRAME_RATE = 100  # PocketSphinx frames per second
@@ -186,10 +187,10 @@ class Aligner:
         if not words:
             raise AlignmentError(f"{source}: no words in the text {text!r}")
         names = self._dictionary_names(words, lexicon or {}, source)
-        audio = to_model_rate(samples, rate)
         duration = len(samples) / rate
         if duration < 0.1:
             raise AlignmentError(f"{source}: the audio is {duration:.3f} s long, too short")
+        audio = to_model_rate(samples, rate)
         padded = _padded(audio)
         entries = self._decode(_pcm(padded), names, source)
         loud = _loud_frames(_frame_levels(padded), entries)
@@ -208,7 +209,7 @@ class Aligner:
         names, missing = [], []
         for word in words:
             if word in lexicon:
-                names.append(self._add(word, [p.upper() for p in lexicon[word]]))
+                names.append(self._add(word, [normalise_phone(p) for p in lexicon[word]]))
             elif self._decoder.lookup_word(word) is not None:
                 names.append(word)
             elif (phones := _cmudict_phones(word)) is not None:
@@ -396,11 +397,14 @@ def _word_frames(entries: Sequence[_Entry], count: int) -> np.ndarray:
 
 
 def _loud_frames(levels: np.ndarray, entries: Sequence[_Entry]) -> np.ndarray:
-    """Frames louder than halfway (in dB) from the clip's quiet floor to the words' median."""
+    """Frames louder than halfway (in dB) from the audio's quiet floor (the padding aside) to
+    the words' median."""
     inside = _word_frames(entries, len(levels))
-    if not inside.any():
+    pad = round(PAD_S * FRAME_RATE)
+    audio = levels[pad : len(levels) - pad]
+    if not inside.any() or audio.size == 0:
         return np.zeros(len(levels), dtype=bool)
-    return levels > (np.percentile(levels, 5) + np.median(levels[inside])) / 2
+    return levels > (np.percentile(audio, 5) + np.median(levels[inside])) / 2
 
 
 def _trim_quiet_onsets(entries: Sequence[_Entry], loud: np.ndarray) -> list[_Entry]:
