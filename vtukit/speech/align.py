@@ -19,6 +19,11 @@ cover); or a phone lasts longer than `align.max_phone_s` (noise read as one long
 Output (`Alignment.tiers()`): tier "words" (the words as given, lower-cased; "" between them)
 and tier "phones" (ARPAbet without stress; "sil" for silence and noise), both tiling
 [0, duration of the audio].
+
+From other stages (synthesis from audio): `align_file(path, text, lexicon)` or
+`shared_aligner().align(samples, rate, text, lexicon)` -> Alignment (`.phones`, `.words`:
+(start s, end s, label)); `write_alignment(path, alignment)` writes the TextGrid; the lexicon
+is `vtukit.speech.lexicon.load_lexicon(path)`.
 """
 
 from __future__ import annotations
