@@ -31,7 +31,8 @@ from vtukit.speech.textgrid import read_textgrid
 from vtukit.vtu.segment import SegmentError, audio_aligned_takes, find_alignment, take_cuts
 
 from .conftest import tiny_config
-from .workflow_runs import snakemake, tiny_study, write_study
+from .workflow_runs import snakemake, write_study
+from .workflow_runs import tiny_study as tiny_study_yaml
 
 
 @pytest.fixture(scope="session")
@@ -341,7 +342,7 @@ def config_of(workdir: Path) -> dict:
 
 
 def tiny_study_config(study: dict) -> dict:
-    config = tiny_study()
+    config = tiny_study_yaml()
     config.update(data_dir=study["data_dir"], takes=study["takes"])
     config["simulate"]["enabled"] = False
     return config
