@@ -24,6 +24,7 @@ include: "workflow/rules/reconstruct.smk"
 include: "workflow/rules/align.smk"
 include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
+include: "workflow/rules/synth.smk"
 
 
 rule all:
@@ -34,3 +35,4 @@ rule all:
         track_outputs(),
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
+        synth_targets(config),
