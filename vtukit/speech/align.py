@@ -39,7 +39,7 @@ from typing import NamedTuple
 import numpy as np
 
 from vtukit.core.config import ConfigError, resolve, section_defaults
-from vtukit.speech.capture_script import UnknownWordError, pronounce
+from vtukit.speech.capture_script import cmudict_phones
 from vtukit.speech.visemes import normalise_phone
 
 SAMPLE_RATE = 16000  # the bundled en-US model's rate
@@ -152,13 +152,6 @@ def words_of(text: str) -> list[str]:
     return [word for word in words if word]
 
 
-def _cmudict_phones(word: str) -> list[str] | None:
-    try:
-        return [phone for part in pronounce(word) for phone in part]
-    except UnknownWordError:
-        return None
-
-
 # ---------------------------------------------------------------- the aligner
 
 
@@ -217,7 +210,7 @@ class Aligner:
                 names.append(self._add(word, [normalise_phone(p) for p in lexicon[word]]))
             elif self._decoder.lookup_word(word) is not None:
                 names.append(word)
-            elif (phones := _cmudict_phones(word)) is not None:
+            elif (phones := cmudict_phones(word)) is not None:
                 names.append(self._add(word, phones))
             elif word not in missing:
                 missing.append(word)

@@ -20,11 +20,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from vtukit.core.config import PROJECT_DIR
-from vtukit.speech.capture_script import arpabet_phones, cmudict_phones
+from vtukit.speech.capture_script import cmudict_phones
+from vtukit.speech.lexicon import LexiconError
+from vtukit.speech.lexicon import load_lexicon as read_lexicon
 from vtukit.speech.visemes import UnknownPhoneError, VisemeMap, load_map, normalise_phone
 
 _WORD = re.compile(r"[a-z']+")
-_LEXICON_LINE = re.compile(r"^(\S+?)(?:\((\d+)\))?\s+(.+)$")
 MAP_DIR = PROJECT_DIR / "config" / "visemes"
 
 
@@ -60,37 +61,11 @@ class Utterance:
 
 
 def load_lexicon(path: str | Path) -> dict[str, list[str]]:
-    """A CMUdict-format file: 'WORD  PH1 PH2 ...' per line, ';;;' or '#' comments. A word listed
-    more than once keeps its first line (or the line without a '(N)' variant)."""
-    path = Path(path)
+    """A CMUdict-format lexicon (vtukit.speech.lexicon, the reader alignment uses too)."""
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise FrontEndError(f"{path}: cannot read the lexicon ({exc.strerror})") from None
-    lexicon: dict[str, list[str]] = {}
-    base: set[str] = set()  # words whose un-numbered line has been read
-    for number, raw in enumerate(text.splitlines(), start=1):
-        line = raw.split("#", 1)[0].strip()
-        if not line or line.startswith(";;;"):
-            continue
-        match = _LEXICON_LINE.match(line)
-        if not match:
-            raise FrontEndError(f"{path}:{number}: expected 'WORD  PH1 PH2 ...', got {raw!r}")
-        word, variant = match.group(1).lower(), match.group(2)
-        phones = [_lexicon_phone(path, number, p) for p in match.group(3).split()]
-        if variant is None and word not in base:
-            lexicon[word] = phones
-            base.add(word)
-        elif word not in lexicon:
-            lexicon[word] = phones
-    return lexicon
-
-
-def _lexicon_phone(path: Path, number: int, phone: str) -> str:
-    plain = normalise_phone(phone)
-    if plain not in arpabet_phones():
-        raise FrontEndError(f"{path}:{number}: {phone!r} is not an ARPAbet phone")
-    return plain
+        return read_lexicon(path)
+    except LexiconError as exc:
+        raise FrontEndError(str(exc)) from None
 
 
 def words_of(text: str) -> list[str]:
