@@ -135,7 +135,7 @@ def test_html_report_builds_and_shows_the_summary(workdir):
     assert "summary.csv" in html and "accuracy.csv" in html and "qc.png" in html
     chromium = shutil.which("chromium")
     if chromium is None:
-        pytest.skip("chromium is not installed (make test-report installs it)")
+        pytest.skip("chromium is not installed (tests/install_test_tools.sh installs it as root)")
     dom = subprocess.run(
         [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
          "--no-first-run", "--disable-background-networking", "--disable-component-update",

@@ -242,6 +242,9 @@ def build_parser() -> argparse.ArgumentParser:
     from vtukit.synth.synthesize import add_cli as add_synth_cli
 
     add_synth_cli(sub)
+    from vtukit.speech.align import add_cli as add_align_cli
+
+    add_align_cli(sub)
     return parser
 
 
