@@ -346,3 +346,21 @@ def tiny_study_config(study: dict) -> dict:
     config.update(data_dir=study["data_dir"], takes=study["takes"])
     config["simulate"]["enabled"] = False
     return config
+
+
+def test_synth_from_audio_spans_the_audio_and_follows_its_timing(school, tmp_path):
+    """vtu synth --audio: the VTUs timed to the aligned phones; the track lasts as the audio."""
+    from vtukit.cli import main
+    from vtukit.core.config import PROJECT_DIR
+    from vtukit.core.motionxml import read_motion, safe_parse
+
+    bank = PROJECT_DIR / "tests/data/synth/P01_map_wash.xml"
+    out = tmp_path / "school.xml"
+    argv = ["synth", "school five mouth", "--audio", str(school), "--bank", str(bank)]
+    assert main([*argv, "--out", str(out)]) == 0
+    motion = read_motion(out)
+    duration = soundfile.info(school).duration
+    assert abs((len(motion.frames) - 1) / float(motion.attrs["fps"]) - duration) <= 1 / 30
+    synthesis = safe_parse(out).getroot().find("synthesis")
+    assert synthesis.get("input") == "audio" and synthesis.get("text") == "school five mouth"
+    assert main(["synth", "--audio", str(school), "--bank", str(bank), "--out", str(out)]) == 2

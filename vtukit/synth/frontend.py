@@ -50,7 +50,7 @@ class OovError(FrontEndError):
 class Utterance:
     """What to say: the viseme chain (silence at both ends) and, from a TextGrid, its timing."""
 
-    source: str  # text | phones | visemes | textgrid
+    source: str  # text | phones | visemes | textgrid | audio
     text: str
     phones: tuple[str, ...]  # ARPAbet without stress ("" for viseme input)
     visemes: tuple[int, ...]  # merged, silence first and last
@@ -139,22 +139,48 @@ def from_visemes(visemes: str, vmap: VisemeMap) -> Utterance:
 
 def from_textgrid(path: str | Path, vmap: VisemeMap) -> Utterance:
     """Visemes and their centres (seconds) from the TextGrid's phones tier."""
-    from vtukit.vtu.segment import read_phones, viseme_intervals
+    from vtukit.vtu.segment import read_phones
 
-    phones = read_phones(path, fps=1.0)  # fps 1: "frames" are seconds
-    runs = viseme_intervals(phones, vmap, path)
+    return _timed(read_phones(path, fps=1.0), vmap, str(path), "textgrid", "")  # fps 1: seconds
+
+
+def from_audio(
+    audio: str | Path, text: str, vmap: VisemeMap, lexicon: dict[str, list[str]] | None
+) -> Utterance:
+    """Visemes timed by the forced alignment of `text` to the audio (vtukit.speech.align): the
+    track spans the audio exactly (silence before and after the speech included)."""
+    from vtukit.speech.align import AlignmentError, AudioError, align_file
+    from vtukit.vtu.segment import Phone
+
+    if not text:
+        raise FrontEndError(f"{audio}: --audio needs the words said (TEXT); recognition without "
+                            "text is not supported")  # fmt: skip
+    try:
+        alignment = align_file(audio, text, lexicon)
+    except (AudioError, AlignmentError) as exc:
+        raise FrontEndError(str(exc)) from None
+    phones = [Phone(label, start, end, 0) for start, end, label in alignment.phones]
+    return _timed(phones, vmap, str(audio), "audio", text)
+
+
+def _timed(phones, vmap: VisemeMap, source: str, kind: str, text: str) -> Utterance:
+    """An utterance whose viseme centres are the middles of the phones' viseme runs (seconds),
+    silence at 0 and at the end of the last phone (as vtu/segment.py cuts takes)."""
+    from vtukit.vtu.segment import viseme_intervals
+
+    runs = viseme_intervals(phones, vmap, source)
     speech = list(runs)
     while speech and speech[0].viseme == vmap.silence:
         speech.pop(0)
     while speech and speech[-1].viseme == vmap.silence:
         speech.pop()
     if not speech:
-        raise FrontEndError(f"{path}: the phones tier has no speech (only silence)")
+        raise FrontEndError(f"{source}: the phones have no speech (only silence)")
     end = phones[-1].end
     visemes = (vmap.silence, *(r.viseme for r in speech), vmap.silence)
     centres = (0.0, *(r.centre for r in speech), end)
     labels = tuple(normalise_phone(p.label) for p in phones if p.label.strip())
-    return Utterance("textgrid", "", labels, visemes, centres)
+    return Utterance(kind, text, labels, visemes, centres)
 
 
 # ---------------------------------------------------------------- the bank's map

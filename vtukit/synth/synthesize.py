@@ -32,6 +32,7 @@ from vtukit.synth.concat import BankChain, Joint, Segment, SynthError, plan, pre
 from vtukit.synth.frontend import (
     FrontEndError,
     Utterance,
+    from_audio,
     from_phones,
     from_text,
     from_textgrid,
@@ -320,6 +321,8 @@ def synth_settings(config: dict | None = None) -> dict:
 
 
 def utterance_for(args, vmap, lexicon) -> Utterance:
+    if args.audio:
+        return from_audio(args.audio, args.text, vmap, lexicon)
     given = [x for x in (args.text, args.phones, args.visemes, args.textgrid) if x]
     if len(given) != 1:
         raise FrontEndError("give exactly one of TEXT, --phones, --visemes, --textgrid")
@@ -372,6 +375,9 @@ def add_cli(subparsers) -> None:
     cmd.add_argument("--phones", help='ARPAbet instead of text, e.g. "HH AH0 L OW1"')
     cmd.add_argument("--visemes", help='viseme ids instead of text, e.g. "0 13 18 6 12 0"')
     cmd.add_argument("--textgrid", type=Path, help="a TextGrid whose phones tier sets the timing")
+    cmd.add_argument(
+        "--audio", type=Path, help="speech saying TEXT: its forced alignment sets the timing"
+    )
     cmd.add_argument("--lexicon", type=Path, help="CMUdict-format words, before CMUdict")
     cmd.add_argument("--map", type=Path, help="viseme map YAML (must be the bank's own)")
     cmd.add_argument("--fps", type=float, help="output frame rate (default: the bank's)")
