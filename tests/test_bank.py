@@ -291,6 +291,7 @@ def test_adding_a_participant_reruns_only_its_chain_and_the_merged_banks(tmp_pat
     jobs = planned_jobs(run_snakemake(snakefile, tmp_path, "-n", "--cores", "1"))
     shared = {("merged_bank", ""), ("loso_bank", "T01"), ("loso_bank", "T02"), ("all", "")}
     shared.add(("synth", ""))  # synthesis: every bank chain depends on the merged banks
+    shared |= {("evaluate", ""), ("word_plots", "")}  # and the evaluation of it
     assert shared <= jobs
     assert {("segment", "T02"), ("speaker_bank", "T02"), ("reconstruct", "T02")} <= jobs
     assert all(participant == "T02" for _, participant in jobs - shared), sorted(jobs)

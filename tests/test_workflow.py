@@ -119,8 +119,8 @@ def test_evaluation_compares_every_method_with_the_recording(workdir):
         assert float(row["dtw_error_pct"]) <= float(row["thesis_error_pct"]) + 1e-9
     summary = (workdir / "results/reports/summary.md").read_text()
     assert "| map | own | vtu |" in summary
-    for name in ("qc.png", "units.png", "words/map.png"):
-        assert (workdir / "results/reports/plots/T01" / name).stat().st_size > 10_000
+    for name in ("T01/qc.png", "T01/units.png", "words/T01_map.png"):
+        assert (workdir / "results/reports/plots" / name).stat().st_size > 10_000
 
 
 def test_html_report_builds_and_shows_the_summary(workdir):

@@ -108,7 +108,8 @@ def evaluation_targets(config: dict) -> list[str]:
     evaluated = [p for p in config["participants"] if evaluation_takes(config, p)]
     if not evaluated:
         return []
-    return [paths.ACCURACY_CSV, paths.SUMMARY_MD, *(plot_outputs(p)["qc"] for p in evaluated)]
+    own = [plot_outputs(p)["units"] for p in evaluated]
+    return [paths.ACCURACY_CSV, paths.SUMMARY_MD, WORD_PLOTS, *own]
 
 
 # ---------------------------------------------------------------- recordings
@@ -332,14 +333,17 @@ def run_stage(config: dict, layout: MarkerLayout, out: dict[str, str]) -> list[d
 
 
 def plot_outputs(participant: str) -> dict[str, str]:
-    """{name: path} of the plots rule for one participant (words/: one PNG per evaluated word)."""
+    """The participant's own plots (rule plots): its QC page and its bank's units."""
     folder = f"{paths.PLOTS}/{participant}"
-    return {"qc": f"{folder}/qc.png", "units": f"{folder}/units.png", "words": f"{folder}/words"}
+    return {"qc": f"{folder}/qc.png", "units": f"{folder}/units.png"}
+
+
+WORD_PLOTS = f"{paths.PLOTS}/words"  # rule word_plots: <participant>_<word>.png
 
 
 def run_plots(config: dict, participant: str, root: Path = Path(".")) -> None:
-    """Rule plots: the participant's QC page, its bank's units of the evaluated words, and per
-    evaluated word every method (own bank) against the first recording."""
+    """Rule plots: the participant's QC page and its bank's units of the evaluated words (both
+    only from this participant's results, so adding a participant does not redraw them)."""
     from vtukit.evaluate import plots
     from vtukit.speech.capture_script import pronounce
     from vtukit.speech.study import viseme_map
@@ -352,20 +356,30 @@ def run_plots(config: dict, participant: str, root: Path = Path(".")) -> None:
     calib = {c: root / paths.CALIBRATION.format(participant=participant, camera=c)
              for c in config["cameras"]}  # fmt: skip
     plots.qc_figure(participant, qc, calib, bank, out["qc"])
-    vmap = viseme_map(config)
-    plan = evaluation_takes(config, participant)
-    order = []
-    for word in plan:
+    vmap, order = viseme_map(config), []
+    for word in evaluation_takes(config, participant):
         phones = [ph for w in pronounce(word) for ph in w]
         order += [t for t in vmap.transitions(phones) if t not in order]
     plots.bank_units_figure(bank, order, out["units"])
-    vtu_dir = root / paths.VTU_DIR.format(participant=participant)
-    for word, word_takes in plan.items():
-        motion = root / paths.MOTION.format(participant=participant, take=word_takes[0])
-        rec = load_recording(participant, word, word_takes[0], motion, vtu_dir)
-        synth = {}
-        for method in config["synth"]["methods"]:
-            m = read_motion(root / synth_path(bank_of("own", participant), method, word))
-            synth[method] = (synthesized_frames(m), float(m.attrs["fps"]))
-        png = Path(out["words"]) / f"{word_slug(word)}.png"
-        plots.methods_figure(word, rec.frames, rec.fps, synth, png)
+
+
+def run_word_plots(config: dict, out_dir: str | Path, root: Path = Path(".")) -> list[Path]:
+    """Rule word_plots: per participant and evaluated word, every method (own bank) against the
+    first recording, before and after the time stretch (study-wide: the own bank chain reads
+    the merged bank)."""
+    from vtukit.evaluate import plots
+
+    written = []
+    for participant in config["participants"]:
+        vtu_dir = root / paths.VTU_DIR.format(participant=participant)
+        for word, takes in evaluation_takes(config, participant).items():
+            motion = root / paths.MOTION.format(participant=participant, take=takes[0])
+            rec = load_recording(participant, word, takes[0], motion, vtu_dir)
+            synth = {}
+            for method in config["synth"]["methods"]:
+                m = read_motion(root / synth_path(bank_of("own", participant), method, word))
+                synth[method] = (synthesized_frames(m), float(m.attrs["fps"]))
+            png = Path(out_dir) / f"{participant}_{word_slug(word)}.png"
+            plots.methods_figure(f"{participant}, {word}", rec.frames, rec.fps, synth, png)
+            written.append(png)
+    return written

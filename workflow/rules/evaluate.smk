@@ -1,7 +1,7 @@
 # Evaluation (vtukit.evaluate): every synthesized word against the direct recordings of it, per
 # participant, bank (own, merged, leave-one-speaker-out) and method, with the noise floor of two
 # recordings; then the report's plots. Both are report() outputs of `snakemake --report`.
-from vtukit.evaluate.evaluate import evaluation_inputs
+from vtukit.evaluate.evaluate import WORD_PLOTS, evaluation_inputs
 
 EVALUATION = evaluation_inputs(config)
 
@@ -36,7 +36,6 @@ rule evaluate:
 
 rule plots:
     input:
-        evaluation=paths.ACCURACY_CSV,
         bank=paths.SPEAKER_BANK,
         qc=lambda w: expand(
             paths.QC_SUMMARY, participant=w.participant, take=TAKES[w.participant]
@@ -57,13 +56,6 @@ rule plots:
             category="4 Bank units",
             subcategory="{participant}",
         ),
-        words=report(
-            directory(f"{paths.PLOTS}/{{participant}}/words"),
-            patterns=["{word}.png"],
-            caption="../report/words.rst",
-            category="2 Synthesized against recorded",
-            subcategory="{participant}",
-        ),
     log:
         log_path("plots", "{participant}"),
     benchmark:
@@ -76,3 +68,28 @@ rule plots:
         runtime=10,
     script:
         "../../scripts/plots.py"
+
+
+rule word_plots:
+    input:
+        **EVALUATION,
+        evaluation=paths.ACCURACY_CSV,
+    output:
+        words=report(
+            directory(WORD_PLOTS),
+            patterns=["{name}.png"],
+            caption="../report/words.rst",
+            category="2 Synthesized against recorded",
+        ),
+    log:
+        log_path("word_plots"),
+    benchmark:
+        bench_path("word_plots")
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=10,
+    script:
+        "../../scripts/word_plots.py"
