@@ -128,6 +128,60 @@ properties:
         type: integer
         minimum: 1
         default: 3
+      marker_hue:
+        description: >
+          [low, high] OpenCV hue (0-180): each participant's markers get a hue drawn from it
+          (saturation and value of the layout's colour_bgr); null = the layout's colour
+        oneOf:
+          - {type: "null"}
+          - {type: array, items: {type: number, minimum: 0, maximum: 180}, minItems: 2, maxItems: 2}
+        default: null
+      lighting:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          unevenness:
+            description: >
+              0 = even, symmetric light; u > 0 = per participant the key light turned sideways
+              (up to u x 40 deg), the fill lights unequal (up to +-u x 80 %) and per camera a
+              brightness ramp across the frame (up to +-u x 50 % at the border)
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0
+      speaker:
+        description: rest lips departing from the layout's proportions (0 = the layout scaled)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          lip_ratio:
+            description: the lip height / width ratio is the layout's x (1 +- d), d within [value / 2, value]
+            type: number
+            minimum: 0
+            maximum: 0.5
+            default: 0
+          asymmetry:
+            description: one half-mouth scaled up by a (x, y, z), the other down, corners at different heights; a within [value / 2, value]
+            type: number
+            minimum: 0
+            maximum: 0.3
+            default: 0
+          cupid_bow_mm:
+            description: cupid's bow deeper by d mm (peaks up, centre down by d / 2), d within [value / 2, value]
+            type: number
+            minimum: 0
+            maximum: 5
+            default: 0
+      alignment_jitter_frames:
+        description: >
+          boundaries between phones in the written alignment moved by half this to this many
+          frames, either sign (the truth keeps the true times); 0 = the true timing
+        type: number
+        minimum: 0
+        maximum: 10
+        default: 0
       calibration:
         type: object
         additionalProperties: false
@@ -158,6 +212,8 @@ properties:
               required: [azimuth_deg]
               properties:
                 azimuth_deg: {type: number, minimum: -180, maximum: 180}
+                elevation_deg: {type: number, minimum: -60, maximum: 60}
+                roll_deg: {type: number, minimum: -45, maximum: 45}
                 distance_mm: {type: number, exclusiveMinimum: 0}
                 focal_px: {type: number, exclusiveMinimum: 0}
                 dist:

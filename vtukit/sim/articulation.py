@@ -30,12 +30,13 @@ fade out by SETTLE_S before the end so that the last frames are back at rest (< 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.linalg import expm
 
 from vtukit.core.layout import MarkerLayout
+from vtukit.core.lipscale import lip_scale
 
 PARAMS = ("jaw", "spread", "protrusion", "upper_raise", "lower_tuck", "closure")
 JAW, SPREAD, PROTRUSION, UPPER_RAISE, LOWER_TUCK, CLOSURE = range(len(PARAMS))
@@ -245,6 +246,78 @@ def _symmetric_jitter(
     symmetric = 0.5 * (raw + raw[partner] * flip)
     asymmetric = np.clip(rng.normal(0.0, 0.03, neutral.shape), -0.05, 0.05)
     return np.clip(symmetric + asymmetric, -limit_mm, limit_mm)
+
+
+@dataclass(frozen=True)
+class LipShape:
+    """How far a speaker's rest lips depart from the layout's proportions (config
+    simulate.speaker; all 0 = the layout scaled, as make_speaker draws it). Each deviation is
+    drawn per speaker with a magnitude between half the value and the value, either sign."""
+
+    lip_ratio: float = 0.0  # relative deviation of the lip height / width ratio from the layout's
+    asymmetry: float = 0.0  # one half-mouth larger by this fraction, the other smaller
+    cupid_bow_mm: float = 0.0  # extra depth of the cupid's bow (peaks up, centre down)
+
+    @property
+    def neutral(self) -> bool:
+        return self.lip_ratio == 0.0 and self.asymmetry == 0.0 and self.cupid_bow_mm == 0.0
+
+
+def reshape_lips(
+    speaker: Speaker, layout: MarkerLayout, shape: LipShape, rng: np.random.Generator
+) -> Speaker:
+    """The speaker with rest lips reshaped: a deeper cupid's bow, an asymmetric mouth (one half
+    scaled up in x, y and z, the other down, the corners at different heights), then the lip
+    markers' y scaled about the mouth line so that the height / width ratio is the layout's
+    times (1 + d). The chin and the motion model's gains stay as drawn."""
+    if shape.neutral:
+        return speaker
+    neutral = speaker.neutral_mm.copy()
+    roles = np.array(layout.roles)
+    lips = np.isin(roles, LIP_ROLES)
+    if shape.cupid_bow_mm > 0:
+        _deepen_cupid_bow(neutral, roles, draw_magnitude(rng, shape.cupid_bow_mm))
+    if shape.asymmetry > 0:
+        _make_asymmetric(neutral, roles, lips, draw_signed(rng, shape.asymmetry))
+    if shape.lip_ratio > 0:
+        template = lip_scale(layout.neutral_mm, layout)
+        target = template.height / template.width * (1.0 + draw_signed(rng, shape.lip_ratio))
+        now = lip_scale(neutral, layout)
+        neutral[lips, 1] *= target / (now.height / now.width)
+    return replace(speaker, neutral_mm=neutral)
+
+
+def draw_magnitude(rng: np.random.Generator, value: float) -> float:
+    """A deviation between half the value and the value (the simulator's realistic options)."""
+    return float(value * rng.uniform(0.5, 1.0))
+
+
+def draw_signed(rng: np.random.Generator, value: float) -> float:
+    """draw_magnitude with a random sign."""
+    return draw_magnitude(rng, value) * (1.0 if rng.random() < 0.5 else -1.0)
+
+
+def _deepen_cupid_bow(neutral: np.ndarray, roles: np.ndarray, depth_mm: float) -> None:
+    """Upper midline marker down by depth / 2, its two upper neighbours (the peaks) up by it."""
+    upper = np.flatnonzero(roles == "upper")
+    order = upper[np.argsort(np.abs(neutral[upper, 0]))]
+    if len(order) < 3 or abs(neutral[order[0], 0]) > 1.0:
+        raise ValueError("a cupid's bow needs an upper midline marker and two upper neighbours")
+    neutral[order[0], 1] -= 0.5 * depth_mm
+    neutral[order[1:3], 1] += 0.5 * depth_mm
+
+
+def _make_asymmetric(
+    neutral: np.ndarray, roles: np.ndarray, lips: np.ndarray, amount: float
+) -> None:
+    """Lip markers with x > 0 scaled by (1 + amount) in x, y and z, those with x < 0 by
+    (1 - amount); the x > 0 corner raised by amount x the lip height / 4, the other lowered."""
+    height = np.ptp(neutral[lips, 1])
+    side = np.sign(np.round(neutral[:, 0], 6))
+    factor = np.where(lips, 1.0 + amount * side, 1.0)
+    neutral *= factor[:, None]
+    corners = roles == "commissure"
+    neutral[corners, 1] += amount * height / 4.0 * side[corners]
 
 
 def _split_phone(label: str) -> tuple[str, str]:

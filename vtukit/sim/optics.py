@@ -5,11 +5,13 @@ World = the head frame of config/markers.yaml (mm, y up, z towards the front cam
 pixels follow OpenCV's convention (the centre of the top-left pixel is (0, 0)).
 
 Rig config (build_rig): `resolution: [640, 480]`, `jitter: true` (default for every camera) and
-`cameras: {name: {azimuth_deg, distance_mm, focal_px, dist, jitter}}` (default: front 0, left
--90, right 90). A camera sits `distance_mm` from AIM_POINT_MM at its azimuth (0 = on +z looking
-along -z; -90 = at x < 0, the front camera's image-left side, looking along +x; +90 = at x > 0),
-aims at AIM_POINT_MM with image up = world +y. `dist` (k1 k2 p1 p2 k3) defaults to a random lens
-(random_distortion); `jitter` moves position, aim, roll and principal point a little.
+`cameras: {name: {azimuth_deg, elevation_deg, roll_deg, distance_mm, focal_px, dist, jitter}}`
+(default: front 0, left -90, right 90). A camera sits `distance_mm` from AIM_POINT_MM at its
+azimuth (0 = on +z looking along -z; -90 = at x < 0, the front camera's image-left side, looking
+along +x; +90 = at x > 0) and elevation (degrees above the horizontal plane of the aim point,
+default 0: level), aims at AIM_POINT_MM with image up = world +y, turned by `roll_deg` about its
+optical axis (default 0). `dist` (k1 k2 p1 p2 k3) defaults to a random lens (random_distortion);
+`jitter` moves position, aim, roll and principal point a little.
 """
 
 from __future__ import annotations
@@ -164,6 +166,14 @@ def azimuth_direction(azimuth_deg: float) -> np.ndarray:
     return np.array([np.sin(a), 0.0, np.cos(a)])
 
 
+def camera_direction(azimuth_deg: float, elevation_deg: float = 0.0) -> np.ndarray:
+    """Unit vector from the aim point to a camera at this azimuth and elevation."""
+    if elevation_deg == 0.0:
+        return azimuth_direction(azimuth_deg)  # the level rig, bit for bit as before
+    a, e = np.deg2rad(azimuth_deg), np.deg2rad(elevation_deg)
+    return np.array([np.sin(a) * np.cos(e), np.sin(e), np.cos(a) * np.cos(e)])
+
+
 def _clipped_normal(rng: np.random.Generator, sigma: float, size: int | None = None) -> np.ndarray:
     return np.clip(rng.normal(0.0, 1.0, size), -2.0, 2.0) * sigma
 
@@ -185,12 +195,13 @@ def build_camera(
     jitter = bool(spec.get("jitter", True))
     dist = spec.get("dist")
     dist = random_distortion(rng) if dist is None else np.array(dist, dtype=float).reshape(5)
-    position = AIM_POINT_MM + distance * azimuth_direction(float(spec["azimuth_deg"]))
-    target, roll, principal = AIM_POINT_MM.copy(), 0.0, np.zeros(2)
+    direction = camera_direction(float(spec["azimuth_deg"]), float(spec.get("elevation_deg", 0.0)))
+    position = AIM_POINT_MM + distance * direction
+    target, roll, principal = AIM_POINT_MM.copy(), float(spec.get("roll_deg", 0.0)), np.zeros(2)
     if jitter:
         position = position + _clipped_normal(rng, JITTER_POSITION_MM, 3)
         target = target + _clipped_normal(rng, JITTER_AIM_MM, 3)
-        roll = float(_clipped_normal(rng, JITTER_ROLL_DEG))
+        roll = roll + float(_clipped_normal(rng, JITTER_ROLL_DEG))
         principal = _clipped_normal(rng, JITTER_PRINCIPAL_PX, 2)
     rotation = look_at_rotation(position, target, roll)
     K = np.array(

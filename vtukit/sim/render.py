@@ -55,6 +55,7 @@ DEFAULT_APPEARANCE: dict[str, Any] = {
         {"direction": [-1.0, 0.3, 0.4], "intensity": 0.25},
         {"direction": [1.0, 0.3, 0.4], "intensity": 0.25},
     ],
+    "marker_bgr": None,  # None: the layout's colour_bgr
     "marker_ambient": 0.6,
     "marker_diffuse": 0.5,
     "marker_specular": 0.22,
@@ -623,8 +624,10 @@ class FaceScene:
         rng: np.random.Generator,
         noise_sigma: float = 2.0 / 255,
         supersample: int = 4,
+        gain: np.ndarray | None = None,
     ) -> Rendered:
-        """One frame; markers_mm (n, 3), or (s, n, 3) sub-frame poses for motion blur."""
+        """One frame; markers_mm (n, 3), or (s, n, 3) sub-frame poses for motion blur. `gain`
+        (H, W) multiplies the image before the sensor noise (uneven light over the frame)."""
         poses = np.asarray(markers_mm, dtype=float)
         poses = poses[None] if poses.ndim == 2 else poses
         displacement = poses - self.neutral
@@ -632,6 +635,8 @@ class FaceScene:
         image = self._shade_face(camera, raster)
         caster = _MarkerCaster(self, camera, raster, poses, displacement, supersample)
         caster.composite(image)
+        if gain is not None:
+            image *= gain[..., None]
         add_sensor_noise(image, noise_sigma, rng)
         visible = caster.area >= MIN_VISIBLE_AREA_PX
         return Rendered(
@@ -779,7 +784,9 @@ class _MarkerCaster:
         self.centres = np.stack([camera.to_camera(p) for p in poses])  # (s, n, 3)
         self.normals = np.stack([scene.marker_normals(d) for d in displacement]) @ camera.R.T
         self.lights, self.intensity = _lights_in(camera, scene.appearance)
-        self.base_colour = np.array(scene.layout.colour_bgr, float) / 255.0
+        colour = scene.appearance["marker_bgr"]
+        colour = scene.layout.colour_bgr if colour is None else colour
+        self.base_colour = np.array(colour, float) / 255.0
         self.windows, self.reach, self.centre_px = self._windows(poses)
         self.region = self._union(self.windows)
         self.cell_start: dict[int, int] = {}

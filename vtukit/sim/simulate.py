@@ -15,7 +15,13 @@ Ground truth (never inside data_dir), per participant p:
     <truth_dir>/p/takes/<take>/markers.csv      frame, marker, x, y, z (mm), rel_x, rel_y, rel_z
     <truth_dir>/p/takes/<take>/pixels_<cam>.csv frame, marker, u, v (visible-region centroid),
                                                 u_proj, v_proj (projected centre), visible, area
-    <truth_dir>/p/takes/<take>/phones.yaml      phone timings (s and frames)
+    <truth_dir>/p/takes/<take>/phones.yaml      true phone timings (s and frames); the
+                                                written alignment is these, or these jittered
+                                                (simulate.alignment_jitter_frames)
+
+The realistic options (simulate.marker_hue, lighting, speaker, alignment_jitter_frames, the rig's
+elevation_deg / roll_deg) each draw from their own generator, so with all of them off the
+output is byte for byte what it was before they existed.
 """
 
 from __future__ import annotations
@@ -33,13 +39,24 @@ from vtukit.core.csvio import write_csv
 from vtukit.core.fsutil import atomic_dir, write_yaml
 from vtukit.core.layout import MarkerLayout, load_layout
 from vtukit.core.lipscale import lip_scale, to_lip_relative
-from vtukit.sim.articulation import Speaker, articulate, make_speaker, plan_timing
+from vtukit.sim.appearance import light_ramp, marker_hue, session_appearance
+from vtukit.sim.articulation import (
+    LipShape,
+    Segment,
+    Speaker,
+    articulate,
+    draw_signed,
+    make_speaker,
+    plan_timing,
+    reshape_lips,
+)
 from vtukit.sim.optics import Camera, build_rig
 from vtukit.sim.render import FaceScene, board_corners_px, chessboard_poses, render_chessboard
 from vtukit.speech.study import TakeSpec
 from vtukit.speech.textgrid import write_textgrid
 
 EXTRINSIC_PAIRS = (("front", "left"), ("front", "right"))
+MIN_WRITTEN_PHONE_FRAMES = 0.5  # a jittered alignment keeps every phone at least this long
 
 
 def rng_for(seed: int, *keys: str) -> np.random.Generator:
@@ -55,15 +72,29 @@ class Session:
     layout: MarkerLayout
     cameras: dict[str, Camera]
     speaker: Speaker
+    marker_hue: float | None = None  # OpenCV H of the markers; None = the layout's colour
+    appearance: dict | None = None  # FaceScene appearance; None = render.DEFAULT_APPEARANCE
 
 
 def session(config: dict, participant: str) -> Session:
-    seed = config["simulate"]["seed"]
+    sim = config["simulate"]
+    seed = sim["seed"]
     layout = load_layout(resolve(config["layout"]))
-    rig = build_rig(config["simulate"]["rig"], rng_for(seed, participant, "rig"))
+    rig = build_rig(sim["rig"], rng_for(seed, participant, "rig"))
     cameras = {name: rig[name] for name in config["cameras"]}
     speaker = make_speaker(layout, rng_for(seed, participant, "speaker"))
-    return Session(layout, cameras, speaker)
+    shape = LipShape(**sim["speaker"])
+    speaker = reshape_lips(speaker, layout, shape, rng_for(seed, participant, "lip shape"))
+    hue = marker_hue(sim["marker_hue"], rng_for(seed, participant, "marker hue"))
+    appearance = session_appearance(
+        layout.colour_bgr, hue, sim["lighting"]["unevenness"], rng_for(seed, participant, "light")
+    )
+    return Session(layout, cameras, speaker, hue, appearance)
+
+
+def _light_ramp(sim: dict, participant: str, camera: Camera) -> np.ndarray | None:
+    rng = rng_for(sim["seed"], participant, "light ramp", camera.name)
+    return light_ramp(camera, sim["lighting"]["unevenness"], rng)
 
 
 # ----------------------------------------------------------------------------- calibration
@@ -211,10 +242,17 @@ def simulate_take(
     segments = plan_timing([list(w) for w in spec.words], ses.speaker, rng)
     positions = articulate(segments, fps, ses.speaker, rng, neutral_frames=sim["neutral_frames"])
     subframes = _subframe_positions(positions, sim["motion_blur_subframes"])
-    scene = FaceScene(ses.layout, ses.speaker.neutral_mm)
+    scene = FaceScene(ses.layout, ses.speaker.neutral_mm, ses.appearance)
+    written = jittered_alignment(
+        segments,
+        fps,
+        sim["alignment_jitter_frames"],
+        rng_for(sim["seed"], participant, "alignment", spec.take),
+    )
     with atomic_dir(raw_dir) as raw, atomic_dir(truth_dir) as truth:
         for name, camera in ses.cameras.items():
             cam_rng = rng_for(sim["seed"], participant, "take", spec.take, name)
+            gain = _light_ramp(sim, participant, camera)
             rows = []
             for frame, poses in enumerate(subframes):
                 rendered = scene.render(
@@ -223,12 +261,13 @@ def simulate_take(
                     cam_rng,
                     noise_sigma=sim["noise_sigma"] / 255.0,
                     supersample=sim["supersample"],
+                    gain=gain,
                 )
                 _write(raw / name / f"{frame:06d}", rendered.image, sim)
                 rows.extend(_pixel_rows(frame, ses.layout, rendered))
             header = ("frame", "marker", "u", "v", "u_proj", "v_proj", "visible", "area")
             write_csv(truth / f"pixels_{name}.csv", header, rows)
-        write_textgrid(raw / "alignment.TextGrid", _tiers(segments, spec), 0.0, segments[-1].end)
+        write_textgrid(raw / "alignment.TextGrid", _tiers(written, spec), 0.0, written[-1].end)
         _write_motion_truth(truth / "markers.csv", positions, ses.layout)
         write_yaml(truth / "phones.yaml", _phone_truth(segments, fps, spec, len(positions)))
 
@@ -245,6 +284,24 @@ def _subframe_positions(positions: np.ndarray, subframes: int) -> np.ndarray:
     hi = np.minimum(lo + 1, len(positions) - 1)
     w = (frames - lo)[..., None, None]
     return positions[lo] * (1 - w) + positions[hi] * w
+
+
+def jittered_alignment(
+    segments: list[Segment], fps: float, jitter_frames: float, rng: np.random.Generator
+) -> list[Segment]:
+    """The alignment as written: every boundary between two phones moved by a magnitude
+    between half of jitter_frames and jitter_frames (either sign), as an aligner a frame or two
+    off the motion; the take's start and end stay. A boundary never comes closer than
+    MIN_WRITTEN_PHONE_FRAMES to its neighbours (it moves less then). 0 = the true timing."""
+    if jitter_frames == 0 or len(segments) < 2:
+        return segments
+    true = [s.start for s in segments] + [segments[-1].end]
+    gap = MIN_WRITTEN_PHONE_FRAMES / fps
+    moved = list(true)
+    for k in range(1, len(true) - 1):
+        shifted = true[k] + draw_signed(rng, jitter_frames) / fps
+        moved[k] = float(np.clip(shifted, moved[k - 1] + gap, true[k + 1] - gap))
+    return [Segment(s.phone, a, b) for s, a, b in zip(segments, moved[:-1], moved[1:], strict=True)]
 
 
 def _tiers(segments, spec: TakeSpec) -> dict:
