@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 
 from vtukit.core.layout import load_layout
+from vtukit.core.lipscale import lip_scale
 from vtukit.sim.articulation import (
     COMPRESSION_MM,
     PARAMS,
+    LipShape,
     Segment,
     Speaker,
     _second_order_response,
@@ -21,6 +23,7 @@ from vtukit.sim.articulation import (
     lip_aperture,
     make_speaker,
     plan_timing,
+    reshape_lips,
     syllable_count,
     word_rate_factor,
 )
@@ -335,3 +338,70 @@ def test_the_spring_recurrence_is_the_exact_discrete_filter():
     # and it settles on a held target: unit DC gain
     held = _second_order_response(np.ones((2000, 1)), dt, hz[:1], damping[:1])
     assert abs(held[-1, 0] - 1.0) < 1e-9 and held[0, 0] == 0.0
+
+
+REALISTIC_LIPS = LipShape(lip_ratio=0.25, asymmetry=0.12, cupid_bow_mm=2.0)
+
+
+def reshaped(seed: int, shape: LipShape = REALISTIC_LIPS) -> Speaker:
+    return reshape_lips(speaker(seed), LAYOUT, shape, np.random.default_rng(100 + seed))
+
+
+def _ratio(neutral: np.ndarray) -> float:
+    scale = lip_scale(neutral, LAYOUT)
+    return scale.height / scale.width
+
+
+def test_no_lip_shape_leaves_the_speaker_as_drawn():
+    spk = speaker(0)
+    assert reshape_lips(spk, LAYOUT, LipShape(), np.random.default_rng(0)) is spk
+
+
+def test_lip_ratio_departs_from_the_template_by_half_to_all_of_the_setting():
+    template = _ratio(LAYOUT.neutral_mm)
+    deviations = np.array([_ratio(reshaped(s).neutral_mm) / template - 1 for s in range(16)])
+    assert np.all(np.abs(deviations) >= 0.125 - 1e-9) and np.all(np.abs(deviations) <= 0.25 + 1e-9)
+    assert (deviations > 0).any() and (deviations < 0).any()
+    width = [lip_scale(reshaped(s).neutral_mm, LAYOUT).width for s in range(4)]
+    before = [lip_scale(speaker(s).neutral_mm, LAYOUT).width for s in range(4)]
+    np.testing.assert_allclose(width, before, rtol=1e-3)  # (asymmetry moves a jittered corner)
+
+
+def test_cupids_bow_deepens_by_half_to_all_of_the_setting():
+    peaks = [LAYOUT.names.index("cupid_bow_left"), LAYOUT.names.index("cupid_bow_right")]
+    centre = LAYOUT.names.index("upper_centre")
+    for seed in range(8):
+        before = speaker(seed).neutral_mm
+        after = reshaped(seed, LipShape(cupid_bow_mm=2.0)).neutral_mm
+        deeper = (after[peaks, 1] - after[centre, 1]) - (before[peaks, 1] - before[centre, 1])
+        assert np.all(deeper >= 1.0 - 1e-9) and np.all(deeper <= 2.0 + 1e-9)
+        np.testing.assert_allclose(deeper[0], deeper[1])
+
+
+def test_asymmetric_mouth_has_a_larger_and_a_smaller_half():
+    lips = np.isin(LAYOUT.roles, ("commissure", "upper", "lower"))
+    for seed in range(8):
+        before = speaker(seed).neutral_mm
+        after = reshaped(seed, LipShape(asymmetry=0.12)).neutral_mm
+        off_midline = lips & (np.abs(before[:, 0]) > 1.0)
+        factor = after[off_midline, 0] / before[off_midline, 0]
+        a = np.abs(factor - 1.0)
+        assert np.all((a >= 0.06 - 1e-9) & (a <= 0.12 + 1e-9))
+        right = before[off_midline, 0] > 0
+        assert np.ptp(factor[right]) < 1e-9 and np.ptp(factor[~right]) < 1e-9
+        np.testing.assert_allclose(factor[right] - 1.0, 1.0 - factor[~right])
+        depth = lip_scale(after, LAYOUT).depth
+        assert abs(depth["left"] - depth["right"]) > 0.5  # mm: the two half-lips differ
+        assert abs(after[RIGHT, 1] - after[LEFT, 1]) > 0.2  # corners at two heights
+        np.testing.assert_array_equal(after[CHIN], before[CHIN])
+
+
+@pytest.mark.parametrize("seed", SPEAKER_SEEDS)
+def test_reshaped_speakers_move_without_collisions(seed):
+    spk = reshaped(seed)
+    words = [["W", "UW1", "B", "IY1"], ["M", "AA1", "P"], ["SH", "UW1", "M", "AE1", "P"]]
+    _, positions = take(words, spk, fps=120.0)
+    np.testing.assert_array_equal(positions[0], spk.neutral_mm)
+    gaps = np.linalg.norm(positions[:, :, None] - positions[:, None], axis=3)
+    gaps[:, np.arange(LAYOUT.n), np.arange(LAYOUT.n)] = np.inf
+    assert gaps.min() >= 2 * LAYOUT.radius_mm

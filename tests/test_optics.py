@@ -130,3 +130,51 @@ def test_unknown_camera_needs_an_azimuth() -> None:
         build_rig({"cameras": {"top": {}}}, np.random.default_rng(0))
     rig = build_rig({"cameras": {"top": {"azimuth_deg": 45}}}, np.random.default_rng(0))
     assert rig["top"].centre_mm[0] > 150 and rig["top"].centre_mm[2] > 150
+
+
+def _preset_rig() -> dict:
+    preset = Path(__file__).resolve().parents[1] / "config" / "presets" / "realistic.yaml"
+    return yaml.safe_load(preset.read_text())["simulate"]["rig"]
+
+
+def test_elevation_and_roll_are_the_configured_tilt() -> None:
+    spec = {"azimuth_deg": -84.0, "elevation_deg": 8.0, "roll_deg": 3.0}
+    rig = {"jitter": False, "cameras": {"left": spec, "level": {"azimuth_deg": -84.0}}}
+    cameras = build_rig(rig, np.random.default_rng(0))
+    left, level = cameras["left"], cameras["level"]
+    to_camera = left.centre_mm - AIM_POINT_MM
+    elevation = np.degrees(np.arcsin(to_camera[1] / np.linalg.norm(to_camera)))
+    assert elevation == pytest.approx(8.0, abs=1e-9)
+    azimuth = np.degrees(np.arctan2(to_camera[0], to_camera[2]))
+    assert azimuth == pytest.approx(-84.0, abs=1e-9)
+    # roll: the image x axis leaves the plane of world up and the optical axis by 3 degrees
+    level_x = np.cross(left.optical_axis, [0.0, 1.0, 0.0])  # image x of the unrolled camera
+    level_x /= np.linalg.norm(level_x)
+    level_y = np.cross(level_x, left.optical_axis)
+    assert abs(np.degrees(np.arcsin(left.R[0] @ level_y))) == pytest.approx(3.0, abs=1e-6)
+    assert level.centre_mm[1] == pytest.approx(AIM_POINT_MM[1], abs=1e-9)
+
+
+def test_elevation_zero_is_the_level_rig_bit_for_bit() -> None:
+    plain = {"cameras": {"left": {"azimuth_deg": -90}}}
+    explicit = {"cameras": {"left": {"azimuth_deg": -90, "elevation_deg": 0, "roll_deg": 0}}}
+    a = build_rig(plain, np.random.default_rng(5))["left"]
+    b = build_rig(explicit, np.random.default_rng(5))["left"]
+    for name in ("K", "dist", "rvec", "tvec"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+
+
+def test_realistic_preset_side_cameras_are_80_to_87_deg_off_and_see_every_marker() -> None:
+    envelope = _marker_envelope()
+    for seed in range(20):
+        rig = build_rig(_preset_rig(), np.random.default_rng(seed))
+        front = rig["front"].optical_axis
+        assert rig["front"].size == (1280, 960)
+        for name in ("left", "right"):
+            camera = rig[name]
+            off_axis = np.degrees(np.arccos(camera.optical_axis @ front))
+            assert 80.0 <= off_axis <= 87.0, (seed, name, off_axis)
+            elevation = np.degrees(np.arcsin(abs(camera.optical_axis[1])))
+            assert elevation > 3.0  # tilted, not level
+        for name, camera in rig.items():
+            assert camera.in_image(camera.project(envelope), margin_px=5).all(), (seed, name)

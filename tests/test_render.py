@@ -251,6 +251,48 @@ def test_a_face_frame_renders_quickly(scene, rig, layout):
     assert min(cpu) < 0.3  # ~85 ms on an idle core
 
 
+@pytest.mark.parametrize("hue", [100.0, 125.0])
+def test_marker_hue_is_the_drawn_one_under_uneven_light(layout, rig, hue):
+    from vtukit.core.config import schema_default
+    from vtukit.sim.appearance import light_ramp, session_appearance
+
+    rng = np.random.default_rng(8)
+    appearance = session_appearance(layout.colour_bgr, hue, 0.6, rng)
+    scene = FaceScene(layout, layout.neutral_mm, appearance)
+    front = rig["front"]
+    gain = light_ramp(front, 0.6, rng)
+    rendered = scene.render(front, layout.neutral_mm, rng, gain=gain)
+    hsv = _hsv(rendered.image)
+    v, u = np.mgrid[0 : front.height, 0 : front.width]
+    for i in range(layout.n):
+        core = np.hypot(u - rendered.centroid_uv[i, 0], v - rendered.centroid_uv[i, 1]) < 3.0
+        assert abs(np.median(hsv[core][:, 0].astype(float)) - hue) <= 2.0, i
+    # the pipeline's default threshold still takes every marker, each as one blob at its centroid
+    bounds = schema_default("hsv")
+    mask = cv2.inRange(hsv, np.array(bounds["low"]), np.array(bounds["high"]))
+    n, _, stats, centres = cv2.connectedComponentsWithStats(mask, connectivity=8)
+    blobs = centres[1:][stats[1:, cv2.CC_STAT_AREA] >= 6]
+    assert len(blobs) == layout.n
+    nearest = np.linalg.norm(rendered.centroid_uv[:, None] - blobs[None], axis=2).min(1)
+    assert nearest.max() < 0.5
+
+
+def test_uneven_light_ramps_across_the_frame_and_unbalances_the_fills(layout, rig):
+    from vtukit.sim.appearance import light_ramp, session_appearance
+
+    even = session_appearance(layout.colour_bgr, None, 0.0, np.random.default_rng(0))
+    assert even is None  # nothing varies: the renderer's defaults, bit for bit
+    for seed in range(6):
+        rng = np.random.default_rng(seed)
+        lights = session_appearance(layout.colour_bgr, None, 0.6, rng)["lights"]
+        assert abs(lights[1]["intensity"] / lights[2]["intensity"] - 1.0) > 0.2
+        gain = light_ramp(rig["left"], 0.6, rng)
+        assert gain.shape == (480, 640) and gain.dtype == np.float32
+        assert 0.15 - 1e-6 <= np.abs(gain - 1.0).max() <= 0.3 + 1e-6
+        assert abs(gain[239:241, 319:321].mean() - 1.0) < 0.01
+    assert light_ramp(rig["left"], 0.0, np.random.default_rng(0)) is None
+
+
 # ----------------------------------------------------------------------------- chessboards
 
 

@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 from vtukit.core.layout import load_layout
-from vtukit.sim.simulate import rng_for, simulate_take
+from vtukit.sim.simulate import MIN_WRITTEN_PHONE_FRAMES, rng_for, simulate_take
 from vtukit.speech.study import planned_takes, take_spec
 from vtukit.speech.textgrid import read_textgrid
 from vtukit.speech.visemes import load_map
@@ -194,3 +194,70 @@ def test_other_image_formats_are_written(tmp_path):
     first = sorted((tmp_path / "raw/front").glob("*.tif"))[0]
     image = oiio.ImageBuf(str(first))
     assert image.spec().format == oiio.UINT16 and image.spec().nchannels == 3
+
+
+REALISTIC = Path(__file__).resolve().parents[1] / "config" / "presets" / "realistic.yaml"
+
+
+def test_jittered_alignment_moves_boundaries_1_to_2_frames_and_the_truth_stays(
+    tiny_study, tmp_path
+):
+    config, root = tiny_study
+    jittered = tiny_config(alignment_jitter_frames=2.0)
+    simulate_take(
+        jittered, "T01", take_spec(jittered, "w_map_1"), tmp_path / "raw", tmp_path / "truth"
+    )
+    fps = config["fps"]
+    truth = yaml.safe_load((tmp_path / "truth/phones.yaml").read_text())["phones"]
+    written = read_textgrid(tmp_path / "raw/alignment.TextGrid")["phones"]
+    assert [iv.label for iv in written] == [p["phone"] for p in truth]
+    true_bounds = np.array([p["start_s"] for p in truth] + [truth[-1]["end_s"]])
+    bounds = np.array([iv.start for iv in written] + [written[-1].end])
+    offset = (bounds - true_bounds) * fps
+    assert offset[0] == 0 and abs(offset[-1]) < 1e-4  # the take's start and end stay
+    inner = np.abs(offset[1:-1])
+    assert np.all(inner <= 2.0 + 1e-4), offset
+    # 1-2 frames, unless held MIN_WRITTEN_PHONE_FRAMES from a neighbour (a short phone)
+    held = np.isclose(np.diff(bounds) * fps, MIN_WRITTEN_PHONE_FRAMES, atol=1e-4)
+    assert np.all((inner >= 1.0 - 1e-4) | held[:-1] | held[1:]), offset
+    assert (inner >= 1.0 - 1e-4).sum() >= 2
+    assert np.all(np.diff(bounds) * fps >= MIN_WRITTEN_PHONE_FRAMES - 1e-4)
+    # the truth (phone times, motion, pixels) and the frames are those of the run without jitter
+    same = ["phones.yaml", "markers.csv", *(f"pixels_{c}.csv" for c in config["cameras"])]
+    _, mismatch, errors = filecmp.cmpfiles(
+        tmp_path / "truth", root / "truth/T01/takes/w_map_1", same, shallow=False
+    )
+    assert not mismatch and not errors
+    frames = [f"{c}/000020.png" for c in config["cameras"]]
+    _, mismatch, errors = filecmp.cmpfiles(
+        tmp_path / "raw", root / "raw/T01/takes/w_map_1", frames, shallow=False
+    )
+    assert not mismatch and not errors
+
+
+def test_marker_hue_is_drawn_per_participant_within_the_range():
+    from vtukit.sim.simulate import session
+
+    config = tiny_config(marker_hue=[100, 125], lighting={"unevenness": 0.6})
+    hues = {p: session(config, p).marker_hue for p in ("P01", "P02", "P03", "P04")}
+    assert all(100 <= h <= 125 for h in hues.values()) and len(set(hues.values())) == 4
+    assert session(config, "P01").marker_hue == hues["P01"]  # deterministic
+    appearance = session(config, "P01").appearance
+    colour = np.uint8([[np.round(appearance["marker_bgr"])]])
+    assert abs(int(cv2.cvtColor(colour, cv2.COLOR_BGR2HSV)[0, 0, 0]) - hues["P01"]) <= 1
+    assert session(tiny_config(), "P01").appearance is None
+
+
+def test_realistic_preset_is_a_valid_study_of_a_different_rig():
+    from vtukit.core.config import load_config
+    from vtukit.sim.simulate import session
+
+    config = load_config(REALISTIC)
+    sim = config["simulate"]
+    assert sim["rig"]["resolution"] in ([1280, 960], [1920, 1080]) and config["fps"] == 60
+    assert sim["image_format"] == "jpg" and sim["alignment_jitter_frames"] == 2
+    assert sim["marker_hue"] == [100, 125] and sim["lighting"]["unevenness"] > 0
+    assert sim["speaker"] == {"lip_ratio": 0.25, "asymmetry": 0.12, "cupid_bow_mm": 2.0}
+    ses = session(config, "P01")
+    assert 100 <= ses.marker_hue <= 125
+    assert ses.cameras["front"].size == (1280, 960)
