@@ -41,6 +41,7 @@ from vtukit.capture.calibrate import (
 )
 from vtukit.capture.stereo import Intrinsics, stereo_calibrate, stereo_options, write_stereo
 from vtukit.capture.track import track_camera
+from vtukit.capture.tracker import camera_template
 from vtukit.capture.tracks import read_tracks
 from vtukit.core.config import PROJECT_DIR, load_config, resolve, validate_config
 from vtukit.core.layout import load_layout
@@ -196,18 +197,22 @@ def _alone(truth: dict[str, np.ndarray]) -> np.ndarray:
 
 
 def figures_2d(config, participant, takes, calibrations, out: Path, layout) -> dict:
-    errors, found, wanted, swaps = [], 0, 0, 0
+    """Markers that stand alone among those of the camera's template (the tracker looks for
+    no others), pooled over takes; per camera too."""
     truth_root = Path(config["truth_dir"]) / participant / "takes"
-    for take in takes:
-        for camera in config["cameras"]:
+    per_camera = {}
+    for camera in config["cameras"]:
+        template = np.isin(layout.ids, camera_template(layout, camera).ids)
+        errors, found, wanted, swaps = [], 0, 0, 0
+        for take in takes:
             truth = _truth_pixels(truth_root / take / f"pixels_{camera}.csv", layout.n)
             tracks = read_tracks(out / take / camera / "tracks.csv")
             frames = len(truth["uv"])
-            uv = _grid({**tracks, "u": tracks["u"], "v": tracks["v"]}, ("u", "v"), frames, layout.n)
+            uv = _grid(tracks, ("u", "v"), frames, layout.n)
             status = np.full((frames, layout.n), "", dtype=object)
             status[tracks["frame"], tracks["marker"] - 1] = tracks["status"]
             raw = _raw_pixels(uv, calibrations[camera])
-            alone = _alone(truth)
+            alone = _alone(truth) & template
             seen = (status == "seen") & alone
             wanted += int(alone.sum())
             found += int(seen.sum())
@@ -215,12 +220,18 @@ def figures_2d(config, participant, takes, calibrations, out: Path, layout) -> d
             for f, i in zip(*np.nonzero(seen), strict=True):
                 nearest = np.nanargmin(np.linalg.norm(truth["uv"][f] - raw[f, i], axis=1))
                 swaps += int(nearest != i)
-    error = np.concatenate(errors)
+        per_camera[camera] = (np.concatenate(errors), found, wanted, swaps)
+    error = np.concatenate([e for e, *_ in per_camera.values()])
+    found, wanted, swaps = (sum(v[k] for v in per_camera.values()) for k in (1, 2, 3))
     return {
         "rmse_px": float(np.sqrt(np.mean(error**2))),
         "found_pct": 100.0 * found / max(wanted, 1),
         "alone": wanted,
         "swaps": swaps,
+        "cameras": {
+            c: (float(np.sqrt(np.mean(e**2))), 100.0 * f / max(w, 1))
+            for c, (e, f, w, _) in per_camera.items()
+        },
     }
 
 
@@ -310,6 +321,12 @@ def report(results: dict[str, dict]) -> None:
     print("\n" + f"{'':42s}" + "".join(f"{n:>14s}" for n in names) + "   target (realistic)")
     for label, cell, target in rows:
         print(f"{label:42s}" + "".join(f"{cell(results[n]):>14s}" for n in names) + f"   {target}")
+    for name in names:
+        cells = ", ".join(
+            f"{c} {rmse:.3f} px / {found:.2f} %"
+            for c, (rmse, found) in results[name]["2d"]["cameras"].items()
+        )
+        print(f"2D per camera, {name}: {cells}")
 
 
 def main() -> None:
