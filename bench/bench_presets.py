@@ -20,6 +20,10 @@ Figures (targets of issue 10 for the realistic preset in brackets):
 - 3D: lip-relative RMSE per take, marker and axis over its `seen` frames, as % of the truth's
   range of motion; median [<= 2 %] and 90th percentile [<= 5 %] over all marker-axes of all
   takes; % of marker-axis-frames `seen` [>= 90 %] (a per-marker status counts for its 3 axes).
+  Marker-axes whose true range of motion is below MIN_ROM (lip-relative: 2 % of the lip's
+  width, height or depth, e.g. the x of the midline markers, which a jittered rest shape moves
+  by ~0.001) are left out of the % of ROM figures and counted: their % is noise over ~0
+  (thousands of %) and would decide the 90th percentile alone; the unfloored p90 is printed too.
 """
 
 from __future__ import annotations
@@ -56,6 +60,7 @@ PRESETS = {
     "realistic": PROJECT_DIR / "config" / "presets" / "realistic.yaml",
 }
 MODES = ("orthogonal", "triangulate")
+MIN_ROM = 0.02  # lip-relative units
 
 
 def preset_config(name: str, root: Path, participant: str, resolution: str | None) -> dict:
@@ -244,6 +249,7 @@ def figures_3d(config, participant, takes, calibrations, out: Path, layout) -> d
     cameras = config["cameras"]
     stereo = {s: calibrations[f"stereo_{s}"] for s in cameras if s != FRONT}
     percent: dict[str, list] = {m: [] for m in MODES}
+    unfloored: dict[str, list] = {m: [] for m in MODES}
     seen: dict[str, list] = {m: [] for m in MODES}
     for take in takes:
         truth_rel, _ = read_truth(
@@ -267,12 +273,16 @@ def figures_3d(config, participant, takes, calibrations, out: Path, layout) -> d
                 assert np.allclose(
                     pct, rom_rmse_percent(result.relative, result.status, truth_rel), equal_nan=True
                 )
-            percent[mode].append(pct.ravel())
+            unfloored[mode].append(pct.ravel())
+            percent[mode].append(np.where(rom >= MIN_ROM, pct, np.nan).ravel())
             seen[mode].append(counted.ravel())
     return {
         mode: {
             "median_pct": float(np.nanmedian(np.concatenate(percent[mode]))),
             "p90_pct": float(np.nanpercentile(np.concatenate(percent[mode]), 90)),
+            "p90_unfloored": float(np.nanpercentile(np.concatenate(unfloored[mode]), 90)),
+            "marker_axes": int(np.isfinite(np.concatenate(percent[mode])).sum()),
+            "axis_median": np.nanmedian(np.stack(percent[mode]).reshape(-1, 3), axis=0),
             "seen_pct": 100.0 * float(np.concatenate(seen[mode]).mean()),
         }
         for mode in MODES
@@ -301,6 +311,10 @@ def run_preset(name: str, args) -> dict:
     }
 
 
+def _cell(mode: str, key: str, digits: int):
+    return lambda result: f"{result['3d'][mode][key]:.{digits}f}"
+
+
 def report(results: dict[str, dict]) -> None:
     names = list(results)
     rows = [
@@ -312,12 +326,15 @@ def report(results: dict[str, dict]) -> None:
     ]
     for mode in MODES:
         rows += [
-            (f"3D {mode}: median % of ROM", lambda r, m=mode: f"{r['3d'][m]['median_pct']:.2f}",
-             "<= 2"),
-            (f"3D {mode}: p90 % of ROM", lambda r, m=mode: f"{r['3d'][m]['p90_pct']:.2f}", "<= 5"),
-            (f"3D {mode}: marker-axis-frames seen (%)",
-             lambda r, m=mode: f"{r['3d'][m]['seen_pct']:.1f}", ">= 90"),
-        ]  # fmt: skip
+            (f"3D {mode}: {label}", _cell(mode, key, digits), target)
+            for label, key, digits, target in (
+                ("median % of ROM", "median_pct", 2, "<= 2"),
+                ("p90 % of ROM", "p90_pct", 2, "<= 5"),
+                ("p90, ROM floor off", "p90_unfloored", 2, ""),
+                ("marker-axes measured", "marker_axes", 0, ""),
+                ("marker-axis-frames seen (%)", "seen_pct", 1, ">= 90"),
+            )
+        ]
     print("\n" + f"{'':42s}" + "".join(f"{n:>14s}" for n in names) + "   target (realistic)")
     for label, cell, target in rows:
         print(f"{label:42s}" + "".join(f"{cell(results[n]):>14s}" for n in names) + f"   {target}")
@@ -327,6 +344,10 @@ def report(results: dict[str, dict]) -> None:
             for c, (rmse, found) in results[name]["2d"]["cameras"].items()
         )
         print(f"2D per camera, {name}: {cells}")
+    for name in names:
+        for mode in MODES:
+            x, y, z = results[name]["3d"][mode]["axis_median"]
+            print(f"3D {mode} median % of ROM per axis, {name}: x {x:.2f}, y {y:.2f}, z {z:.2f}")
 
 
 def main() -> None:
