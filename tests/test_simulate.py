@@ -261,3 +261,33 @@ def test_realistic_preset_is_a_valid_study_of_a_different_rig():
     ses = session(config, "P01")
     assert 100 <= ses.marker_hue <= 125
     assert ses.cameras["front"].size == (1280, 960)
+
+
+def test_a_take_with_every_realistic_option_keeps_its_truth_exact(tmp_path):
+    from vtukit.sim.simulate import session
+
+    preset = yaml.safe_load(REALISTIC.read_text())["simulate"]
+    options = {k: preset[k] for k in ("marker_hue", "lighting", "speaker", "image_format")}
+    config = tiny_config(**options, alignment_jitter_frames=2.0)
+    for camera, spec in preset["rig"]["cameras"].items():  # tilted cameras, tiny frames
+        config["simulate"]["rig"]["cameras"][camera].update(
+            {k: spec[k] for k in ("azimuth_deg", "elevation_deg", "roll_deg") if k in spec}
+        )
+    spec = take_spec(config, "w_map_1")
+    short = type(spec)(spec.take, spec.text, (("M", "AA1"),), spec.kind)
+    simulate_take(config, "T01", short, tmp_path / "raw", tmp_path / "truth")
+    ses = session(config, "T01")
+    markers = _rows(tmp_path / "truth/markers.csv")
+    xyz = np.array([[float(r[k]) for k in ("x_mm", "y_mm", "z_mm")] for r in markers])
+    np.testing.assert_allclose(xyz[: ses.layout.n], ses.speaker.neutral_mm, atol=1e-6)
+    for name, camera in ses.cameras.items():
+        pixels = _rows(tmp_path / f"truth/pixels_{name}.csv")
+        projected = np.array([[float(r["u_proj"]), float(r["v_proj"])] for r in pixels])
+        np.testing.assert_allclose(projected, camera.project(xyz), atol=1e-4)
+    front = sorted((tmp_path / "raw/front").glob("*.jpg"))
+    assert front and not list((tmp_path / "raw").rglob("*.png"))
+    hsv = cv2.cvtColor(cv2.imread(str(front[0])), cv2.COLOR_BGR2HSV)
+    rows = _rows(tmp_path / "truth/pixels_front.csv")
+    seen = [r for r in rows if r["frame"] == "0" and r["visible"] == "1"]
+    hues = [int(hsv[round(float(r["v"])), round(float(r["u"])), 0]) for r in seen]
+    assert len(hues) == ses.layout.n and abs(np.median(hues) - ses.marker_hue) <= 3
