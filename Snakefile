@@ -14,6 +14,9 @@ if not config:
 validate(config, "schemas/config.schema.yaml")
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/calibrate.smk"
@@ -23,6 +26,8 @@ include: "workflow/rules/qc.smk"
 include: "workflow/rules/reconstruct.smk"
 include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
+include: "workflow/rules/synth.smk"
+include: "workflow/rules/evaluate.smk"
 
 
 rule all:
@@ -33,3 +38,5 @@ rule all:
         track_outputs(),
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
+        synth_targets(config),
+        evaluation_targets(config),
