@@ -19,7 +19,8 @@ Figures (targets of issue 10 for the realistic preset in brackets):
   than its own) [0].
 - 3D: lip-relative RMSE per take, marker and axis over its `seen` frames, as % of the truth's
   range of motion; median [<= 2 %] and 90th percentile [<= 5 %] over all marker-axes of all
-  takes; % of marker-axis-frames `seen` [>= 90 %] (a per-marker status counts for its 3 axes).
+  takes; % of marker-axis-frames `seen` [>= 90 %] (x, y by `status`, z by `z_status` where the
+  reconstruction has one, else by `status` too).
   Marker-axes whose true range of motion is below MIN_ROM (lip-relative: 2 % of the lip's
   width, height or depth, e.g. the x of the midline markers, which a jittered rest shape moves
   by ~0.001) are left out of the % of ROM figures and counted: their % is noise over ~0
@@ -49,6 +50,7 @@ from vtukit.capture.tracker import camera_template
 from vtukit.capture.tracks import read_tracks
 from vtukit.core.config import PROJECT_DIR, load_config, resolve, validate_config
 from vtukit.core.layout import load_layout
+from vtukit.core.lipscale import to_lip_relative
 from vtukit.motion3d.camera_tracks import FRONT
 from vtukit.motion3d.reconstruct import load_take, reconstruct
 from vtukit.sim.simulate import simulate_calibration, simulate_take, write_participant_yaml
@@ -240,9 +242,12 @@ def figures_2d(config, participant, takes, calibrations, out: Path, layout) -> d
     }
 
 
-def _axis_status(status: np.ndarray) -> np.ndarray:
-    """(F, n, 3) status per axis: per-axis already, or a per-marker status for all three."""
-    return status if status.ndim == 3 else np.repeat(status[..., None], 3, axis=-1)
+def _axis_status(result) -> np.ndarray:
+    """(F, n, 3) status per axis: x and y take `status`, z its own `z_status` where the
+    reconstruction has one (per-axis status, issue 10 point 4), else `status` too."""
+    status = np.asarray(result.status)
+    z = getattr(result, "z_status", None)
+    return np.stack([status, status, status if z is None else np.asarray(z)], axis=-1)
 
 
 def figures_3d(config, participant, takes, calibrations, out: Path, layout) -> dict:
@@ -252,14 +257,17 @@ def figures_3d(config, participant, takes, calibrations, out: Path, layout) -> d
     unfloored: dict[str, list] = {m: [] for m in MODES}
     seen: dict[str, list] = {m: [] for m in MODES}
     for take in takes:
-        truth_rel, _ = read_truth(
+        _, truth_mm = read_truth(
             Path(config["truth_dir"]) / participant / "takes" / take / "markers.csv", layout
         )
+        # the truth's units under this tree's lip scale definition (a study simulated before a
+        # change of the definition stays usable)
+        truth_rel = to_lip_relative(truth_mm, layout)
         tracks = {c: out / take / c / "tracks.csv" for c in cameras}
         inputs, rig = load_take(tracks, layout, {c: calibrations[c] for c in cameras}, stereo)
         for mode in MODES:
             result = reconstruct(inputs, layout, mode, rig, take)
-            axis_status = _axis_status(np.asarray(result.status))
+            axis_status = _axis_status(result)
             n = min(len(result.relative), len(truth_rel))
             counted = np.isin(axis_status[:n], ("seen",))
             error = np.where(counted, result.relative[:n] - truth_rel[:n], 0.0)
@@ -268,8 +276,8 @@ def figures_3d(config, participant, takes, calibrations, out: Path, layout) -> d
                 rom = np.nanmax(truth_rel, 0) - np.nanmin(truth_rel, 0)
                 pct = 100.0 * rmse / rom
             pct[(counted.sum(0) == 0) | ~(rom > 0)] = np.nan
-            if axis_status.ndim == 3 and np.asarray(result.status).ndim == 2:
-                # the library's own measure, as a check of the per-axis broadcast above
+            if getattr(result, "z_status", None) is None:
+                # one status for all axes: the library's own measure, as a check of the above
                 assert np.allclose(
                     pct, rom_rmse_percent(result.relative, result.status, truth_rel), equal_nan=True
                 )
