@@ -13,8 +13,9 @@ realistic preset at another size (focal lengths scaled with the width), e.g. 800
 tracker cannot take HD frames.
 
 Figures (targets of issue 10 for the realistic preset in brackets):
-- 2D: centroid RMSE (raw pixels) of the markers that stand alone (visible and touching no other,
-  in the renderer's own terms), against the visible region's centroid [<= 0.30 px]; % of them
+- 2D: centroid RMSE (raw pixels) of the markers that stand alone (visible, their area-equivalent
+  disc 1 px wider touching no other visible one's, as bench_track.py; only the markers of the
+  camera's template), against the visible region's centroid [<= 0.30 px]; % of them
   found (`seen`) [>= 99.5 %]; identity swaps (a `seen` marker nearer another marker's truth
   than its own) [0].
 - 3D: lip-relative RMSE per take, marker and axis over its `seen` frames, as % of the truth's
