@@ -1,5 +1,5 @@
 # The realistic preset: a stand-in for a lab's rig, unlike the one the pipeline was built with
-# (issue 10). 1280x960 at 60 fps, JPEG frames, side cameras 83-85 deg off the front axis and
+# (issue 10). 1280x960 at 60 fps, JPEG frames, side cameras 82-84 deg off the front axis and
 # tilted (elevation and roll), marker hue drawn per participant from 100-125 (OpenCV H) under
 # uneven light, phone boundaries of the written alignment 1-2 frames off the motion, and
 # speakers whose lips depart from the layout's proportions far more than by a scale.
@@ -34,7 +34,7 @@ simulate:
   rig:
     resolution: [1280, 960]
     cameras:
-      front: {azimuth_deg: 0, elevation_deg: 3, focal_px: 2500}
+      front: {azimuth_deg: 0, focal_px: 2500}
       left: {azimuth_deg: -84, elevation_deg: 8, roll_deg: 3, focal_px: 2450}
       right: {azimuth_deg: 82, elevation_deg: -6, roll_deg: -2.5, focal_px: 2450}
 calibration:
