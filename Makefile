@@ -3,6 +3,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+EXTRAS := $(VENV)/.installed-extras
 CORES ?= 2
 
 .PHONY: demo report test test-slurm lint format clean dryrun
@@ -13,6 +14,11 @@ $(STAMP): requirements.txt requirements-dev.txt requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements.txt -r requirements-dev.txt -c requirements.lock
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $(STAMP)
+
+# The optional exports (vtu blender, vtu usd): the tests need them, the demo does not.
+$(EXTRAS): $(STAMP) requirements-extras.txt
+	$(BIN)/python -m pip install --quiet --no-deps -r requirements-extras.txt
+	touch $(EXTRAS)
 
 demo: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml
@@ -26,7 +32,7 @@ report: $(STAMP)
 dryrun: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml -n
 
-test: $(STAMP)
+test: $(STAMP) $(EXTRAS)
 	tests/install_test_tools.sh
 	PATH=$(CURDIR)/$(BIN):$$PATH $(BIN)/python -m pytest -n $(CORES) --dist loadgroup -q
 

@@ -245,6 +245,9 @@ def build_parser() -> argparse.ArgumentParser:
     from vtukit.speech.align import add_cli as add_align_cli
 
     add_align_cli(sub)
+    from vtukit.exports.export import add_cli as add_export_cli
+
+    add_export_cli(sub)
     return parser
 
 

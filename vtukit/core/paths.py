@@ -22,6 +22,7 @@ SPEAKER_BANK = RESULTS + "/{participant}/bank.xml"
 MERGED_BANK = RESULTS + "/bank/merged.xml"
 LOSO_BANK = RESULTS + "/bank/loso/{participant}.xml"
 SYNTH_DIR = RESULTS + "/synth/{bank}"  # <method>/<word>.xml below it
+EXPORTS_DIR = RESULTS + "/exports/{bank}"  # <method>/<word>.{blend,glb,usda,py} below it
 REPORTS = RESULTS + "/reports"
 ACCURACY_CSV = REPORTS + "/accuracy.csv"
 ACCURACY_JSON = REPORTS + "/accuracy.json"

@@ -1,0 +1,366 @@
+"""Rig exports: the keys (thesis 4.3.2 equations, missing frames), the Maya script run against a
+stand-in for maya.cmds, USD read back with pxr, Blender keyed headless and read back."""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib.util
+import json
+import struct
+import sys
+import types
+
+import numpy as np
+import pytest
+
+from vtukit.cli import main
+from vtukit.core.config import PROJECT_DIR
+from vtukit.core.motionxml import read_motion
+from vtukit.exports.keys import ExportError, load_keys, load_names, motion_keys
+from vtukit.exports.maya import maya_script, time_unit
+from vtukit.synth.frontend import from_text, map_for_bank
+from vtukit.synth.rig import load_rig, to_absolute
+from vtukit.synth.synthesize import Synthesis, apply_rig, load_chain, synthesize, write_synthesis
+
+DEMO_BANK = PROJECT_DIR / "tests/data/synth/P01_map_wash.xml"
+RIG = PROJECT_DIR / "config/rigs/layout_cm.yaml"
+GAP = (slice(5, 9), 2)  # frames 5-8 of the third marker made missing
+TOLERANCE = 1e-6
+
+needs_usd = pytest.mark.skipif(
+    importlib.util.find_spec("pxr") is None,
+    reason="usd-core not installed (pip install --no-deps -r requirements-extras.txt)",
+)
+needs_bpy = pytest.mark.skipif(
+    importlib.util.find_spec("bpy") is None,
+    reason="bpy not installed (pip install --no-deps -r requirements-extras.txt)",
+)
+
+
+def with_gap(synth: Synthesis) -> Synthesis:
+    motion = synth.motion
+    frames, status = motion.frames.copy(), motion.status.copy()
+    frames[GAP], status[GAP] = np.nan, "missing"
+    return Synthesis(dataclasses.replace(motion, frames=frames, status=status), synth.provenance)
+
+
+@pytest.fixture(scope="module")
+def word(tmp_path_factory):
+    """The demo bank's "map" (lip-relative, one marker lost everywhere) with a 4-frame gap."""
+    folder = tmp_path_factory.mktemp("exports")
+    chain = load_chain([DEMO_BANK])
+    synth = with_gap(synthesize(from_text("map", map_for_bank("thesis20", None, "t"), None), chain))
+    write_synthesis(folder / "map.xml", synth)
+    write_synthesis(folder / "map_rig.xml", apply_rig(synth, load_rig(RIG)))
+    return folder, read_motion(folder / "map.xml")  # as written: 6 decimals
+
+
+def expected(motion) -> np.ndarray:
+    return to_absolute(motion.frames, motion.ids, load_rig(RIG))
+
+
+# ---------------------------------------------------------------- keys
+
+
+def test_keys_follow_the_thesis_equations_and_skip_missing_frames(word):
+    folder, motion = word
+    keys = load_keys(folder / "map.xml", RIG)
+    absolute = expected(motion)
+    assert keys.fps == 30 and (keys.first, keys.last) == (1, len(motion.frames))
+    assert keys.units == "rig:layout-cm"
+    for j, track in enumerate(keys.tracks):
+        present = np.flatnonzero(motion.status[:, j] != "missing")
+        assert track.name == f"marker_{motion.ids[j]:02d}"
+        assert np.array_equal(track.frames, present + 1)
+        assert np.allclose(track.values, absolute[present, j], atol=1e-12)
+    assert not set(range(6, 10)) & set(keys.tracks[2].frames)
+    assert [len(t.frames) for t in keys.tracks].count(0) == 1  # marker 11: no pose in the bank
+
+
+def test_a_file_in_rig_units_is_keyed_as_it_is(word):
+    folder, motion = word
+    keys = load_keys(folder / "map_rig.xml")
+    reference = load_keys(folder / "map.xml", RIG)
+    for track, ref in zip(keys.tracks, reference.tracks, strict=True):
+        assert np.array_equal(track.frames, ref.frames)
+        # both XMLs round to 6 decimals, the lip-relative one before x lip size (<= 5)
+        assert np.abs(track.values - ref.values).max(initial=0) <= 0.5e-6 * 6 + 1e-12
+    with pytest.raises(ExportError, match="already in rig:layout-cm units"):
+        load_keys(folder / "map_rig.xml", RIG)
+
+
+def test_lip_relative_input_needs_a_rig(word):
+    folder, _ = word
+    with pytest.raises(ExportError, match=r"map.xml: units 'lip-relative' .* give --rig"):
+        load_keys(folder / "map.xml")
+
+
+def test_name_map(tmp_path, word):
+    _, motion = word
+    path = tmp_path / "names.yaml"
+    path.write_text("".join(f"{i}: ctrl_{i}\n" for i in motion.ids))
+    names = load_names(path, motion.ids)
+    keys = motion_keys(motion, "x", load_rig(RIG), names)
+    assert [t.name for t in keys.tracks] == [f"ctrl_{i}" for i in motion.ids]
+    path.write_text("1: ctrl_1\n")
+    with pytest.raises(ExportError, match=r"names.yaml: no controller name for marker\(s\) \[2,"):
+        load_names(path, motion.ids)
+    path.write_text("".join(f"{i}: 'bad name'\n" for i in motion.ids))
+    with pytest.raises(ExportError, match="names.yaml: 1: 'bad name' must match"):
+        load_names(path, motion.ids)
+
+
+# ---------------------------------------------------------------- Maya
+
+
+class FakeCmds:
+    """Records the maya.cmds calls the generated script makes."""
+
+    def __init__(self, existing=()):
+        self.existing = set(existing)
+        self.keys: dict[tuple[str, str], list[tuple[int, float]]] = {}
+        self.calls: list[tuple] = []
+
+    def objExists(self, name):  # noqa: N802 - Maya's name
+        return name in self.existing
+
+    def spaceLocator(self, name):  # noqa: N802
+        self.existing.add(name)
+        self.calls.append(("spaceLocator", name))
+
+    def currentUnit(self, time):  # noqa: N802
+        self.calls.append(("currentUnit", time))
+
+    def playbackOptions(self, **options):  # noqa: N802
+        self.calls.append(("playbackOptions", options))
+
+    def setKeyframe(self, name, attribute, time, value, inTangentType, outTangentType):  # noqa: N802, N803
+        assert name in self.existing and (inTangentType, outTangentType) == ("linear", "linear")
+        self.keys.setdefault((name, attribute), []).append((time, value))
+
+
+def run_maya_script(text: str, cmds: FakeCmds, monkeypatch) -> None:
+    maya = types.ModuleType("maya")
+    maya.cmds = cmds
+    monkeypatch.setitem(sys.modules, "maya", maya)
+    monkeypatch.setitem(sys.modules, "maya.cmds", cmds)
+    exec(compile(text, "keys.py", "exec"), {"__name__": "__main__"})
+
+
+def test_maya_script_keys_every_present_frame(word, tmp_path, monkeypatch):
+    folder, motion = word
+    out = tmp_path / "keys.py"
+    assert main(["maya", str(folder / "map.xml"), "--rig", str(RIG), "--out", str(out)]) == 0
+    text = out.read_text()
+    assert "NOT RUN INSIDE MAYA" in text.split('"""')[1]
+    cmds = FakeCmds(existing={"marker_01"})
+    run_maya_script(text, cmds, monkeypatch)
+    absolute = expected(motion)
+    last = len(motion.frames)
+    assert ("currentUnit", "ntsc") in cmds.calls  # 30 fps
+    assert ("playbackOptions", {"minTime": 1, "maxTime": last, "animationStartTime": 1,
+                                "animationEndTime": last}) in cmds.calls  # fmt: skip
+    assert sum(c[0] == "spaceLocator" for c in cmds.calls) == len(motion.ids) - 1
+    for j, marker in enumerate(motion.ids):
+        present = np.flatnonzero(motion.status[:, j] != "missing")
+        for axis, attribute in enumerate(("translateX", "translateY", "translateZ")):
+            got = cmds.keys.get((f"marker_{marker:02d}", attribute), [])
+            assert [f for f, _ in got] == list(present + 1)
+            assert np.allclose([v for _, v in got], absolute[present, j, axis], atol=1e-12)
+    assert main(["maya", str(folder / "map.xml"), "--rig", str(RIG), "--out", str(out)]) == 0
+    assert out.read_text() == text  # deterministic
+
+
+def test_maya_time_units():
+    assert [time_unit(f) for f in (24, 25, 30, 60, 120, 29.97)] == [
+        "film", "pal", "ntsc", "ntscf", "120fps", "29.97fps"
+    ]  # fmt: skip
+
+
+def test_maya_refuses_missing_controllers_when_asked(word, monkeypatch):
+    folder, _ = word
+    text = maya_script(load_keys(folder / "map.xml", RIG))
+    text = text.replace("CREATE_MISSING = True", "CREATE_MISSING = False")
+    with pytest.raises(RuntimeError, match="controllers not in the scene: marker_01"):
+        run_maya_script(text, FakeCmds(), monkeypatch)
+
+
+# ---------------------------------------------------------------- USD
+
+
+@needs_usd
+def test_usd_samples_read_back_with_pxr(word, tmp_path):
+    from pxr import Usd, UsdGeom
+
+    folder, motion = word
+    out = tmp_path / "map.usda"
+    assert main(["usd", str(folder / "map.xml"), "--rig", str(RIG), "--out", str(out)]) == 0
+    stage = Usd.Stage.Open(str(out))
+    last = len(motion.frames)
+    assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (1, last)
+    assert stage.GetTimeCodesPerSecond() == 30 and UsdGeom.GetStageUpAxis(stage) == "Y"
+    assert stage.GetDefaultPrim().GetPath() == "/Rig"
+    absolute = expected(motion)
+    for j, marker in enumerate(motion.ids):
+        present = np.flatnonzero(motion.status[:, j] != "missing")
+        prim = stage.GetPrimAtPath(f"/Rig/marker_{marker:02d}")
+        assert prim.GetAttribute("vtu:marker").Get() == marker
+        translate = UsdGeom.Xformable(prim).GetOrderedXformOps()[0].GetAttr()
+        assert translate.GetTimeSamples() == [float(f) for f in present + 1]
+        values = np.array([translate.Get(float(f)) for f in present + 1]).reshape(-1, 3)
+        assert np.allclose(values, absolute[present, j], atol=1e-12)
+    points = UsdGeom.Points(stage.GetPrimAtPath("/Rig/markers"))
+    for f in (1, 7, last):
+        present = motion.status[f - 1] != "missing"
+        ids = list(points.GetIdsAttr().Get(f))
+        assert ids == [m for m, p in zip(motion.ids, present, strict=True) if p]
+        xyz = np.array(points.GetPointsAttr().Get(f))
+        assert np.allclose(xyz, absolute[f - 1, present], atol=TOLERANCE)  # float32 points
+    text = out.read_text()
+    assert main(["usd", str(folder / "map.xml"), "--rig", str(RIG), "--out", str(out)]) == 0
+    assert out.read_text() == text  # deterministic
+
+
+# ---------------------------------------------------------------- Blender
+
+
+def read_glb(path) -> tuple[dict, bytes]:
+    data = path.read_bytes()
+    magic, _, _ = struct.unpack_from("<4sII", data, 0)
+    assert magic == b"glTF"
+    length, _ = struct.unpack_from("<I4s", data, 12)
+    doc = json.loads(data[20 : 20 + length])
+    start = 20 + length
+    size, _ = struct.unpack_from("<I4s", data, start)
+    return doc, data[start + 8 : start + 8 + size]
+
+
+def glb_array(doc: dict, blob: bytes, index: int) -> np.ndarray:
+    accessor = doc["accessors"][index]
+    view = doc["bufferViews"][accessor["bufferView"]]
+    width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[accessor["type"]]
+    offset = view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
+    values = np.frombuffer(blob, "<f4", accessor["count"] * width, offset)
+    return values.reshape(accessor["count"], width)
+
+
+def blender_export(folder, tmp_path, *extra):
+    out = tmp_path / "map.blend"
+    argv = ["blender", str(folder / "map.xml"), "--rig", str(RIG), "--out", str(out), *extra]
+    assert main(argv) == 0
+    return out, out.with_suffix(".glb")
+
+
+def assert_scene(bpy, motion) -> None:
+    scene = bpy.context.scene
+    assert scene.render.fps / scene.render.fps_base == 30
+    assert (scene.frame_start, scene.frame_end) == (1, len(motion.frames))
+
+
+@needs_bpy
+def test_blender_armature_keys_read_back(word, tmp_path):
+    import bpy
+
+    from vtukit.exports.blender import blender_axes, location_curves
+
+    folder, motion = word
+    blend, glb = blender_export(folder, tmp_path)
+    bpy.ops.wm.open_mainfile(filepath=str(blend))
+    assert_scene(bpy, motion)
+    rig = bpy.data.objects["mouth_rig"]
+    absolute = expected(motion)
+    for j, marker in enumerate(motion.ids):
+        name = f"marker_{marker:02d}"
+        present = np.flatnonzero(motion.status[:, j] != "missing")
+        curves = location_curves(rig, f'pose.bones["{name}"].')
+        if not len(present):
+            assert not curves
+            continue
+        head = np.array(rig.data.bones[name].head_local)
+        for axis in range(3):
+            points = np.array([p.co[:] for p in curves[axis].keyframe_points])
+            assert np.array_equal(points[:, 0], present + 1)  # no key on missing frames
+            target = blender_axes(absolute[present, j])[:, axis] - head[axis]
+            assert np.abs(points[:, 1] - target).max() < TOLERANCE
+    scene = bpy.context.scene
+    scene.frame_set(7)  # the posed bone heads land on the rig positions
+    heads = {b.name: np.array(b.head) for b in rig.pose.bones}
+    for j, marker in enumerate(motion.ids):
+        if motion.status[6, j] != "missing":
+            want = blender_axes(absolute[6, j][None])[0]
+            assert np.abs(heads[f"marker_{marker:02d}"] - want).max() < TOLERANCE
+    doc, _ = read_glb(glb)
+    (animation,) = doc["animations"]
+    counts = {
+        doc["nodes"][c["target"]["node"]]["name"]: doc["accessors"][sampler["input"]]["count"]
+        for c in animation["channels"]
+        if c["target"]["path"] == "translation"
+        for sampler in [animation["samplers"][c["sampler"]]]
+    }
+    assert len(counts) == len(motion.ids)  # every bone is a glTF joint node
+    keyed = {
+        f"marker_{m:02d}"
+        for j, m in enumerate(motion.ids)
+        if (motion.status[:, j] != "missing").any()
+    }
+    assert {n for n, c in counts.items() if c == len(motion.frames)} == keyed  # one per frame
+    assert {counts[n] for n in set(counts) - keyed} == {2}  # the exporter's constant channel
+
+
+@needs_bpy
+def test_blender_empties_and_gltf_positions(word, tmp_path):
+    import bpy
+
+    from vtukit.exports.blender import blender_axes, location_curves
+
+    folder, motion = word
+    blend, glb = blender_export(folder, tmp_path, "--empties")
+    bpy.ops.wm.open_mainfile(filepath=str(blend))
+    assert_scene(bpy, motion)
+    absolute = expected(motion)
+    keyed = [j for j in range(len(motion.ids)) if (motion.status[:, j] != "missing").any()]
+    for j in keyed:
+        present = np.flatnonzero(motion.status[:, j] != "missing")
+        curves = location_curves(bpy.data.objects[f"marker_{motion.ids[j]:02d}"])
+        for axis in range(3):
+            points = np.array([p.co[:] for p in curves[axis].keyframe_points])
+            assert np.array_equal(points[:, 0], present + 1)
+            assert np.abs(points[:, 1] - blender_axes(absolute[present, j])[:, axis]).max() < 1e-6
+    doc, blob = read_glb(glb)
+    channels = [(a, c) for a in doc["animations"] for c in a["channels"]]
+    nodes = {doc["nodes"][c["target"]["node"]]["name"]: (a, c) for a, c in channels}
+    assert sorted(nodes) == [f"marker_{motion.ids[j]:02d}" for j in keyed]
+    for j in keyed:
+        animation, channel = nodes[f"marker_{motion.ids[j]:02d}"]
+        sampler = animation["samplers"][channel["sampler"]]
+        times = glb_array(doc, blob, sampler["input"])[:, 0]
+        values = glb_array(doc, blob, sampler["output"])
+        assert len(times) == len(motion.frames)
+        assert np.allclose(times * 30, np.arange(1, len(motion.frames) + 1), atol=1e-4)
+        present = motion.status[:, j] != "missing"  # glTF is Y up: the rig's own axes again
+        assert np.abs(values[present] - absolute[present, j]).max() < 1e-5  # float32
+
+
+@needs_bpy
+def test_blender_keys_an_existing_rig_by_name(word, tmp_path):
+    import bpy
+
+    from vtukit.exports.blender import location_curves
+
+    folder, motion = word
+    base, _ = blender_export(folder, tmp_path, "--empties", "--no-gltf")
+    names = tmp_path / "names.yaml"
+    names.write_text("".join(f"{i}: marker_{i:02d}\n" for i in motion.ids))
+    out = tmp_path / "rekeyed.blend"
+    argv = ["blender", str(folder / "map_rig.xml"), "--base", str(base), "--empties",
+            "--names", str(names), "--out", str(out), "--no-gltf"]  # fmt: skip
+    assert main(argv) == 0
+    bpy.ops.wm.open_mainfile(filepath=str(out))
+    assert len(bpy.data.objects) == len(motion.ids)  # the rig's own controllers, none added
+    curves = location_curves(bpy.data.objects["marker_03"])
+    assert [p.co[0] for p in curves[0].keyframe_points] == [
+        f + 1.0 for f in range(len(motion.frames)) if f not in range(5, 9)
+    ]
+    names.write_text("".join(f"{i}: ctrl_{i}\n" for i in motion.ids))
+    argv[argv.index(str(base))] = str(out)
+    assert main(argv) == 2  # clear error: the base has no such controller

@@ -1,0 +1,1 @@
+"""Rig exports: motion / synthesis XML -> Blender (.blend + glTF), a Maya script, USD."""

@@ -1,0 +1,122 @@
+"""The export stage and its commands: `vtu blender`, `vtu maya`, `vtu usd`, rule export.
+
+Workflow (opt-in: config `export: [blender, usd, maya]`, default none): every synthesized word of
+the merged bank (results/synth/merged/<method>/<word>.xml) keyed onto the rig `export_rig`, under
+results/exports/merged/<method>/<word>.{blend,glb,usda,py}.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from vtukit.core import paths
+from vtukit.exports.blender import ARMATURE  # bpy itself is imported only when keying
+from vtukit.exports.keys import ExportError, Keys, load_keys
+from vtukit.synth.synthesize import synth_outputs
+
+FORMATS = ("blender", "usd", "maya")
+SUFFIXES = {"blender": (".blend", ".glb"), "usd": (".usda",), "maya": (".py",)}
+EXPORT_BANK = "merged"
+
+
+def export_outputs(config: dict, fmt: str, folder: str) -> list[str]:
+    """What rule export_<fmt> writes below `folder` (results/exports/<bank>)."""
+    synth_dir = paths.SYNTH_DIR.format(bank=EXPORT_BANK)
+    return [
+        str(Path(folder) / Path(xml).relative_to(synth_dir).with_suffix(suffix))
+        for xml in synth_outputs(config, synth_dir)
+        for suffix in SUFFIXES[fmt]
+    ]
+
+
+def export_targets(config: dict) -> list[str]:
+    folder = paths.EXPORTS_DIR.format(bank=EXPORT_BANK)
+    return [path for fmt in config["export"] for path in export_outputs(config, fmt, folder)]
+
+
+def write_export(fmt: str, keys: Keys, out: str | Path, **options) -> list[str]:
+    """Write one export; returns the files written."""
+    out = Path(out)
+    if fmt == "blender":
+        from vtukit.exports.blender import write_blender
+
+        gltf = options.pop("gltf", out.with_suffix(".glb"))
+        write_blender(out, keys, gltf, **options)
+        return [str(out)] + ([str(gltf)] if gltf else [])
+    if fmt == "usd":
+        from vtukit.exports.usd import write_usd
+
+        write_usd(out, keys)
+    elif fmt == "maya":
+        from vtukit.exports.maya import write_maya
+
+        write_maya(out, keys)
+    else:
+        raise ExportError(f"export format {fmt!r} is not one of {FORMATS}")
+    return [str(out)]
+
+
+def run_stage(config: dict, fmt: str, inputs: list[str], outputs: list[str]) -> None:
+    """Rule export_<fmt>: each synthesized XML -> its export(s), on the config's rig."""
+    per_input = len(SUFFIXES[fmt])
+    for k, xml in enumerate(inputs):
+        keys = load_keys(xml, config["export_rig"])
+        write_export(fmt, keys, outputs[k * per_input])
+
+
+# ---------------------------------------------------------------- the CLI
+
+
+def _summary(keys: Keys, written: list[str]) -> str:
+    keyed = sum(len(t.frames) for t in keys.tracks)
+    total = len(keys.tracks) * keys.frame_count
+    return (
+        f"{' + '.join(written)}: {len(keys.tracks)} controllers, frames {keys.first}-{keys.last} "
+        f"at {keys.fps:g} fps, {keyed} of {total} controller-frames keyed ({keys.units})"
+    )
+
+
+def _run(fmt: str):
+    def run(args) -> int:
+        keys = load_keys(args.file, args.rig, args.names)
+        options = {}
+        if fmt == "blender":
+            options = {
+                "gltf": None if args.no_gltf else (args.gltf or args.out.with_suffix(".glb")),
+                "controllers": "empties" if args.empties else "armature",
+                "armature": args.armature, "base": args.base, "up": args.up,
+            }  # fmt: skip
+        print(_summary(keys, write_export(fmt, keys, args.out, **options)))
+        return 0
+
+    return run
+
+
+def add_cli(subparsers) -> None:
+    """Register `vtu blender`, `vtu maya`, `vtu usd`."""
+    helps = {
+        "blender": "motion/synthesis XML -> a keyed Blender rig (.blend) and glTF (.glb)",
+        "maya": "motion/synthesis XML -> a maya.cmds script keying named controllers",
+        "usd": "motion/synthesis XML -> USD: time-sampled points and one Xform per controller",
+    }
+    outs = {"blender": "word.blend", "maya": "keys.py", "usd": "word.usda"}
+    for fmt in FORMATS:
+        cmd = subparsers.add_parser(fmt, help=helps[fmt])
+        cmd.add_argument("file", type=Path, help="motion or synthesis XML")
+        cmd.add_argument("--out", type=Path, required=True, help=f"output, e.g. {outs[fmt]}")
+        cmd.add_argument("--rig", type=Path, help="rig YAML (for lip-relative input)")
+        cmd.add_argument("--names", type=Path, help="YAML marker id -> controller name")
+        if fmt == "blender":
+            _blender_options(cmd)
+        cmd.set_defaults(func=_run(fmt))
+
+
+def _blender_options(cmd) -> None:
+    cmd.add_argument("--armature", default=ARMATURE, help="armature object name")
+    cmd.add_argument("--empties", action="store_true", help="one empty per marker, no armature")
+    cmd.add_argument("--base", type=Path, help="an existing .blend whose controllers to key")
+    cmd.add_argument("--gltf", type=Path, help="glTF output (default: --out with .glb)")
+    cmd.add_argument("--no-gltf", action="store_true", help="write no glTF")
+    cmd.add_argument(
+        "--up", choices=("y", "z"), default="y", help="the rig file's up axis (default y)"
+    )
