@@ -26,6 +26,7 @@ include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
 include: "workflow/rules/synth.smk"
 include: "workflow/rules/evaluate.smk"
+include: "workflow/rules/export.smk"
 
 
 # The report's front page: the evaluation's overview (intro + summary table) once it exists.
@@ -42,3 +43,4 @@ rule all:
         bank_targets(config),
         synth_targets(config),
         evaluation_targets(config),
+        export_targets(config),

@@ -360,6 +360,19 @@ properties:
           - {type: "null"}
           - {$ref: "#/$defs/path"}
         default: null
+  export:
+    description: >-
+      rig exports of the merged bank's synthesized words (vtukit/exports, rules export_*):
+      blender (.blend + .glb, needs bpy), usd (.usda, needs usd-core), maya (a maya.cmds
+      script); empty = none (the base install has neither bpy nor usd-core)
+    type: array
+    items: {enum: [blender, usd, maya]}
+    uniqueItems: true
+    default: []
+  export_rig:
+    description: the rig YAML the exports key (vtukit/synth/rig.py)
+    $ref: "#/$defs/path"
+    default: config/rigs/layout_cm.yaml
   evaluate:
     description: synthesis against direct recordings (vtukit/evaluate, rules evaluate and plots)
     type: object

@@ -6,21 +6,34 @@ from __future__ import annotations
 import dataclasses
 import importlib.util
 import json
+import shutil
 import struct
 import sys
 import types
 
 import numpy as np
 import pytest
+import yaml
 
 from vtukit.cli import main
-from vtukit.core.config import PROJECT_DIR
+from vtukit.core.config import PROJECT_DIR, load_config
 from vtukit.core.motionxml import read_motion
+from vtukit.exports.export import export_targets
 from vtukit.exports.keys import ExportError, load_keys, load_names, motion_keys
 from vtukit.exports.maya import maya_script, time_unit
 from vtukit.synth.frontend import from_text, map_for_bank
 from vtukit.synth.rig import load_rig, to_absolute
-from vtukit.synth.synthesize import Synthesis, apply_rig, load_chain, synthesize, write_synthesis
+from vtukit.synth.synthesize import (
+    Synthesis,
+    apply_rig,
+    load_chain,
+    synth_words,
+    synthesize,
+    word_slug,
+    write_synthesis,
+)
+
+from .workflow_runs import snakemake
 
 DEMO_BANK = PROJECT_DIR / "tests/data/synth/P01_map_wash.xml"
 RIG = PROJECT_DIR / "config/rigs/layout_cm.yaml"
@@ -364,3 +377,49 @@ def test_blender_keys_an_existing_rig_by_name(word, tmp_path):
     names.write_text("".join(f"{i}: ctrl_{i}\n" for i in motion.ids))
     argv[argv.index(str(base))] = str(out)
     assert main(argv) == 2  # clear error: the base has no such controller
+
+
+# ---------------------------------------------------------------- workflow
+
+
+def test_exports_are_opt_in():
+    config = load_config(PROJECT_DIR / "config/config.yaml")
+    assert config["export"] == [] and export_targets(config) == []
+    config["export"] = ["maya", "usd"]
+    words = [word_slug(w) for w in synth_words(config)]
+    assert sorted(export_targets(config)) == sorted(
+        f"results/exports/merged/{m}/{w}.{ext}"
+        for m in config["synth"]["methods"] for w in words for ext in ("py", "usda")
+    )  # fmt: skip
+
+
+@needs_bpy
+@needs_usd
+@pytest.mark.workflow
+@pytest.mark.xdist_group("workflow")
+def test_workflow_exports_the_merged_banks_words(tmp_path):
+    """Rules export_*: the merged bank's synthesized words on the config's rig (the demo's
+    P01 bank stands in for results/bank/merged.xml; only synthesis and exports run)."""
+    (tmp_path / "results/bank").mkdir(parents=True)
+    shutil.copy(DEMO_BANK, tmp_path / "results/bank/merged.xml")
+    config = yaml.safe_load((PROJECT_DIR / "config/config.yaml").read_text())
+    config["synth"] = {"words": ["map"], "methods": ["vtu", "linear"]}
+    config["export"] = ["blender", "usd", "maya"]
+    config["export_rig"] = str(RIG)
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    targets = export_targets(load_config(tmp_path / "config.yaml"))
+    assert len(targets) == 2 * 4  # methods x (.blend .glb .usda .py)
+    rules = ["--allowed-rules", "synth", "export_blender", "export_usd", "export_maya"]
+    snakemake(tmp_path, "--cores", "2", *rules, "--", *targets)
+    for method in ("vtu", "linear"):
+        for word in ("map",):
+            xml = f"results/synth/merged/{method}/{word}.xml"  # as the rule names it
+            keys = dataclasses.replace(load_keys(tmp_path / xml, RIG), source=xml)
+            text = (tmp_path / f"results/exports/merged/{method}/{word}.py").read_text()
+            assert text == maya_script(keys)
+            usda = tmp_path / f"results/exports/merged/{method}/{word}.usda"
+            assert f"endTimeCode = {keys.last}" in usda.read_text()
+            doc, _ = read_glb(usda.with_suffix(".glb"))
+            assert doc["animations"] and (usda.with_suffix(".blend")).stat().st_size > 0
+    rerun = snakemake(tmp_path, "--cores", "1", "-n", *rules, "--", *targets)
+    assert "Nothing to be done" in rerun.stdout + rerun.stderr

@@ -19,9 +19,10 @@ SUFFIXES = {"blender": (".blend", ".glb"), "usd": (".usda",), "maya": (".py",)}
 EXPORT_BANK = "merged"
 
 
-def export_outputs(config: dict, fmt: str, folder: str) -> list[str]:
-    """What rule export_<fmt> writes below `folder` (results/exports/<bank>)."""
+def export_outputs(config: dict, fmt: str) -> list[str]:
+    """What rule export_<fmt> writes: one file (Blender: two) per synthesized word."""
     synth_dir = paths.SYNTH_DIR.format(bank=EXPORT_BANK)
+    folder = paths.EXPORTS_DIR.format(bank=EXPORT_BANK)
     return [
         str(Path(folder) / Path(xml).relative_to(synth_dir).with_suffix(suffix))
         for xml in synth_outputs(config, synth_dir)
@@ -30,8 +31,8 @@ def export_outputs(config: dict, fmt: str, folder: str) -> list[str]:
 
 
 def export_targets(config: dict) -> list[str]:
-    folder = paths.EXPORTS_DIR.format(bank=EXPORT_BANK)
-    return [path for fmt in config["export"] for path in export_outputs(config, fmt, folder)]
+    """Every file the export rules write (for rule all); none unless config `export` asks."""
+    return [path for fmt in config["export"] for path in export_outputs(config, fmt)]
 
 
 def write_export(fmt: str, keys: Keys, out: str | Path, **options) -> list[str]:
@@ -56,12 +57,11 @@ def write_export(fmt: str, keys: Keys, out: str | Path, **options) -> list[str]:
     return [str(out)]
 
 
-def run_stage(config: dict, fmt: str, inputs: list[str], outputs: list[str]) -> None:
-    """Rule export_<fmt>: each synthesized XML -> its export(s), on the config's rig."""
-    per_input = len(SUFFIXES[fmt])
-    for k, xml in enumerate(inputs):
-        keys = load_keys(xml, config["export_rig"])
-        write_export(fmt, keys, outputs[k * per_input])
+def run_stage(config: dict, fmt: str, xml: str | Path, out: str | Path) -> Keys:
+    """Rule export_<fmt>: one synthesized XML keyed on the config's rig."""
+    keys = load_keys(xml, config["export_rig"])
+    write_export(fmt, keys, out)
+    return keys
 
 
 # ---------------------------------------------------------------- the CLI
