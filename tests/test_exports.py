@@ -38,6 +38,7 @@ from .workflow_runs import snakemake
 DEMO_BANK = PROJECT_DIR / "tests/data/synth/P01_map_wash.xml"
 RIG = PROJECT_DIR / "config/rigs/layout_cm.yaml"
 GAP = (slice(5, 9), 2)  # frames 5-8 of the third marker made missing
+OTHER_GAP = (slice(10, 13), 4)  # frames 10-12 of the fifth
 TOLERANCE = 1e-6
 
 needs_usd = pytest.mark.skipif(
@@ -50,10 +51,10 @@ needs_bpy = pytest.mark.skipif(
 )
 
 
-def with_gap(synth: Synthesis) -> Synthesis:
+def with_gap(synth: Synthesis, gap=GAP) -> Synthesis:
     motion = synth.motion
     frames, status = motion.frames.copy(), motion.status.copy()
-    frames[GAP], status[GAP] = np.nan, "missing"
+    frames[gap], status[gap] = np.nan, "missing"
     return Synthesis(dataclasses.replace(motion, frames=frames, status=status), synth.provenance)
 
 
@@ -62,9 +63,12 @@ def word(tmp_path_factory):
     """The demo bank's "map" (lip-relative, one marker lost everywhere) with a 4-frame gap."""
     folder = tmp_path_factory.mktemp("exports")
     chain = load_chain([DEMO_BANK])
-    synth = with_gap(synthesize(from_text("map", map_for_bank("thesis20", None, "t"), None), chain))
+    plain = synthesize(from_text("map", map_for_bank("thesis20", None, "t"), None), chain)
+    synth = with_gap(plain)
     write_synthesis(folder / "map.xml", synth)
     write_synthesis(folder / "map_rig.xml", apply_rig(synth, load_rig(RIG)))
+    other = with_gap(plain, OTHER_GAP)
+    write_synthesis(folder / "other_gap_rig.xml", apply_rig(other, load_rig(RIG)))
     return folder, read_motion(folder / "map.xml")  # as written: 6 decimals
 
 
@@ -356,27 +360,38 @@ def test_blender_empties_and_gltf_positions(word, tmp_path):
 
 @needs_bpy
 def test_blender_keys_an_existing_rig_by_name(word, tmp_path):
+    """--base: the rig's own controllers, their old location keys replaced (none left on a
+    frame where the new file's marker is missing)."""
     import bpy
 
     from vtukit.exports.blender import location_curves
 
     folder, motion = word
-    base, _ = blender_export(folder, tmp_path, "--empties", "--no-gltf")
-    names = tmp_path / "names.yaml"
-    names.write_text("".join(f"{i}: marker_{i:02d}\n" for i in motion.ids))
-    out = tmp_path / "rekeyed.blend"
-    argv = ["blender", str(folder / "map_rig.xml"), "--base", str(base), "--empties",
-            "--names", str(names), "--out", str(out), "--no-gltf"]  # fmt: skip
-    assert main(argv) == 0
-    bpy.ops.wm.open_mainfile(filepath=str(out))
-    assert len(bpy.data.objects) == len(motion.ids)  # the rig's own controllers, none added
-    curves = location_curves(bpy.data.objects["marker_03"])
-    assert [p.co[0] for p in curves[0].keyframe_points] == [
-        f + 1.0 for f in range(len(motion.frames)) if f not in range(5, 9)
-    ]
-    names.write_text("".join(f"{i}: ctrl_{i}\n" for i in motion.ids))
-    argv[argv.index(str(base))] = str(out)
-    assert main(argv) == 2  # clear error: the base has no such controller
+    frames = len(motion.frames)
+    for extra in ([], ["--empties"]):
+        base, _ = blender_export(folder, tmp_path, "--no-gltf", *extra)  # gap: marker 3
+        names = tmp_path / "names.yaml"
+        names.write_text("".join(f"{i}: marker_{i:02d}\n" for i in motion.ids))
+        out = tmp_path / "rekeyed.blend"
+        argv = ["blender", str(folder / "other_gap_rig.xml"), "--base", str(base), *extra,
+                "--names", str(names), "--out", str(out), "--no-gltf"]  # fmt: skip
+        assert main(argv) == 0
+        bpy.ops.wm.open_mainfile(filepath=str(out))
+        count = len(bpy.data.objects)
+        assert count == (len(motion.ids) if extra else 1)  # no controller added
+        for marker, gap in ((3, ()), (5, range(10, 13))):
+            name = f"marker_{marker:02d}"
+            if extra:
+                curves = location_curves(bpy.data.objects[name])
+            else:
+                curves = location_curves(bpy.data.objects["mouth_rig"], f'pose.bones["{name}"].')
+            assert len(curves) == 3
+            for curve in curves.values():
+                keyed = [p.co[0] for p in curve.keyframe_points]
+                assert keyed == [f + 1.0 for f in range(frames) if f not in gap]
+        names.write_text("".join(f"{i}: ctrl_{i}\n" for i in motion.ids))
+        argv[argv.index(str(base))] = str(out)
+        assert main(argv) == 2  # a clear error: the base has no such controller
 
 
 # ---------------------------------------------------------------- workflow

@@ -17,6 +17,9 @@ position (rest head + rest rotation x location), assuming unparented bones / obj
 
 from __future__ import annotations
 
+import contextlib
+import io
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -28,15 +31,23 @@ BONE_LENGTH = 0.25  # rig units; bones point along +Y (rest rotation = identity)
 EMPTY_SIZE = 0.15
 Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 CONTROLLERS = ("armature", "empties")
+NUMPY_1_MODULE = "A module that was compiled using NumPy 1.x"
 
 
 def _bpy():
+    """Import bpy. Its audio module (aud, built for numpy 1) fails to load under numpy 2 and
+    numpy prints a page about it: expected, audio is not used, so that page is dropped."""
+    captured = io.StringIO()
     try:
-        import bpy
+        with contextlib.redirect_stderr(captured):
+            import bpy
     except ImportError as exc:
+        sys.stderr.write(captured.getvalue())
         raise ExportError(
             "Blender export needs bpy: pip install --no-deps -r requirements-extras.txt"
         ) from exc
+    if NUMPY_1_MODULE not in captured.getvalue():
+        sys.stderr.write(captured.getvalue())
     return bpy
 
 
@@ -128,6 +139,15 @@ def _key_empties(bpy, scene, keys: Keys, existing: bool, up: str) -> None:
 
 
 def _insert(target, frames: np.ndarray, values: np.ndarray, group: str) -> None:
+    """Key location on `frames`, after removing the location keys an existing rig had (a key
+    left from an earlier take would stand on a frame where this marker is missing)."""
+    owner, prefix = target, ""
+    if hasattr(target, "bone"):  # a pose bone: its keys are in the armature object's action
+        owner, prefix = target.id_data, f'pose.bones["{target.name}"].'
+    if owner.animation_data and owner.animation_data.action:
+        bag = _channelbag(owner)
+        for curve in location_curves(owner, prefix).values():
+            bag.fcurves.remove(curve)
     for frame, value in zip(frames, values, strict=True):
         target.location = tuple(map(float, value))
         target.keyframe_insert("location", frame=int(frame), group=group)
@@ -136,12 +156,15 @@ def _insert(target, frames: np.ndarray, values: np.ndarray, group: str) -> None:
 def location_curves(owner, data_path_prefix: str = "") -> dict[int, object]:
     """The three location f-curves (axis -> FCurve) of an object, or of one of its pose bones
     (data_path_prefix 'pose.bones["name"].'), through the action's slot (Blender >= 4.4)."""
+    path = f"{data_path_prefix}location"
+    return {c.array_index: c for c in _channelbag(owner).fcurves if c.data_path == path}
+
+
+def _channelbag(owner):
     from bpy_extras.anim_utils import action_get_channelbag_for_slot
 
     anim = owner.animation_data
-    bag = action_get_channelbag_for_slot(anim.action, anim.action_slot)
-    path = f"{data_path_prefix}location"
-    return {c.array_index: c for c in bag.fcurves if c.data_path == path}
+    return action_get_channelbag_for_slot(anim.action, anim.action_slot)
 
 
 def write_blender(
