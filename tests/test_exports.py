@@ -6,8 +6,10 @@ from __future__ import annotations
 import dataclasses
 import importlib.util
 import json
+import os
 import shutil
 import struct
+import subprocess
 import sys
 import types
 
@@ -261,51 +263,63 @@ def glb_array(doc: dict, blob: bytes, index: int) -> np.ndarray:
     return values.reshape(accessor["count"], width)
 
 
+def child(*argv: str) -> subprocess.CompletedProcess:
+    """Blender runs in a child process: the test workers never import bpy."""
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(PROJECT_DIR), *sys.path])}
+    return subprocess.run([sys.executable, *argv], capture_output=True, text=True, env=env)
+
+
+def vtu_blender(xml, out, *extra) -> subprocess.CompletedProcess:
+    return child("-m", "vtukit.cli", "blender", str(xml), "--out", str(out), *extra)
+
+
 def blender_export(folder, tmp_path, *extra):
     out = tmp_path / "map.blend"
-    argv = ["blender", str(folder / "map.xml"), "--rig", str(RIG), "--out", str(out), *extra]
-    assert main(argv) == 0
+    result = vtu_blender(folder / "map.xml", out, "--rig", str(RIG), *extra)
+    assert result.returncode == 0, result.stderr[-3000:]
     return out, out.with_suffix(".glb")
 
 
-def assert_scene(bpy, motion) -> None:
-    scene = bpy.context.scene
-    assert scene.render.fps / scene.render.fps_base == 30
-    assert (scene.frame_start, scene.frame_end) == (1, len(motion.frames))
+def read_blend(path, frame: int = 1) -> dict:
+    result = child(str(PROJECT_DIR / "tests/blender_dump.py"), str(path), str(frame))
+    assert result.returncode == 0, result.stderr[-3000:]
+    (line,) = [x for x in result.stdout.splitlines() if x.startswith("JSON ")]
+    return json.loads(line[5:])
+
+
+def key_array(keys: dict, axis: int) -> np.ndarray:
+    return np.array(keys[str(axis)]).reshape(-1, 2)  # (frame, value) rows
+
+
+def assert_scene(scene: dict, motion) -> None:
+    assert scene["fps"] == 30 and scene["range"] == [1, len(motion.frames)]
 
 
 @needs_bpy
 def test_blender_armature_keys_read_back(word, tmp_path):
-    import bpy
-
-    from vtukit.exports.blender import blender_axes, location_curves
+    from vtukit.exports.blender import blender_axes
 
     folder, motion = word
     blend, glb = blender_export(folder, tmp_path)
-    bpy.ops.wm.open_mainfile(filepath=str(blend))
-    assert_scene(bpy, motion)
-    rig = bpy.data.objects["mouth_rig"]
+    scene = read_blend(blend, frame=7)
+    assert_scene(scene, motion)
+    bones = scene["objects"]["mouth_rig"]["bones"]
+    assert sorted(bones) == [f"marker_{m:02d}" for m in motion.ids]
     absolute = expected(motion)
     for j, marker in enumerate(motion.ids):
-        name = f"marker_{marker:02d}"
+        bone = bones[f"marker_{marker:02d}"]
         present = np.flatnonzero(motion.status[:, j] != "missing")
-        curves = location_curves(rig, f'pose.bones["{name}"].')
         if not len(present):
-            assert not curves
+            assert not bone["keys"]
             continue
-        head = np.array(rig.data.bones[name].head_local)
         for axis in range(3):
-            points = np.array([p.co[:] for p in curves[axis].keyframe_points])
+            points = key_array(bone["keys"], axis)
             assert np.array_equal(points[:, 0], present + 1)  # no key on missing frames
-            target = blender_axes(absolute[present, j])[:, axis] - head[axis]
+            target = blender_axes(absolute[present, j])[:, axis] - bone["head_local"][axis]
             assert np.abs(points[:, 1] - target).max() < TOLERANCE
-    scene = bpy.context.scene
-    scene.frame_set(7)  # the posed bone heads land on the rig positions
-    heads = {b.name: np.array(b.head) for b in rig.pose.bones}
-    for j, marker in enumerate(motion.ids):
-        if motion.status[6, j] != "missing":
+        if motion.status[6, j] != "missing":  # frame 7: the posed head is on the rig position
             want = blender_axes(absolute[6, j][None])[0]
-            assert np.abs(heads[f"marker_{marker:02d}"] - want).max() < TOLERANCE
+            assert np.abs(np.array(bone["posed_head"]) - want).max() < TOLERANCE
     doc, _ = read_glb(glb)
     (animation,) = doc["animations"]
     counts = {
@@ -326,23 +340,23 @@ def test_blender_armature_keys_read_back(word, tmp_path):
 
 @needs_bpy
 def test_blender_empties_and_gltf_positions(word, tmp_path):
-    import bpy
-
-    from vtukit.exports.blender import blender_axes, location_curves
+    from vtukit.exports.blender import blender_axes
 
     folder, motion = word
     blend, glb = blender_export(folder, tmp_path, "--empties")
-    bpy.ops.wm.open_mainfile(filepath=str(blend))
-    assert_scene(bpy, motion)
+    scene = read_blend(blend)
+    assert_scene(scene, motion)
     absolute = expected(motion)
     keyed = [j for j in range(len(motion.ids)) if (motion.status[:, j] != "missing").any()]
     for j in keyed:
         present = np.flatnonzero(motion.status[:, j] != "missing")
-        curves = location_curves(bpy.data.objects[f"marker_{motion.ids[j]:02d}"])
+        empty = scene["objects"][f"marker_{motion.ids[j]:02d}"]
+        assert empty["type"] == "EMPTY"
         for axis in range(3):
-            points = np.array([p.co[:] for p in curves[axis].keyframe_points])
+            points = key_array(empty["keys"], axis)
             assert np.array_equal(points[:, 0], present + 1)
-            assert np.abs(points[:, 1] - blender_axes(absolute[present, j])[:, axis]).max() < 1e-6
+            want = blender_axes(absolute[present, j])[:, axis]
+            assert np.abs(points[:, 1] - want).max() < TOLERANCE
     doc, blob = read_glb(glb)
     channels = [(a, c) for a in doc["animations"] for c in a["channels"]]
     nodes = {doc["nodes"][c["target"]["node"]]["name"]: (a, c) for a, c in channels}
@@ -356,16 +370,15 @@ def test_blender_empties_and_gltf_positions(word, tmp_path):
         assert np.allclose(times * 30, np.arange(1, len(motion.frames) + 1), atol=1e-4)
         present = motion.status[:, j] != "missing"  # glTF is Y up: the rig's own axes again
         assert np.abs(values[present] - absolute[present, j]).max() < 1e-5  # float32
+    first = glb.read_bytes()
+    blender_export(folder, tmp_path, "--empties")
+    assert glb.read_bytes() == first  # the glTF is deterministic (the .blend is not)
 
 
 @needs_bpy
 def test_blender_keys_an_existing_rig_by_name(word, tmp_path):
     """--base: the rig's own controllers, their old location keys replaced (none left on a
     frame where the new file's marker is missing)."""
-    import bpy
-
-    from vtukit.exports.blender import location_curves
-
     folder, motion = word
     frames = len(motion.frames)
     for extra in ([], ["--empties"]):
@@ -373,25 +386,22 @@ def test_blender_keys_an_existing_rig_by_name(word, tmp_path):
         names = tmp_path / "names.yaml"
         names.write_text("".join(f"{i}: marker_{i:02d}\n" for i in motion.ids))
         out = tmp_path / "rekeyed.blend"
-        argv = ["blender", str(folder / "other_gap_rig.xml"), "--base", str(base), *extra,
-                "--names", str(names), "--out", str(out), "--no-gltf"]  # fmt: skip
-        assert main(argv) == 0
-        bpy.ops.wm.open_mainfile(filepath=str(out))
-        count = len(bpy.data.objects)
-        assert count == (len(motion.ids) if extra else 1)  # no controller added
+        options = ["--base", str(base), *extra, "--names", str(names), "--no-gltf"]
+        result = vtu_blender(folder / "other_gap_rig.xml", out, *options)
+        assert result.returncode == 0, result.stderr[-3000:]
+        objects = read_blend(out)["objects"]
+        assert len(objects) == (len(motion.ids) if extra else 1)  # no controller added
         for marker, gap in ((3, ()), (5, range(10, 13))):
             name = f"marker_{marker:02d}"
-            if extra:
-                curves = location_curves(bpy.data.objects[name])
-            else:
-                curves = location_curves(bpy.data.objects["mouth_rig"], f'pose.bones["{name}"].')
-            assert len(curves) == 3
-            for curve in curves.values():
-                keyed = [p.co[0] for p in curve.keyframe_points]
+            owner = objects[name] if extra else objects["mouth_rig"]["bones"][name]
+            for axis in range(3):
+                keyed = list(key_array(owner["keys"], axis)[:, 0])
                 assert keyed == [f + 1.0 for f in range(frames) if f not in gap]
         names.write_text("".join(f"{i}: ctrl_{i}\n" for i in motion.ids))
-        argv[argv.index(str(base))] = str(out)
-        assert main(argv) == 2  # a clear error: the base has no such controller
+        options[1] = str(out)
+        result = vtu_blender(folder / "other_gap_rig.xml", out, *options)
+        assert result.returncode == 2
+        assert f"{out}: " in result.stderr and "'ctrl_1' (marker 1)" in result.stderr
 
 
 # ---------------------------------------------------------------- workflow
@@ -438,3 +448,17 @@ def test_workflow_exports_the_merged_banks_words(tmp_path):
             assert doc["animations"] and (usda.with_suffix(".blend")).stat().st_size > 0
     rerun = snakemake(tmp_path, "--cores", "1", "-n", *rules, "--", *targets)
     assert "Nothing to be done" in rerun.stdout + rerun.stderr
+
+
+def test_a_missing_package_says_how_to_install_it(monkeypatch):
+    from vtukit.exports.blender import _bpy
+    from vtukit.exports.usd import _pxr
+
+    monkeypatch.setitem(sys.modules, "bpy", None)  # import bpy now raises ImportError
+    monkeypatch.setitem(sys.modules, "pxr", None)
+    with pytest.raises(
+        ExportError, match="needs bpy: pip install --no-deps -r requirements-extras"
+    ):
+        _bpy()
+    with pytest.raises(ExportError, match=r"needs usd-core: pip install -e .\[usd\]"):
+        _pxr()
