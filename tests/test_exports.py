@@ -462,3 +462,16 @@ def test_a_missing_package_says_how_to_install_it(monkeypatch):
         _bpy()
     with pytest.raises(ExportError, match=r"needs usd-core: pip install -e .\[usd\]"):
         _pxr()
+
+
+def test_blender_frame_rate_and_axes():
+    from vtukit.exports.blender import Y_UP_TO_Z_UP, blender_axes, scene_fps
+
+    for fps in (24, 30, 60, 29.97, 59.94, 120):
+        whole, base = scene_fps(fps)
+        assert isinstance(whole, int) and abs(whole / base - fps) < 1e-12
+    assert np.isclose(np.linalg.det(Y_UP_TO_Z_UP), 1)  # a rotation: no mirrored rig
+    up, towards_camera = blender_axes(np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]))
+    assert list(up) == [0, 0, 1] and list(towards_camera) == [0, -1, 0]  # Blender's front view
+    with pytest.raises(ExportError, match="up axis 'x'"):
+        blender_axes(np.zeros((1, 3)), "x")
