@@ -397,11 +397,11 @@ def test_blender_keys_an_existing_rig_by_name(word, tmp_path):
             for axis in range(3):
                 keyed = list(key_array(owner["keys"], axis)[:, 0])
                 assert keyed == [f + 1.0 for f in range(frames) if f not in gap]
-        names.write_text("".join(f"{i}: ctrl_{i}\n" for i in motion.ids))
-        options[1] = str(out)
-        result = vtu_blender(folder / "other_gap_rig.xml", out, *options)
-        assert result.returncode == 2
-        assert f"{out}: " in result.stderr and "'ctrl_1' (marker 1)" in result.stderr
+    names.write_text("".join(f"{i}: ctrl_{i}\n" for i in motion.ids))
+    options[1] = str(out)
+    result = vtu_blender(folder / "other_gap_rig.xml", out, *options)
+    assert result.returncode == 2  # a clear error: the rig has no such controller
+    assert f"{out}: no object 'ctrl_1' (marker 1)" in result.stderr
 
 
 # ---------------------------------------------------------------- workflow
