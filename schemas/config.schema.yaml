@@ -49,10 +49,19 @@ properties:
     $ref: "#/$defs/path"
     default: config/visemes/thesis20.yaml
   cameras:
-    type: array
-    items: {$ref: "#/$defs/id"}
-    minItems: 1
-    uniqueItems: true
+    description: >
+      the cameras: a list of roles whose folders carry the role's name ([front, left, right]),
+      or {role: folder} to name the folders otherwise ({front: cam0, left: cam1, right: cam2});
+      the roles are the marker layout's cameras (config/markers.yaml)
+    oneOf:
+      - type: array
+        items: {$ref: "#/$defs/id"}
+        minItems: 1
+        uniqueItems: true
+      - type: object
+        minProperties: 1
+        propertyNames: {enum: [front, left, right]}
+        additionalProperties: {$ref: "#/$defs/id"}
     default: [front, left, right]
   fps:
     type: number
@@ -207,6 +216,15 @@ properties:
         type: integer
         minimum: 0
         default: 32
+      reference_width:
+        description: >
+          frame width (px) the pixel keys of blobs and track (min_area, max_area, min_distance,
+          roi_margin, gate_px, merge_margin_px) are given for; wider frames scale the lengths
+          by width / reference_width and the areas by its square (narrower frames keep them);
+          0 = take them as they are at every width
+        type: integer
+        minimum: 0
+        default: 640
   track:
     description: marker identification, tracking and QC
     type: object

@@ -9,7 +9,13 @@ import cv2
 import numpy as np
 import pytest
 
-from vtukit.capture.blobs import BlobParams, FrameChain, detect_blobs, process_frame
+from vtukit.capture.blobs import (
+    BlobParams,
+    FrameChain,
+    detect_blobs,
+    pixel_factor,
+    process_frame,
+)
 from vtukit.capture.frames import iter_frames
 from vtukit.capture.threshold import HsvRange, Undistorter, hsv_range
 
@@ -69,10 +75,49 @@ def _isolated(truth: np.ndarray) -> np.ndarray:
     return gaps.min(axis=1) > 2.0 * np.maximum(diameter, diameter[gaps.argmin(axis=1)])
 
 
-def _score(frames_dir: Path, truth_csv: Path, und: Undistorter, hsv: HsvRange):
+def test_hd_masks_give_the_centroids_of_their_crops():
+    """Above 9 x 65535 px the labels are CV_32S (OpenCV morphology refuses them): the weighted
+    centroids of a 1920x1080 mask equal those of a crop small enough for 16-bit labels."""
+    rng = np.random.default_rng(3)
+    centres = [(int(x), int(y)) for x, y in rng.uniform((900, 400), (1300, 700), (30, 2))]
+    mask = _disc_mask(centres, [6] * len(centres), shape=(1080, 1920))
+    weights = cv2.GaussianBlur(mask, (5, 5), 1.0)  # the raw mask: wider than the opened one
+    mask = cv2.erode(mask, np.ones((3, 3), np.uint8))
+    whole = detect_blobs(mask, 6, 5000, 4, weights)
+    x0, y0 = 850, 350
+    crop = (slice(y0, y0 + 400), slice(x0, x0 + 500))
+    assert mask[crop].size < 9 * 65535 <= mask.size
+    part = detect_blobs(mask[crop], 6, 5000, 4, weights[crop], origin=(x0, y0))
+    assert len(whole) == len(part) > 20
+    assert np.allclose(whole.centroids, part.centroids, atol=1e-9)
+    assert np.array_equal(whole.bboxes, part.bboxes)
+
+
+def test_pixel_keys_scale_with_the_frame_width():
+    config = {"blobs": {"reference_width": 640}}
+    assert pixel_factor(config, 320) == 1.0 and pixel_factor(config, 640) == 1.0
+    assert (
+        pixel_factor(config, 1920) == 3.0
+        and pixel_factor({"blobs": {"reference_width": 0}}, 1920) == 1.0
+    )
+    wide = BlobParams.from_config(config, 1920)
+    base = BlobParams()
+    assert wide.max_area == 9 * base.max_area and wide.min_area == 9 * base.min_area
+    assert wide.min_distance == 3 * base.min_distance and wide.roi_margin == 3 * base.roi_margin
+    assert wide.open_px == base.open_px
+    assert BlobParams.from_config(config, 640) == base
+
+
+def _score(
+    frames_dir: Path,
+    truth_csv: Path,
+    und: Undistorter,
+    hsv: HsvRange,
+    params: BlobParams | None = None,
+):
     """(errors (n, 2) of the isolated markers found, how many isolated markers there were)."""
     truth = _truth(truth_csv)
-    chain = FrameChain(hsv, und, BlobParams())
+    chain = FrameChain(hsv, und, params or BlobParams())
     errors, total = [], 0
     for index, _name, bgr, error in iter_frames(frames_dir):
         assert error is None
@@ -144,6 +189,18 @@ def test_demo_resolution_centroids_match_truth(demo_take):
         und = Undistorter(c.K, c.dist, c.size)
         assert c.size == (640, 480)
         _check(*_score(root / "raw" / camera, root / f"truth/pixels_{camera}.csv", und, HSV))
+
+
+@pytest.mark.parametrize("size", [(1280, 720), (1920, 1080)])
+def test_hd_centroids_match_truth(hd_take, size):
+    config, raw, truth, cameras = hd_take(*size)
+    params = BlobParams.from_config(config, size[0])
+    for camera in config["cameras"]:
+        c = cameras[camera]
+        assert c.size == size
+        und = Undistorter(c.K, c.dist, c.size)
+        hsv = hsv_range(config, "T01")
+        _check(*_score(raw / camera, truth / f"pixels_{camera}.csv", und, hsv, params))
 
 
 def test_region_of_interest_changes_no_centroid(demo_take):

@@ -16,7 +16,7 @@ fewer blobs are found than in the frame before, or when a blob touches the box's
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import cv2
 import numpy as np
@@ -45,13 +45,35 @@ class BlobParams:
     roi_margin: int = DEFAULTS["roi_margin"]  # px around the previous frame's blobs
 
     @classmethod
-    def from_config(cls, config: dict) -> BlobParams:
-        """From config["blobs"] (keys as the fields), defaults for what is not given."""
-        given = config.get("blobs") or {}
+    def from_config(cls, config: dict, width: int | None = None) -> BlobParams:
+        """From config["blobs"] (keys as the fields), defaults for what is not given; with the
+        frame `width`, the pixel keys scaled for it (pixel_factor)."""
+        given = dict(config.get("blobs") or {})
+        given.pop("reference_width", None)
         unknown = set(given) - set(cls.__dataclass_fields__)
         if unknown:
             raise ValueError(f"config blobs: unknown keys {sorted(unknown)}")
-        return cls(**given)
+        params = cls(**given)
+        return params if width is None else params.scaled(pixel_factor(config, width))
+
+    def scaled(self, factor: float) -> BlobParams:
+        """Lengths times `factor`, areas times its square (the morphological open is kept)."""
+        if factor == 1.0:
+            return self
+        return replace(
+            self,
+            min_area=self.min_area * factor**2,
+            max_area=self.max_area * factor**2,
+            min_distance=self.min_distance * factor,
+            roi_margin=int(round(self.roi_margin * factor)),
+        )
+
+
+def pixel_factor(config: dict, width: int) -> float:
+    """How much larger than the config's pixel keys a frame `width` px wide needs them: width /
+    blobs.reference_width, never below 1 (0 = never scale)."""
+    reference = (config.get("blobs") or {}).get("reference_width", DEFAULTS["reference_width"])
+    return max(1.0, width / reference) if reference else 1.0
 
 
 @dataclass
@@ -91,7 +113,7 @@ def detect_blobs(
     areas = np.bincount(owner, minlength=count).astype(np.float64)
     centres = _centroids(xy, owner, None, count)
     if gray_or_weights is not None:
-        grown = cv2.dilate(labels, OPEN_KERNEL)
+        grown = _grow_labels(labels)
         wxy, wowner = _foreground(gray_or_weights, grown)
         values = gray_or_weights[wxy[:, 1], wxy[:, 0]].astype(np.float64)
         weighted = _centroids(wxy, wowner, values, count)
@@ -105,6 +127,25 @@ def detect_blobs(
     bboxes[:, :2] += np.array(origin, dtype=np.int64)
     points = centres[keep] + np.array(origin, dtype=np.float64)
     return Blobs(points, areas[keep], bboxes, points.copy())
+
+
+# float32 holds every integer below 2**24 exactly; an 8-connected labelling has at most one
+# label per 4 pixels, so this covers frames up to 64 Mpx (16x 4K).
+FLOAT_EXACT_LABELS = 2**24
+
+
+def _grow_labels(labels: np.ndarray) -> np.ndarray:
+    """The labels dilated by one 3x3 step (the larger label wins where two meet).
+
+    OpenCV's morphology takes 8/16-bit and float images but not CV_32S, which
+    connectedComponents returns for frames of 720p and more: those are dilated as float32
+    (exact, see FLOAT_EXACT_LABELS) and brought back to int32. 16-bit labels are dilated as
+    they are, so smaller frames give the same centroids as before."""
+    if labels.dtype == np.uint16:
+        return cv2.dilate(labels, OPEN_KERNEL)
+    if int(labels.max()) >= FLOAT_EXACT_LABELS:
+        raise ValueError(f"{int(labels.max())} blobs in one mask: too many to label")
+    return cv2.dilate(labels.astype(np.float32), OPEN_KERNEL).astype(np.int32)
 
 
 def _foreground(image: np.ndarray, labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

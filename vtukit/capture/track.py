@@ -177,26 +177,28 @@ def track_camera(
     qc_dir: Path,
     participant_yaml: Path | None = None,
 ) -> TrackSummary:
-    """The per-frame chain of one take and camera: frames -> blobs -> identities; writes the
-    tracks CSV, the compact masks (masks_dir/masks.npz), the QC overlays, contact sheet,
+    """The per-frame chain of one take and camera (`camera`: its folder, config `cameras`
+    gives its role): frames -> blobs -> identities; writes the tracks CSV, the compact masks (masks_dir/masks.npz), the QC overlays, contact sheet,
     frames.csv and track.json (qc_dir)."""
     from vtukit.capture import frames as frames_mod
-    from vtukit.capture.blobs import BlobParams, FrameChain
+    from vtukit.capture.blobs import BlobParams, FrameChain, pixel_factor
     from vtukit.capture.calibrate import load_calibration
     from vtukit.capture.qc import ContactSheet, FrameLog, draw_overlay, write_png
     from vtukit.capture.threshold import MaskWriter, Undistorter, hsv_range
-    from vtukit.core.config import resolve
+    from vtukit.core.config import camera_role, resolve
     from vtukit.core.layout import load_layout
 
     undistorter = Undistorter(*load_calibration(calibration))
+    width = undistorter.size[0]  # the pixel keys are scaled for the camera's frame width
     chain = FrameChain(
         hsv_range(config, participant, participant_yaml),
         undistorter,
-        BlobParams.from_config(config),
+        BlobParams.from_config(config, width),
     )
     layout = load_layout(resolve(config["layout"]))
-    template = camera_template(layout, camera)
-    params, qc = TrackParams.from_config(config), QcParams.from_config(config)
+    template = camera_template(layout, camera_role(config, camera))
+    params = TrackParams.from_config(config).scaled(pixel_factor(config, width))
+    qc = QcParams.from_config(config)
     source = frames_mod.camera_source(Path(take_dir), camera)
     masks_dir, qc_dir = Path(masks_dir), Path(qc_dir)
     masks_dir.mkdir(parents=True, exist_ok=True)

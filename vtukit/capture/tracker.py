@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import logging
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from itertools import combinations
 from typing import Protocol
 
@@ -92,6 +92,14 @@ class TrackParams:
             if value not in allowed:
                 raise ValueError(f"track.{key} must be one of {list(allowed)}, got {value!r}")
         return params
+
+    def scaled(self, factor: float) -> TrackParams:
+        """The pixel distances times `factor` (capture.blobs.pixel_factor: wider frames)."""
+        if factor == 1.0:
+            return self
+        return replace(
+            self, gate_px=self.gate_px * factor, merge_margin_px=self.merge_margin_px * factor
+        )
 
 
 # ----------------------------------------------------------------------------- template

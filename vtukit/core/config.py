@@ -82,3 +82,21 @@ def section_defaults(section: str) -> dict[str, Any]:
     """{key: default} of a config section's keys, as schemas/config.schema.yaml gives them."""
     keys = _schema()["properties"][section]["properties"]
     return {k: copy.deepcopy(v["default"]) for k, v in keys.items() if "default" in v}
+
+
+def camera_folders(config: dict) -> dict[str, str]:
+    """{role: folder} of the study's cameras (config `cameras`): the list form names each folder
+    after its role, the mapping form names them as given. Folders must be unique."""
+    cameras = config.get("cameras", schema_default("cameras"))
+    folders = dict(cameras) if isinstance(cameras, dict) else {c: c for c in cameras}
+    if len(set(folders.values())) != len(folders):
+        raise ConfigError(f"config cameras: two roles share one folder ({folders})")
+    return {str(role): str(folder) for role, folder in folders.items()}
+
+
+def camera_role(config: dict, folder: str) -> str:
+    """The role (front, left, right) of the camera whose folder is `folder`."""
+    roles = {f: r for r, f in camera_folders(config).items()}
+    if folder not in roles:
+        raise ConfigError(f"config cameras: no camera has the folder {folder!r} ({sorted(roles)})")
+    return roles[folder]

@@ -54,7 +54,7 @@ from typing import Any
 import numpy as np
 
 from vtukit.core import paths
-from vtukit.core.config import load_participant
+from vtukit.core.config import camera_folders, load_participant
 from vtukit.core.layout import MarkerLayout
 from vtukit.core.motionxml import Motion
 from vtukit.motion3d.camera_tracks import (
@@ -164,7 +164,8 @@ def write_take(
     participant_yaml: str | Path | None = None,
 ) -> str:
     """The rule's job: reconstruct a take and write results/<p>/motion/<take>.xml. Files are
-    matched to cameras by name (<camera>.csv, <camera>.yaml, stereo_front_<side>.yaml)."""
+    matched to camera roles by their folder names (config `cameras`): <folder>.csv,
+    <folder>.yaml, stereo_<front folder>_<side folder>.yaml."""
     from vtukit.core.config import resolve
     from vtukit.core.layout import load_layout
     from vtukit.core.motionxml import write_motion
@@ -173,10 +174,11 @@ def write_take(
     mode = reconstruct_options(config)["mode"]
     layout = load_layout(resolve(config["layout"]))
     label = f"{participant}/{take}"
+    folders = camera_folders(config)
+    stereo_names = {f"stereo_{folders[FRONT]}_{f}": r for r, f in folders.items() if r != FRONT}
     result = reconstruct_take(
-        {Path(p).stem: p for p in track_paths}, layout, mode,
-        {Path(p).stem: p for p in calibration_paths},
-        {Path(p).stem.split("_")[-1]: p for p in stereo_paths}, label,
+        by_role(track_paths, folders), layout, mode, by_role(calibration_paths, folders),
+        by_role(stereo_paths, stereo_names), label,
     )  # fmt: skip
     attrs = {
         "participant": participant, "take": take, "fps": f"{take_fps(config, participant_yaml):g}",
@@ -184,6 +186,16 @@ def write_take(
     }  # fmt: skip
     write_motion(out, to_motion(result, layout, attrs, mode))
     return summary(result, label, mode)
+
+
+def by_role(files: list[str | Path], roles: dict[str, str]) -> dict[str, str | Path]:
+    """{role: file} of files named <name>.<ext>, `roles` {role: name}; a file of another
+    name is an error naming it."""
+    role_of = {name: role for role, name in roles.items()}
+    unknown = [str(p) for p in files if Path(p).stem not in role_of]
+    if unknown:
+        raise ReconstructionError(f"{unknown}: not named after a camera of config cameras")
+    return {role_of[Path(p).stem]: p for p in files}
 
 
 def take_fps(config: dict[str, Any], participant_yaml: str | Path | None) -> float:
@@ -219,8 +231,17 @@ def stereo_inputs(config: dict[str, Any], participant: str) -> list[str]:
     """The stereo files a take's reconstruction needs (none in orthogonal mode)."""
     if reconstruct_options(config)["mode"] != "triangulate":
         return []
-    sides = [c for c in config["cameras"] if c != FRONT]
-    return [paths.STEREO.format(participant=participant, a=FRONT, b=s) for s in sides]
+    return stereo_files(config, participant)
+
+
+def stereo_files(config: dict[str, Any], participant: str) -> list[str]:
+    """The stereo files of the front camera with each side camera (by their folder names)."""
+    folders = camera_folders(config)
+    if FRONT not in folders:
+        return []
+    front = folders[FRONT]
+    sides = [f for r, f in folders.items() if r != FRONT]
+    return [paths.STEREO.format(participant=participant, a=front, b=s) for s in sides]
 
 
 def motion_targets(
@@ -231,11 +252,10 @@ def motion_targets(
     """For rule all: every take's motion XML, and the stereo files where they can be made (in
     orthogonal mode too, as the rig's calibration record, if the participant has extrinsic
     views: simulated ones, or a calibration/extrinsics folder in data_dir)."""
-    sides = [c for c in config["cameras"] if c != FRONT]
     outputs = []
     for p in participants:
         if _has_extrinsics(config, p):
-            outputs += [paths.STEREO.format(participant=p, a=FRONT, b=s) for s in sides]
+            outputs += stereo_files(config, p)
         outputs += [paths.MOTION.format(participant=p, take=t) for t in takes[p]]
     return outputs
 

@@ -6,7 +6,7 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 
 from vtukit.core import paths
 from vtukit.core.paths import path
-from vtukit.core.config import ID_PATTERN
+from vtukit.core.config import ID_PATTERN, camera_folders
 from vtukit.speech.study import participant_takes, take_spec
 from vtukit.capture.track import missing_inputs
 from vtukit.motion3d.reconstruct import motion_targets
@@ -15,7 +15,7 @@ from vtukit.vtu.bank import bank_targets
 DATA = config["data_dir"]
 TRUTH = config["truth_dir"]
 PARTICIPANTS = list(config["participants"])
-CAMERAS = list(config["cameras"])
+CAMERAS = list(camera_folders(config).values())
 TAKES = {p: participant_takes(config, p) for p in PARTICIPANTS}
 
 
