@@ -206,7 +206,14 @@ def truth_calibration(cam: dict, path: Path) -> Path:
 
 def truth_pixels(root: Path, take: str, camera: str):
     cams = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
-    rows = list(csv.DictReader((root / f"truth/T01/takes/{take}/pixels_{camera}.csv").open()))
+    csv_path = root / f"truth/T01/takes/{take}/pixels_{camera}.csv"
+    uv, area = undistorted_truth(csv_path, np.array(cams[camera]["K"]), cams[camera]["dist"])
+    return uv, area, cams[camera]
+
+
+def undistorted_truth(csv_path: Path, K: np.ndarray, dist) -> tuple[np.ndarray, np.ndarray]:
+    """The simulator's visible-region centroids (F, 17, 2), undistorted, and their areas."""
+    rows = list(csv.DictReader(csv_path.open()))
     n = max(int(r["frame"]) for r in rows) + 1
     uv, area = np.full((n, 17, 2), np.nan), np.zeros((n, 17))
     for r in rows:
@@ -214,12 +221,11 @@ def truth_pixels(root: Path, take: str, camera: str):
         area[f, m] = float(r["area"])
         if r["u"]:
             uv[f, m] = float(r["u"]), float(r["v"])
-    K, dist = np.array(cams[camera]["K"]), np.array(cams[camera]["dist"])
     flat = uv.reshape(-1, 1, 2)
     ok = ~np.isnan(flat[:, 0, 0])
     out = np.full_like(flat, np.nan)
-    out[ok] = cv2.undistortPoints(flat[ok], K, dist, P=K)
-    return out.reshape(n, 17, 2), area, cams[camera]
+    out[ok] = cv2.undistortPoints(flat[ok], K, np.array(dist), P=K)
+    return out.reshape(n, 17, 2), area
 
 
 def separated(uv: np.ndarray, area: np.ndarray) -> np.ndarray:
@@ -235,7 +241,6 @@ def separated(uv: np.ndarray, area: np.ndarray) -> np.ndarray:
 def test_tiny_study_accuracy(tiny_study, tmp_path, camera):
     config, root = tiny_study
     from vtukit.capture.track import track_camera
-    from vtukit.capture.tracks import read_tracks
 
     truth, area, cam = truth_pixels(root, "w_map_1", camera)
     calibration = truth_calibration(cam, tmp_path / "cal.yaml")
@@ -250,9 +255,21 @@ def test_tiny_study_accuracy(tiny_study, tmp_path, camera):
         tmp_path / "masks",
         tmp_path / "qc",
     )
-    tracks = read_tracks(out)
+    swaps, found, wanted, _errors = score_tracks(out, camera, truth, area)
+    assert swaps == 0
+    assert found >= 0.995 * wanted
+    assert wanted >= (17 * len(truth) if camera == "front" else len(truth) * 3)
+
+
+def score_tracks(tracks_csv: Path, camera: str, truth: np.ndarray, area: np.ndarray):
+    """(identity swaps, separated markers seen, separated markers, their px errors) of a tracks
+    CSV against the truth (undistorted_truth)."""
+    from vtukit.capture.tracks import read_tracks
+
+    tracks = read_tracks(tracks_csv)
     ids = camera_template(LAYOUT, camera).ids
     swaps = found = wanted = 0
+    errors = []
     for f in range(len(truth)):
         sep = separated(truth[f], area[f])
         for m in ids:
@@ -264,9 +281,30 @@ def test_tiny_study_accuracy(tiny_study, tmp_path, camera):
             if status == SEEN and sep[m - 1]:
                 d = np.linalg.norm(truth[f] - [u, v], axis=1)
                 swaps += int(np.nanargmin(d) != m - 1)
-    assert swaps == 0
-    assert found >= 0.995 * wanted
-    assert wanted >= (17 * len(truth) if camera == "front" else len(truth) * 3)
+                errors.append(d[m - 1])
+    return swaps, found, wanted, np.array(errors)
+
+
+@pytest.mark.parametrize("size", [(1280, 720), (1920, 1080)])
+def test_hd_tracking_accuracy(hd_take, tmp_path, size):
+    """The track stage at 720p and 1080p: the whole chain (blobs, identification, merged side
+    groups at 720p), pixel keys scaled for the width, against the simulator's truth."""
+    from vtukit.capture.track import track_camera
+
+    config, raw, truth_dir, cameras = hd_take(*size)
+    for camera in config["cameras"]:
+        c = cameras[camera]
+        calibration = tmp_path / f"{camera}.yaml"
+        calibration.write_text(
+            yaml.safe_dump({"K": c.K.tolist(), "dist": c.dist.tolist(), "image_size": list(size)})
+        )
+        out = tmp_path / f"{camera}.csv"
+        track_camera(config, "T01", raw, camera, calibration, out, tmp_path / "m", tmp_path / "q")
+        truth, area = undistorted_truth(truth_dir / f"pixels_{camera}.csv", c.K, c.dist)
+        swaps, found, wanted, errors = score_tracks(out, camera, truth, area)
+        assert swaps == 0 and found >= 0.995 * wanted, (camera, swaps, found, wanted)
+        assert wanted >= (17 if camera == "front" else 3) * len(truth)
+        assert np.sqrt(np.mean(errors**2)) < 0.25, camera
 
 
 # ----------------------------------------------------------------------------- merged groups

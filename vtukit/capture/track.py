@@ -178,8 +178,8 @@ def track_camera(
     participant_yaml: Path | None = None,
 ) -> TrackSummary:
     """The per-frame chain of one take and camera (`camera`: its folder, config `cameras`
-    gives its role): frames -> blobs -> identities; writes the tracks CSV, the compact masks (masks_dir/masks.npz), the QC overlays, contact sheet,
-    frames.csv and track.json (qc_dir)."""
+    gives its role): frames -> blobs -> identities; writes the tracks CSV, the compact masks
+    (masks_dir/masks.npz), the QC overlays, contact sheet, frames.csv and track.json (qc_dir)."""
     from vtukit.capture import frames as frames_mod
     from vtukit.capture.blobs import BlobParams, FrameChain, pixel_factor
     from vtukit.capture.calibrate import load_calibration
