@@ -148,3 +148,39 @@ def test_validate_accepts_a_written_tree_and_rejects_a_foreign_root(tmp_path):
 
 def test_schema_file_is_shipped():
     assert (Path(__file__).parent.parent / "schemas" / "vtu.xsd").is_file()
+
+
+def test_z_has_its_own_status_and_old_files_read_as_before(tmp_path):
+    """Issue 10: a marker whose z is unknown keeps its x, y (z_status="missing", no z)."""
+    motion = sample_motion(np.random.default_rng(4))
+    z_status = motion.status.copy()
+    z_status[0, 1], z_status[3, 0] = "missing", "filled"
+    motion.frames[0, 1, 2] = np.nan
+    motion.z_status = z_status
+    motion.scale_source = {"width": "neutral", "depth_left": "near-rest"}
+    write_motion(tmp_path / "m.xml", motion)
+    text = (tmp_path / "m.xml").read_text()
+    assert text.count("z_status=") == 2  # only where it differs from status
+    assert 'width_from="neutral"' in text and 'depth_left_from="near-rest"' in text
+    back = read_motion(tmp_path / "m.xml")
+    assert (back.z_status == z_status).all() and (back.status == motion.status).all()
+    assert np.isnan(back.frames[0, 1, 2]) and np.isfinite(back.frames[0, 1, :2]).all()
+    assert back.scale_source == motion.scale_source and "width_from" not in back.scale
+    # a file written before z_status: z shares status
+    motion.z_status, motion.scale_source = None, {}
+    motion.frames[0, 1, 2] = 0.5
+    write_motion(tmp_path / "old.xml", motion)
+    assert "z_status" not in (tmp_path / "old.xml").read_text()
+    old = read_motion(tmp_path / "old.xml")
+    assert (old.z_statuses() == old.status).all()
+
+
+def test_a_z_without_its_status_is_refused(tmp_path):
+    motion = sample_motion(np.random.default_rng(5))
+    motion.frames[0, 1, 2] = np.nan  # z unknown but z_status (= status) says seen
+    with pytest.raises(ValueError, match="NaN"):
+        write_motion(tmp_path / "m.xml", motion)
+    motion.frames[0, 1, 2] = 0.1
+    motion.scale_source = {"width": "guess"}
+    with pytest.raises(ValueError, match="scale sources"):
+        write_motion(tmp_path / "m.xml", motion)

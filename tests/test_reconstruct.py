@@ -147,12 +147,46 @@ def test_missing_stays_missing_and_filled_is_carried(tiny_study, cameras, layout
         orthogonal(tracks, layout),
         triangulate(tracks, layout, true_rig(root, cameras)),
     ):
-        assert result.status[5, m2] == "missing" and np.isnan(result.relative[5, m2]).all()
+        # per axis (issue 10): the front camera still gives x, y; z is missing on its own
+        assert result.status[5, m2] == "seen" and np.isfinite(result.relative[5, m2, :2]).all()
+        assert result.z_status[5, m2] == "missing" and np.isnan(result.relative[5, m2, 2])
         assert result.status[6, m3] == "filled" and np.isfinite(result.relative[6, m3]).all()
     # marker 8 takes its depth from the left camera; triangulation still has front + right
-    assert orthogonal(tracks, layout).status[5, m8] == "missing"
+    ortho = orthogonal(tracks, layout)
+    assert ortho.z_status[5, m8] == "missing" and ortho.status[5, m8] == "seen"
     tri = triangulate(tracks, layout, true_rig(root, cameras))
-    assert tri.status[5, m8] == "seen" and np.isfinite(tri.extra["reproj_px"][5, m8])
+    assert tri.z_status[5, m8] == "seen" and np.isfinite(tri.extra["reproj_px"][5, m8])
+
+
+def test_x_y_come_from_the_front_camera_whatever_the_side_cameras_do(
+    tiny_study, cameras, layout, truth
+):
+    """Issue 10, point 4: a marker every side camera lost keeps the front camera's x, y (in
+    triangulate mode on its front ray at an estimated depth), close to the truth."""
+    root = tiny_study[1]
+    tracks = truth_tracks(root, cameras, layout)
+    m6 = layout.index_of(6)
+    for side in ("left", "right"):
+        tracks[side].status[10:20, m6] = "missing"
+        tracks[side].uv[10:20, m6] = np.nan
+    full = {
+        "orthogonal": orthogonal(truth_tracks(root, cameras, layout), layout),
+        "triangulate": triangulate(
+            truth_tracks(root, cameras, layout), layout, true_rig(root, cameras)
+        ),
+    }
+    holed = {
+        "orthogonal": orthogonal(tracks, layout),
+        "triangulate": triangulate(tracks, layout, true_rig(root, cameras)),
+    }
+    for mode, result in holed.items():
+        assert (result.status[10:20, m6] == "seen").all(), mode
+        assert (result.z_status[10:20, m6] == "missing").all(), mode
+        assert np.isnan(result.relative[10:20, m6, 2]).all(), mode
+        error = result.relative[10:20, m6, :2] - full[mode].relative[10:20, m6, :2]
+        # orthogonal: the same front pixels (the dome bases' normals move a little without
+        # marker 6's z); triangulate: the front ray's depth is estimated
+        assert np.abs(error).max() < (1e-4 if mode == "orthogonal" else 0.01), (mode, error)
 
 
 def test_lip_scale_skips_markers_missing_at_neutral(layout):
@@ -323,8 +357,10 @@ def test_a_depth_marker_missing_at_neutral_keeps_the_depth_scale(tiny_study, cam
         assert abs(ratio - 1) < 0.05, (mode, ratio)
         # (the neighbours' dome-base normals at neutral change a little without marker 8)
         assert result.scale["depth_right"] == pytest.approx(full[mode].scale["depth_right"], 5e-3)
-        # only the divisor: the marker stays missing in the motion
-        assert result.status[0, m8] == "missing" and np.isnan(result.relative[0, m8]).all()
+        # only the divisor: the marker's z stays missing in the motion (its x, y are the front
+        # camera's, issue 10)
+        assert result.z_status[0, m8] == "missing" and np.isnan(result.relative[0, m8, 2])
+        assert result.status[0, m8] == "seen" and np.isfinite(result.relative[0, m8, :2]).all()
     # against the truth: measured -2.3 % (+1.8 % on the full frame)
     true_depth = speaker["lip_depth_mm"]["left"]
     assert abs(holed["triangulate"].scale["depth_left"] / true_depth - 1) < 0.03

@@ -26,6 +26,10 @@ MOTION_ATTRS = (
 )  # fmt: skip
 EXTRA_ATTRS = ("x_mm", "y_mm", "z_mm", "reproj_px", "sx", "sy", "sz")
 SCALE_ATTRS = ("width_mm", "height_mm", "depth_left_mm", "depth_right_mm")
+# How each lip scale was obtained (<scale width_from=... depth_left_from=...>, both modes):
+# see vtukit.motion3d.neutral
+SCALE_KEYS = ("width", "height", "depth_left", "depth_right")
+SCALE_SOURCES = ("neutral", "near-rest", "front-view", "template")
 
 
 class XmlError(ValueError):
@@ -45,10 +49,17 @@ class Motion:
     attrs: dict[str, str]  # the <motion> attributes (all strings)
     ids: tuple[int, ...]  # marker ids in column order
     frames: np.ndarray  # (F, n, 3) float64, NaN where missing
-    status: np.ndarray  # (F, n) '<U7': seen | missing | filled
+    status: np.ndarray  # (F, n) '<U7': seen | missing | filled, of x and y (and z, see below)
     source: np.ndarray  # (F,) int: frame in the take
     extra: dict[str, np.ndarray] = field(default_factory=dict)  # (F, n) per-marker arrays
     scale: dict[str, float] = field(default_factory=dict)  # optional <scale> attributes
+    # (F, n) status of z on its own (None: z shares `status`, as in files before z_status)
+    z_status: np.ndarray | None = None
+    scale_source: dict[str, str] = field(default_factory=dict)  # how each scale was obtained
+
+    def z_statuses(self) -> np.ndarray:
+        """(F, n) the status of each marker's z."""
+        return self.status if self.z_status is None else self.z_status
 
 
 def _parser() -> etree.XMLParser:
@@ -141,12 +152,22 @@ def _check_motion(motion: Motion) -> None:
     unknown = set(np.unique(motion.status)) - set(STATUSES)
     if unknown:
         raise ValueError(f"Motion: unknown status {sorted(unknown)}")
-    finite = np.isfinite(motion.frames).all(axis=2)
-    missing = motion.status == "missing"
-    if np.any(missing & np.isfinite(motion.frames).any(axis=2)):
-        raise ValueError("Motion: a missing marker carries coordinates")
-    if np.any(~missing & ~finite):
+    z_status = motion.z_statuses()
+    if z_status.shape != motion.status.shape:
+        raise ValueError("Motion: z_status and status disagree in shape")
+    unknown = set(np.unique(z_status)) - set(STATUSES)
+    if unknown:
+        raise ValueError(f"Motion: unknown z status {sorted(unknown)}")
+    xy_finite = np.isfinite(motion.frames[..., :2])
+    z_finite = np.isfinite(motion.frames[..., 2])
+    missing, z_missing = motion.status == "missing", z_status == "missing"
+    if np.any(missing[..., None] & xy_finite) or np.any(z_missing & z_finite):
+        raise ValueError("Motion: a missing marker carries coordinates (or a missing z a z)")
+    if np.any(~missing & ~xy_finite.all(axis=2)) or np.any(~z_missing & ~z_finite):
         raise ValueError("Motion: a seen/filled marker has a NaN coordinate (mark it missing)")
+    bad_source = set(motion.scale_source.values()) - set(SCALE_SOURCES)
+    if bad_source or set(motion.scale_source) - set(SCALE_KEYS):
+        raise ValueError(f"Motion: unknown scale sources {motion.scale_source}")
     bad = set(motion.extra) - set(EXTRA_ATTRS)
     if bad:
         raise ValueError(f"Motion: unknown extra arrays {sorted(bad)}")
@@ -178,14 +199,21 @@ def frame_element(
     xyz: np.ndarray,
     status: np.ndarray,
     extra: dict[str, np.ndarray],
+    z_status: np.ndarray | None = None,
 ) -> etree._Element:
-    """One <frame> of <marker> rows (shared with bank units). `extra` maps name -> (n,) values."""
+    """One <frame> of <marker> rows (shared with bank units). `extra` maps name -> (n,) values.
+    `z_status` (n,), where it differs from `status`, is written as the marker's z_status."""
     frame = etree.SubElement(parent, "frame", {"id": str(frame_id), "source": str(source)})
+    z_status = status if z_status is None else z_status
     for j, marker_id in enumerate(ids):
         attrs = {"id": str(marker_id)}
         if status[j] != "missing":
-            attrs.update(x=fmt(xyz[j, 0]), y=fmt(xyz[j, 1]), z=fmt(xyz[j, 2]))
+            attrs.update(x=fmt(xyz[j, 0]), y=fmt(xyz[j, 1]))
+        if z_status[j] != "missing":
+            attrs["z"] = fmt(xyz[j, 2])
         attrs["status"] = str(status[j])
+        if z_status[j] != status[j]:
+            attrs["z_status"] = str(z_status[j])
         for name in EXTRA_ATTRS:
             if name in extra and np.isfinite(extra[name][j]):
                 attrs[name] = fmt(extra[name][j])
@@ -196,14 +224,17 @@ def frame_element(
 def motion_element(motion: Motion) -> etree._Element:
     _check_motion(motion)
     root = etree.Element("motion", motion_attrs(motion))
-    if motion.scale:
+    if motion.scale or motion.scale_source:
         scale = {k: fmt(motion.scale[k]) for k in SCALE_ATTRS if k in motion.scale}
+        scale.update({f"{k}_from": v for k, v in sorted(motion.scale_source.items())})
         etree.SubElement(root, "scale", scale)
+    z_status = motion.z_statuses()
     for f in range(len(motion.source)):
         extra = {name: values[f] for name, values in motion.extra.items()}
         frame_element(
-            root, f, int(motion.source[f]), motion.ids, motion.frames[f], motion.status[f], extra
-        )
+            root, f, int(motion.source[f]), motion.ids, motion.frames[f], motion.status[f],
+            extra, z_status[f],
+        )  # fmt: skip
     return root
 
 
@@ -212,15 +243,26 @@ def write_motion(path: str | Path, motion: Motion) -> None:
     write_validated(path, motion_element(motion), "vtu")
 
 
-def parse_frames(
-    frames: list[etree._Element], name: str
-) -> tuple[tuple[int, ...], np.ndarray, np.ndarray, np.ndarray, dict[str, np.ndarray]]:
-    """<frame> elements -> (ids, xyz (F, n, 3), status (F, n), source (F,), extra)."""
+@dataclass
+class Frames:
+    """What parse_frames reads of <frame> elements."""
+
+    ids: tuple[int, ...]
+    xyz: np.ndarray  # (F, n, 3), NaN where missing
+    status: np.ndarray  # (F, n) of x, y
+    z_status: np.ndarray  # (F, n) of z (the marker's status where no z_status is written)
+    source: np.ndarray  # (F,)
+    extra: dict[str, np.ndarray]
+
+
+def parse_frames(frames: list[etree._Element], name: str) -> Frames:
+    """<frame> elements -> their markers' coordinates and statuses (see Frames)."""
     if not frames:
         raise XmlError(f"{name}: no <frame> elements")
     ids = tuple(int(m.get("id")) for m in frames[0].iterfind("marker"))
     xyz = np.full((len(frames), len(ids), 3), np.nan)
     status = np.full((len(frames), len(ids)), "missing", dtype="<U7")
+    z_status = status.copy()
     extra: dict[str, np.ndarray] = {}
     for f, frame in enumerate(frames):
         markers = frame.findall("marker")
@@ -228,14 +270,26 @@ def parse_frames(
             raise XmlError(f"{name}: line {frame.sourceline}: marker ids differ from frame 0")
         for j, marker in enumerate(markers):
             status[f, j] = marker.get("status")
-            if status[f, j] != "missing":
-                xyz[f, j] = [float(marker.get(a)) for a in "xyz"]
+            z_status[f, j] = marker.get("z_status", status[f, j])
+            for axis, key, state in ((0, "x", status), (1, "y", status), (2, "z", z_status)):
+                if state[f, j] != "missing":
+                    xyz[f, j, axis] = _coordinate(marker, key, name)
             for attr in EXTRA_ATTRS:
                 if marker.get(attr) is not None:
                     column = extra.setdefault(attr, np.full(status.shape, np.nan))
                     column[f, j] = float(marker.get(attr))
     source = np.array([int(frame.get("source")) for frame in frames], dtype=int)
-    return ids, xyz, status, source, extra
+    return Frames(ids, xyz, status, z_status, source, extra)
+
+
+def _coordinate(marker: etree._Element, key: str, name: str) -> float:
+    value = marker.get(key)
+    if value is None:
+        raise XmlError(
+            f"{name}: line {marker.sourceline}: marker {marker.get('id')} is "
+            f"{marker.get('status')} but has no {key}"
+        )
+    return float(value)
 
 
 def read_motion(path: str | Path) -> Motion:
@@ -243,10 +297,13 @@ def read_motion(path: str | Path) -> Motion:
     tree = safe_parse(path)
     validate(tree, "vtu", str(path))
     root = tree.getroot()
-    ids, xyz, status, source, extra = parse_frames(root.findall("frame"), str(path))
+    parsed = parse_frames(root.findall("frame"), str(path))
     scale_el = root.find("scale")
-    scale = {k: float(v) for k, v in scale_el.attrib.items()} if scale_el is not None else {}
+    attrib = dict(scale_el.attrib) if scale_el is not None else {}
+    scale = {k: float(v) for k, v in attrib.items() if not k.endswith("_from")}
+    source = {k.removesuffix("_from"): v for k, v in attrib.items() if k.endswith("_from")}
     return Motion(
-        attrs=dict(root.attrib), ids=ids, frames=xyz, status=status, source=source,
-        extra=extra, scale=scale,
+        attrs=dict(root.attrib), ids=parsed.ids, frames=parsed.xyz, status=parsed.status,
+        source=parsed.source, extra=parsed.extra, scale=scale, z_status=parsed.z_status,
+        scale_source=source,
     )  # fmt: skip

@@ -30,11 +30,16 @@ class CameraTracks:
 @dataclass
 class Reconstruction:
     relative: np.ndarray  # (F, n, 3) lip-relative, neutral-relative, NaN where missing
-    status: np.ndarray  # (F, n)
+    status: np.ndarray  # (F, n) of x and y (the front camera's)
     scale: dict[str, float]  # width, height, depth_<camera>; px (orthogonal) or mm
     extra: dict[str, np.ndarray] = field(default_factory=dict)  # x_mm, y_mm, z_mm, reproj_px
     scale_gaps: dict[str, list[int]] = field(default_factory=dict)  # see scale_gaps()
     scale_completed: dict[str, list[int]] = field(default_factory=dict)  # see complete_neutral()
+    z_status: np.ndarray | None = None  # (F, n) of z on its own (None: that of x and y)
+    scale_source: dict[str, str] = field(default_factory=dict)  # see neutral.measured_neutral
+
+    def z_statuses(self) -> np.ndarray:
+        return self.status if self.z_status is None else self.z_status
 
 
 def load_tracks(path: str | Path, layout: MarkerLayout) -> CameraTracks:

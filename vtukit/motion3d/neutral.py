@@ -108,10 +108,14 @@ def relative_units(
     return (positions - positions[0]) / divisor(scale, layout), scale
 
 
-def drop_unreferenced(relative: np.ndarray, status: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """A marker with no neutral (frame 0) reference has no relative translation: missing."""
-    status = status.copy()
-    status[~np.isfinite(relative).all(axis=2)] = "missing"
-    relative = relative.copy()
-    relative[status == "missing"] = np.nan
-    return relative, status
+def drop_unreferenced(
+    relative: np.ndarray, status: np.ndarray, z_status: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per axis: x, y (z) with no neutral (frame 0) reference have no relative translation:
+    missing. Returns (relative, status of x and y, status of z)."""
+    status, z_status, relative = status.copy(), z_status.copy(), relative.copy()
+    status[~np.isfinite(relative[..., :2]).all(axis=2)] = "missing"
+    z_status[~np.isfinite(relative[..., 2])] = "missing"
+    relative[status == "missing", :2] = np.nan
+    relative[z_status == "missing", 2] = np.nan
+    return relative, status, z_status

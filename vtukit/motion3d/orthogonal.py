@@ -14,7 +14,6 @@ from vtukit.motion3d.camera_tracks import (
     CameraTracks,
     Reconstruction,
     ReconstructionError,
-    combine_status,
     synchronize,
 )
 from vtukit.motion3d.dome import DOME_PASSES, dome_offset_mm, marker_normals
@@ -47,16 +46,18 @@ def orthogonal(
     depth = depth_view(tracks, layout, label)
     sign = np.array([DEPTH_SIGN[c] for c in layout.depth_from])
     positions[..., 2] = sign * depth.uv[..., 0]
-    status = combine_status(front.status, depth.status)
+    # per axis: x, y are the front camera's, z the side camera's, whatever the other does
+    positions[front.status == "missing", :2] = np.nan
+    positions[depth.status == "missing", 2] = np.nan
     if dome_bases:
         positions = _orthogonal_dome_bases(positions, tracks, depth, layout)
-    # each axis's scale from its own camera, before a marker is dropped for another camera
     trusted = seen_axes(front.status[0], depth.status[0])
     neutral, completed = complete_neutral(positions[0], trusted, layout, shared_depth=False)
     relative, scale = relative_units(positions, layout, label, neutral=neutral)
     gaps = scale_gaps(positions[0], layout)
+    relative, status, z_status = drop_unreferenced(relative, front.status, depth.status)
     return Reconstruction(
-        *drop_unreferenced(relative, status), scale, scale_gaps=gaps, scale_completed=completed
+        relative, status, scale, scale_gaps=gaps, scale_completed=completed, z_status=z_status
     )
 
 

@@ -91,15 +91,25 @@ def to_motion(
     if mode == "triangulate":
         scale = {"width_mm": result.scale["width"], "height_mm": result.scale["height"]}
         scale.update({f"{k}_mm": v for k, v in result.scale.items() if k.startswith("depth_")})
-    frames = np.where((result.status == "missing")[..., None], np.nan, result.relative)
+    z_status = result.z_statuses()
+    frames = result.relative.copy()
+    frames[result.status == "missing", :2] = np.nan
+    frames[z_status == "missing", 2] = np.nan
+    gone = {"x_mm": result.status, "y_mm": result.status, "z_mm": z_status}
+    extra = {
+        k: np.where(gone.get(k, result.status) == "missing", np.nan, v)
+        for k, v in result.extra.items()
+    }
     return Motion(
         attrs={**attrs, "kind": "take", "mode": mode, "units": "lip-relative"},
         ids=layout.ids,
         frames=frames,
         status=result.status.copy(),
         source=np.arange(n_frames),
-        extra={k: np.where(result.status == "missing", np.nan, v) for k, v in result.extra.items()},
+        extra=extra,
         scale=scale,
+        z_status=z_status.copy(),
+        scale_source=dict(result.scale_source),
     )
 
 
@@ -175,7 +185,7 @@ def write_take(
     layout = load_layout(resolve(config["layout"]))
     label = f"{participant}/{take}"
     folders = camera_folders(config)
-    stereo_names = {f"stereo_{folders[FRONT]}_{f}": r for r, f in folders.items() if r != FRONT}
+    stereo_names = {r: f"stereo_{folders[FRONT]}_{f}" for r, f in folders.items() if r != FRONT}
     result = reconstruct_take(
         by_role(track_paths, folders), layout, mode, by_role(calibration_paths, folders),
         by_role(stereo_paths, stereo_names), label,
@@ -204,8 +214,12 @@ def take_fps(config: dict[str, Any], participant_yaml: str | Path | None) -> flo
 
 
 def summary(result: Reconstruction, label: str, mode: str) -> str:
-    counts = {s: int((result.status == s).sum()) for s in ("seen", "filled", "missing")}
-    text = f"{label}: {mode}, {len(result.status)} frames, marker-frames {counts}"
+    states = ("seen", "filled", "missing")
+    counts = {s: int((result.status == s).sum()) for s in states}
+    z_counts = {s: int((result.z_statuses() == s).sum()) for s in states}
+    text = (
+        f"{label}: {mode}, {len(result.status)} frames, marker-frames x, y {counts}, z {z_counts}"
+    )
     if "reproj_px" in result.extra and np.isfinite(result.extra["reproj_px"]).any():
         reproj = result.extra["reproj_px"]
         text += f", reprojection median {np.nanmedian(reproj):.3f} px, max {np.nanmax(reproj):.3f}"

@@ -3,6 +3,7 @@ extrinsics, cv2.triangulatePoints on undistorted normalised points."""
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import cv2
@@ -111,19 +112,38 @@ def head_frame(points_front: np.ndarray) -> np.ndarray:
     return points_front * np.array([1.0, -1.0, -1.0])
 
 
-def scale_neutral(neutral: np.ndarray, uv_front: np.ndarray, K_front: np.ndarray) -> np.ndarray:
-    """The neutral frame for the lip width and height: a marker that was not triangulated but is
-    seen by the front camera is put on its front ray at the mean depth of the triangulated ones
-    (an error of ~depth spread x ray angle, < 0.1 mm at 300 mm). Its z stays unknown."""
-    out = neutral.copy()
-    known = np.isfinite(neutral).all(axis=1)
-    rays = np.isfinite(uv_front).all(axis=1) & ~known
-    if not known.any() or not rays.any():
+def front_rays(
+    points: np.ndarray, z_status: np.ndarray, front: CameraTracks, K_front: np.ndarray
+) -> np.ndarray:
+    """(F, n, 3) front-camera points with x, y from the front camera wherever it has the marker
+    and the triangulation is not made of seen views alone: on the front ray at the triangulated
+    depth, or, where the marker was not triangulated, at an estimated depth (_ray_depths) with
+    z left unknown (NaN). A filled side view (the tracker's estimate of a merged blob) or a
+    missing one thus no longer moves or drops the front camera's x, y. The depth's error moves
+    x, y by ~error x ray angle (< 0.1 mm per mm of depth at 300 mm)."""
+    out = points.copy()
+    rays = (front.status != "missing") & (z_status != "seen")
+    if not rays.any():
         return out
-    depth = -float(neutral[known, 2].mean())  # head z = -camera z
-    xy = normalised(uv_front[rays], K_front) * depth
-    out[rays, 0], out[rays, 1], out[rays, 2] = xy[:, 0], -xy[:, 1], np.nan
+    depth = np.where(np.isfinite(points[..., 2]), points[..., 2], _ray_depths(points, z_status))
+    uv = front.uv[rays]
+    xy = normalised(uv, K_front) * depth[rays][:, None]
+    out[rays, 0], out[rays, 1] = xy[:, 0], xy[:, 1]
+    out[(z_status == "missing"), 2] = np.nan
     return out
+
+
+def _ray_depths(points: np.ndarray, z_status: np.ndarray) -> np.ndarray:
+    """(F, n) camera-frame depth of each marker estimated from the triangulated ones: its own
+    neutral (frame 0) depth plus the frame's mean depth change, else the frame's mean depth,
+    else the take's."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        z = np.where(z_status == "seen", points[..., 2], np.nan)
+        change = np.nanmean(z - z[0], axis=1, keepdims=True)  # (F, 1)
+        frame_mean = np.nanmean(z, axis=1, keepdims=True)
+        estimate = np.where(np.isfinite(z[0]), z[0] + change, frame_mean)
+        return np.where(np.isfinite(estimate), estimate, np.nanmean(z))
 
 
 def dome_shift_px(
@@ -190,14 +210,15 @@ def triangulate(
     if dome_bases:
         tracks, points = _dome_bases(tracks, layout, rig, points)
     reproj = _reprojection(points, tracks, rig, used)
-    status = _triangulated_status(tracks, used)
-    positions = head_frame(points)
-    neutral = scale_neutral(positions[0], tracks[FRONT].uv[0], rig.K[FRONT])
+    z_status = _triangulated_status(tracks, used)
+    front = tracks[FRONT]
+    positions = head_frame(front_rays(points, z_status, front, rig.K[FRONT]))
     # trusted: z triangulated from seen views only; x, y where the front camera saw the marker
-    trusted = seen_axes(tracks[FRONT].status[0], status[0])
-    completed_neutral, completed = complete_neutral(neutral, trusted, layout, shared_depth=True)
-    relative, scale = relative_units(positions, layout, label, neutral=completed_neutral)
+    trusted = seen_axes(front.status[0], z_status[0])
+    neutral, completed = complete_neutral(positions[0], trusted, layout, shared_depth=True)
+    relative, scale = relative_units(positions, layout, label, neutral=neutral)
     mm = positions - positions[0]
     extra = {"x_mm": mm[..., 0], "y_mm": mm[..., 1], "z_mm": mm[..., 2], "reproj_px": reproj}
-    gaps = scale_gaps(neutral, layout)
-    return Reconstruction(*drop_unreferenced(relative, status), scale, extra, gaps, completed)
+    gaps = scale_gaps(positions[0], layout)
+    relative, status, z_status = drop_unreferenced(relative, front.status, z_status)
+    return Reconstruction(relative, status, scale, extra, gaps, completed, z_status=z_status)

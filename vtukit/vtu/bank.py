@@ -485,9 +485,10 @@ def _read_unit(element: etree._Element, name: str) -> Unit:
     for frame in frames:
         frame.set("source", frame.get("id"))  # parse_frames expects the motion frame shape
     try:
-        ids, xyz, status, _, extra = parse_frames(frames, name)
+        parsed = parse_frames(frames, name)
     except XmlError as exc:
         raise BankError(str(exc)) from None
+    ids, xyz, status, extra = parsed.ids, parsed.xyz, parsed.status, parsed.extra
     spread = None
     if {"sx", "sy", "sz"} <= set(extra):
         spread = np.stack([extra["sx"], extra["sy"], extra["sz"]], axis=2)

@@ -244,6 +244,8 @@ def vtu_motion(take_motion: Motion, cut: Cut, map_name: str) -> Motion:
         source=take_motion.source[rows].copy(),
         extra={key: value[rows].copy() for key, value in take_motion.extra.items()},
         scale=dict(take_motion.scale),
+        z_status=None if take_motion.z_status is None else take_motion.z_status[rows].copy(),
+        scale_source=dict(take_motion.scale_source),
     )
 
 
