@@ -63,3 +63,22 @@ def test_unreadable_config_names_the_file(tmp_path):
     path.write_text("study: [unclosed\n")
     with pytest.raises(ConfigError, match="broken.yaml"):
         load_config(path)
+
+
+def test_cameras_are_roles_mapped_to_any_folder_names(demo):
+    from vtukit.core.config import camera_folders, camera_role
+
+    listed = validate_config(demo)
+    assert camera_folders(listed) == {"front": "front", "left": "left", "right": "right"}
+    named = copy.deepcopy(demo)
+    named["cameras"] = {"front": "cam0", "left": "cam1", "right": "cam2"}
+    named = validate_config(named)
+    assert camera_folders(named) == {"front": "cam0", "left": "cam1", "right": "cam2"}
+    assert camera_role(named, "cam2") == "right"
+    with pytest.raises(ConfigError, match="cam9"):
+        camera_role(named, "cam9")
+    for bad in ({"top": "cam0"}, {"front": "../x"}):
+        with pytest.raises(ConfigError):
+            validate_config({**demo, "cameras": bad})
+    with pytest.raises(ConfigError, match="share one folder"):
+        camera_folders({"cameras": {"front": "cam0", "left": "cam0"}})

@@ -257,6 +257,48 @@ def test_write_take_writes_a_valid_motion_file(tiny_study, cameras, layout, tmp_
     assert bool(motion.scale) == (mode == "triangulate")
 
 
+def write_take_inputs(root: Path, cameras: dict, layout, out: Path, folders: dict[str, str]):
+    """The tracks, calibrations and stereo files of the take named after `folders` {role: name}."""
+    tracks = truth_tracks(root, cameras, layout)
+    out.mkdir(parents=True, exist_ok=True)
+    paths, calibrations, stereo = [], [], []
+    for role in CAMERAS:
+        name = folders[role]
+        write_tracks_csv(out / f"{name}.csv", tracks[role], layout)
+        paths.append(out / f"{name}.csv")
+        calib = {"K": cameras[role]["K"], "dist": cameras[role]["dist"],
+                 "image_size": cameras[role]["size"]}  # fmt: skip
+        (out / f"{name}.yaml").write_text(yaml.safe_dump(calib))
+        calibrations.append(out / f"{name}.yaml")
+    for side in CAMERAS[1:]:
+        R, T = true_relative_pose(root / "truth/T01/cameras.yaml", "front", side)
+        path = out / f"stereo_{folders['front']}_{folders[side]}.yaml"
+        write_stereo(path, {"R": R.tolist(), "T_mm": T.tolist()})
+        stereo.append(path)
+    return paths, calibrations, stereo
+
+
+@pytest.mark.parametrize("mode", ["orthogonal", "triangulate"])
+def test_cameras_named_otherwise_give_the_same_motion(tiny_study, cameras, layout, tmp_path, mode):
+    """Issue 10, point 6: config `cameras: {front: cam0, left: cam1, right: cam2}` maps roles to
+    folder names; files named after the folders give the motion the role names give."""
+    config, root = tiny_study
+    roles = {c: c for c in CAMERAS}
+    named = {"front": "cam_0", "left": "cam_1", "right": "cam_2"}  # "_" as stereo's separator
+    written = {}
+    for label, folders in (("roles", roles), ("named", named)):
+        study = {**config, "reconstruct": {"mode": mode}, "cameras": folders}
+        inputs = write_take_inputs(root, cameras, layout, tmp_path / label, folders)
+        out = tmp_path / label / "motion.xml"
+        write_take(study, "T01", TAKE, *inputs, out)
+        written[label] = out.read_bytes()
+    assert written["named"] == written["roles"]
+    study = {**config, "cameras": named}
+    inputs = write_take_inputs(root, cameras, layout, tmp_path / "mixed", roles)
+    with pytest.raises(ReconstructionError, match="not named after a camera"):
+        write_take(study, "T01", TAKE, *inputs, tmp_path / "mixed.xml")
+
+
 def test_load_tracks_rejects_a_marker_outside_the_layout(layout, tmp_path):
     path = tmp_path / "front.csv"
     path.write_text(f"{CSV_HEADER}\n0,99,1.0,2.0,5,seen\n")

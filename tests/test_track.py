@@ -506,3 +506,46 @@ def test_cli_track_writes_the_tracks_the_library_writes(tiny_study, tmp_path):
     assert main(["qc", str(tmp_path / "cli")]) == 0  # the take's QC summary over its cameras
     summary = yaml.safe_load((tmp_path / "cli/summary.yaml").read_text())
     assert list(summary["cameras"]) == ["front"]
+
+
+def test_a_camera_folder_named_otherwise_is_tracked_as_its_role(tiny_study, tmp_path):
+    """Issue 10, point 6: config `cameras: {front: cam0, left: cam1, ...}`: the folder cam1 is
+    tracked with the left camera's template, giving the tracks its role's folder gives."""
+    from vtukit.capture.track import track_camera
+
+    config, root = tiny_study
+    take = root / "raw/T01/takes/w_map_1"
+    renamed = tmp_path / "take"
+    renamed.mkdir()
+    (renamed / "cam1").symlink_to(take / "left", target_is_directory=True)
+    cam = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())["left"]
+    calibration = truth_calibration(cam, tmp_path / "cal.yaml")
+    named = {**config, "cameras": {"front": "cam0", "left": "cam1", "right": "cam2"}}
+    out = {}
+    for label, study, folder, where in (
+        ("role", config, "left", take),
+        ("named", named, "cam1", renamed),
+    ):
+        out[label] = tmp_path / f"{label}.csv"
+        track_camera(
+            study,
+            "T01",
+            where,
+            folder,
+            calibration,
+            out[label],
+            tmp_path / f"m{label}",
+            tmp_path / f"q{label}",
+        )
+    assert out["named"].read_bytes() == out["role"].read_bytes()
+    with pytest.raises(ValueError, match="no camera has the folder 'left'"):
+        track_camera(
+            named,
+            "T01",
+            take,
+            "left",
+            calibration,
+            tmp_path / "x.csv",
+            tmp_path / "mx",
+            tmp_path / "qx",
+        )

@@ -100,3 +100,34 @@ def test_missing_take_folder_is_an_error_at_dag_construction(workdir, tmp_path):
     result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
     assert result.returncode != 0
     assert "no_such_take" in result.stdout + result.stderr
+
+
+def test_cameras_named_otherwise_give_the_same_motion(workdir, tmp_path):
+    """Issue 10, point 6: the tiny study's raw folders renamed (front -> cam0, left -> cam1,
+    right -> cam2) and `cameras: {front: cam0, ...}`: the same motion XML, byte for byte."""
+    names = {"front": "cam0", "left": "cam1", "right": "cam2"}
+    raw = tmp_path / "raw/T01"
+    source = workdir / "raw/T01"
+    take = source / "takes/w_map_1"
+    for role, name in names.items():
+        for here, there in (
+            (take, raw / "takes/w_map_1"),
+            (source / "calibration", raw / "calibration"),
+        ):
+            there.mkdir(parents=True, exist_ok=True)
+            (there / name).symlink_to(here / role, target_is_directory=True)
+        (raw / "calibration/extrinsics").mkdir(exist_ok=True)
+        (raw / "calibration/extrinsics" / name).symlink_to(
+            source / "calibration/extrinsics" / role, target_is_directory=True
+        )
+    shutil.copy(source / "participant.yaml", raw / "participant.yaml")
+    config = yaml.safe_load(TINY.read_text())
+    config.update({"cameras": names, "data_dir": str(tmp_path / "raw"), "takes": ["w_map_1"]})
+    config["simulate"]["enabled"] = False
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    motion = "results/T01/motion/w_map_1.xml"
+    snakemake(tmp_path, "--cores", "2", motion)
+    assert (tmp_path / motion).read_bytes() == (workdir / motion).read_bytes()
+    assert (tmp_path / "results/T01/tracks/w_map_1/cam1.csv").read_bytes() == (
+        workdir / "results/T01/tracks/w_map_1/left.csv"
+    ).read_bytes()
