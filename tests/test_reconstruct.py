@@ -26,7 +26,7 @@ from vtukit.motion3d.camera_tracks import (
     load_tracks,
 )
 from vtukit.motion3d.dome import HALF_DISC_CENTROID, dome_offset_mm, marker_normals
-from vtukit.motion3d.neutral import complete_neutral
+from vtukit.motion3d.neutral import coordinates, measure_scale
 from vtukit.motion3d.orthogonal import orthogonal
 from vtukit.motion3d.reconstruct import (
     motion_targets,
@@ -255,6 +255,10 @@ def test_write_take_writes_a_valid_motion_file(tiny_study, cameras, layout, tmp_
     np.testing.assert_allclose(motion.frames, direct.relative, atol=1e-6, equal_nan=True)
     assert ("reproj_px" in motion.extra) == (mode == "triangulate")
     assert bool(motion.scale) == (mode == "triangulate")
+    # how each scale was obtained, in both modes (issue 10)
+    assert motion.scale_source == dict.fromkeys(
+        ("depth_left", "depth_right", "height", "width"), "neutral"
+    )
 
 
 def write_take_inputs(root: Path, cameras: dict, layout, out: Path, folders: dict[str, str]):
@@ -336,13 +340,24 @@ def test_a_lip_scale_measured_without_all_its_markers_is_reported(tiny_study, ca
     tracks = truth_tracks(tiny_study[1], cameras, layout)
     complete = orthogonal(tracks, layout)
     assert complete.scale_gaps == {}
+    assert complete.scale_source["depth_left"] == "neutral"
     m6 = layout.index_of(6)
     tracks["left"].status[0, m6] = "missing"
     tracks["left"].uv[0, m6] = np.nan
     result = orthogonal(tracks, layout)
     assert result.scale_gaps == {"depth_left": [6]}
-    # completed from the layout fit: a note, not a warning
+    # measured in the frames near rest where it is seen: a note, not a warning
+    assert result.scale_near_rest == {"depth_left": [6]} and result.scale_completed == {}
+    assert result.scale_source["depth_left"] == "near-rest"
+    text = summary(result, "T01", "x")
+    assert "NOTE lip depth_left: markers [6] (not seen alone at neutral) measured near rest" in text
+    assert "WARNING" not in text
+    # never seen alone by its camera: completed from the layout fit, a note too
+    tracks["left"].status[:, m6] = "missing"
+    tracks["left"].uv[:, m6] = np.nan
+    result = orthogonal(tracks, layout)
     assert result.scale_completed == {"depth_left": [6]}
+    assert result.scale_source["depth_left"] == "template"
     text = summary(result, "T01", "x")
     assert "NOTE lip depth_left: neutral-frame markers missing [6]" in text
     assert "WARNING" not in text
@@ -351,28 +366,70 @@ def test_a_lip_scale_measured_without_all_its_markers_is_reported(tiny_study, ca
     assert "WARNING lip height measured without markers [8]" in summary(bare, "T01", "x")
 
 
-def test_complete_neutral_predicts_untrusted_markers_from_the_layout(layout):
+def one_frame_coords(neutral: np.ndarray, z_seen: np.ndarray, layout):
+    """Scale coordinates of a single (neutral) frame, x, y seen, z seen where `z_seen`."""
+    positions = neutral[None]
+    seen = np.ones((1, layout.n), bool)
+    depth = {c: (positions[..., 2], z_seen[None]) for c in layout.depth_cameras}
+    return coordinates(positions, seen, depth, layout)
+
+
+def test_untrusted_markers_at_neutral_are_predicted_from_the_layout(layout):
     # a speaker whose lips are the template scaled per axis and moved: the fit is exact
     neutral = layout.neutral_mm * np.array([1.05, 0.9, 1.1]) + np.array([3.0, -2.0, 40.0])
     full = lip_scale(neutral, layout).as_dict()
-    trusted = np.ones((layout.n, 3), bool)
-    m8, m10 = layout.index_of(8), layout.index_of(10)  # the front-most of each side's depth set
+    m8, m10 = layout.index_of(8), layout.index_of(10)  # the front-most of each side's half-lip
     holes = neutral.copy()
     holes[m8, 2] = np.nan  # missing
     holes[m10, 2] += 1.5  # filled, with a wrong estimate
-    trusted[[m8, m10], 2] = False
+    z_seen = np.ones(layout.n, bool)
+    z_seen[[m8, m10]] = False
     assert lip_scale(holes, layout).depth["left"] < 0.97 * full["depth_left"]
-    for shared in (False, True):
-        completed, predicted = complete_neutral(holes, trusted, layout, shared_depth=shared)
-        assert predicted == {"depth_left": [8], "depth_right": [10]}
-        np.testing.assert_allclose(completed, neutral, atol=1e-9)
-        np.testing.assert_array_equal(holes[m8, 2], np.nan)  # the input is left as it was
+    result = measure_scale(one_frame_coords(holes, z_seen, layout), layout, "t")
+    # the centre column is in both half-lips (issue 10): 8 counts for the right depth too
+    assert result.completed == {"depth_left": [8], "depth_right": [8, 10]}
+    assert result.gaps == {"depth_left": [8], "depth_right": [8]}
+    assert result.source == {
+        "width": "neutral", "height": "neutral", "depth_left": "template",
+        "depth_right": "template",
+    }  # fmt: skip
+    for key, value in full.items():
+        assert result.scale[key] == pytest.approx(value, abs=1e-9), key
+    np.testing.assert_array_equal(holes[m8, 2], np.nan)  # the input is left as it was
 
 
-def test_a_depth_marker_missing_at_neutral_keeps_the_depth_scale(tiny_study, cameras, layout):
-    """Issue 4: side cameras see markers 4+6+8 (5+7+9) merged into one blob, so the neutral
-    frame may lack the front-most marker of a depth set, and its z range (the lip depth) came
-    out ~8 % short. The layout fitted to the markers present predicts it for the scale."""
+def test_a_symmetric_mouth_has_equal_left_and_right_depths(layout):
+    """Issue 10, point 3: each side camera's lip depth is the half-lip it sees, commissure to the
+    centre column; before, the right one's left the centre column out (13-14 % error in z)."""
+    template = lip_scale(layout.neutral_mm, layout)
+    assert template.depth["left"] == pytest.approx(template.depth["right"], abs=1e-12)
+    assert template.depth["left"] == pytest.approx(12.0)  # commissure z -12 to the centre's 0
+    # a mirrored speaker, scaled and shifted, measured through the neutral scale's own path
+    speaker = layout.neutral_mm * np.array([1.1, 0.8, 1.3]) + np.array([0.0, 1.0, 300.0])
+    seen = np.ones(layout.n, bool)
+    result = measure_scale(one_frame_coords(speaker, seen, layout), layout, "t")
+    assert result.scale["depth_left"] == pytest.approx(result.scale["depth_right"], abs=1e-9)
+    assert result.scale["depth_left"] == pytest.approx(1.3 * 12.0)
+
+
+def test_side_depths_follow_the_speakers_own(tiny_study, cameras, layout):
+    """The tiny study's speaker is nearly symmetric (true depths 11.71 / 11.73 mm): the
+    triangulated left / right depths keep that ratio."""
+    root = tiny_study[1]
+    speaker = yaml.safe_load((root / "truth/T01/speaker.yaml").read_text())
+    tri = triangulate(truth_tracks(root, cameras, layout), layout, true_rig(root, cameras))
+    true = speaker["lip_depth_mm"]
+    measured = tri.scale["depth_left"] / tri.scale["depth_right"]
+    # measured 0.993 against the truth's 0.998 (the old right depth left the centre column out:
+    # 12 / 11 mm on the layout template)
+    assert measured == pytest.approx(true["left"] / true["right"], abs=0.01)
+
+
+def test_a_depth_marker_hidden_at_rest_is_measured_near_rest(tiny_study, cameras, layout):
+    """Issues 4 and 10: side cameras see markers 4+6+8 (5+7+9) merged into one blob, so the
+    frames at rest may lack the front-most marker of a half-lip, and its z range (the lip depth)
+    came out ~8 % short. It is measured where it is seen alone near rest; before issue 10 it was
+    predicted from the layout template (-2.0 / -4.0 % here, orthogonal / triangulate)."""
     root = tiny_study[1]
     speaker = yaml.safe_load((root / "truth/T01/speaker.yaml").read_text())
     rig = true_rig(root, cameras)
@@ -382,28 +439,27 @@ def test_a_depth_marker_missing_at_neutral_keeps_the_depth_scale(tiny_study, cam
         "triangulate": triangulate(truth_tracks(root, cameras, layout), layout, rig),
     }
     tracks = truth_tracks(root, cameras, layout)
-    for side in ("left", "right"):  # 8 is seen by both side cameras
-        tracks[side].status[0, m8] = "missing"
-        tracks[side].uv[0, m8] = np.nan
+    for side in ("left", "right"):  # 8 is seen by both side cameras: hide it for 10 frames
+        tracks[side].status[:10, m8] = "missing"
+        tracks[side].uv[:10, m8] = np.nan
     holed = {
         "orthogonal": orthogonal(tracks, layout),
         "triangulate": triangulate(tracks, layout, rig),
     }
     for mode, result in holed.items():
-        assert result.scale_gaps == {"depth_left": [8]}, mode
-        assert result.scale_completed == {"depth_left": [8]}, mode
-        # measured -2.0 % (orthogonal), -4.0 % (triangulate: this speaker's marker 8 sits 0.2 mm
-        # in front of the layout's fit, its full-frame dome base another 0.25 mm); over the
-        # markers present, as before, -5.7 % and -7.9 %
-        ratio = result.scale["depth_left"] / full[mode].scale["depth_left"]
-        assert abs(ratio - 1) < 0.05, (mode, ratio)
-        # (the neighbours' dome-base normals at neutral change a little without marker 8)
-        assert result.scale["depth_right"] == pytest.approx(full[mode].scale["depth_right"], 5e-3)
+        both = {"depth_left": [8], "depth_right": [8]}  # the centre column: both half-lips
+        assert result.scale_gaps == both and result.scale_near_rest == both, mode
+        assert result.scale_completed == {}, mode
+        # measured -0.01 % (orthogonal), -0.03 % (triangulate)
+        for key in both:
+            ratio = result.scale[key] / full[mode].scale[key]
+            assert abs(ratio - 1) < 0.005, (mode, key, ratio)
         # only the divisor: the marker's z stays missing in the motion (its x, y are the front
         # camera's, issue 10)
         assert result.z_status[0, m8] == "missing" and np.isnan(result.relative[0, m8, 2])
         assert result.status[0, m8] == "seen" and np.isfinite(result.relative[0, m8, :2]).all()
-    # against the truth: measured -2.3 % (+1.8 % on the full frame)
+    assert holed["triangulate"].scale_source["height"] == "front-view"  # 8 not triangulated
+    # against the truth (the same half-lip definition, core.lipscale): measured +1.7 %
     true_depth = speaker["lip_depth_mm"]["left"]
     assert abs(holed["triangulate"].scale["depth_left"] / true_depth - 1) < 0.03
 

@@ -43,6 +43,15 @@ class MarkerLayout:
             if c == camera and not (lips_only and self.roles[i] == "chin")
         ]
 
+    def half_lip_rows(self, camera: str) -> list[int]:
+        """Rows of the lip markers a side camera sees at rest (`cameras.<c>.sees`: commissure
+        to the centre column), what its lip depth is measured on; without a `sees` list, the
+        lip markers taking their depth from it."""
+        if camera not in self.camera_sees:
+            return self.depth_rows(camera, lips_only=True)
+        sees = set(self.camera_sees[camera])
+        return [i for i, m in enumerate(self.ids) if m in sees and self.roles[i] != "chin"]
+
 
 def load_layout(path: str | Path) -> MarkerLayout:
     path = Path(path)

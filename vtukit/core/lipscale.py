@@ -2,7 +2,10 @@
 
 x / neutral lip width (commissure to commissure), y / neutral lip height (top of the upper-lip
 markers to the bottom of the lower-lip markers), z / neutral lip depth of the side camera the
-marker takes its depth from (the z range of that camera's lip markers at rest).
+marker takes its depth from: the z range at rest of the half-lip that camera sees (config/
+markers.yaml `cameras.<c>.sees`: commissure to the centre column), so that a symmetric mouth
+has equal left and right depths. (Before issue 10 it was the range of the markers taking their
+depth from that camera: the left one's 1-9 held the centre column, the right one's 10-16 not.)
 """
 
 from __future__ import annotations
@@ -33,17 +36,22 @@ class LipScale:
         }
 
 
-def lip_scale(neutral: np.ndarray, layout: MarkerLayout) -> LipScale:
+def lip_scale(
+    neutral: np.ndarray, layout: MarkerLayout, depth_z: dict[str, np.ndarray] | None = None
+) -> LipScale:
     """Scale of the lips from a neutral frame of positions (n, 3), y up, in its own units.
 
-    NaN rows (markers missing at neutral) are skipped; a scale with fewer than two markers to
-    measure it (height: no upper or no lower marker) is NaN."""
+    `depth_z` {camera: (n,) z}: each side camera's own z of the markers (orthogonal mode, where
+    a camera's z is its image x); default: neutral's z for every camera. NaN rows (markers
+    missing at neutral) are skipped; a scale with fewer than two markers to measure it
+    (height: no upper or no lower marker) is NaN."""
     commissures = layout.indices("commissure")
     upper, lower = neutral[layout.indices("upper"), 1], neutral[layout.indices("lower"), 1]
     measurable = np.isfinite(upper).any() and np.isfinite(lower).any()
     height = float(np.nanmax(upper) - np.nanmin(lower)) if measurable else np.nan
+    depth_z = depth_z or {}
     depth = {
-        camera: _range(neutral[layout.depth_rows(camera, lips_only=True), 2])
+        camera: _range(depth_z.get(camera, neutral[:, 2])[layout.half_lip_rows(camera)])
         for camera in layout.depth_cameras
     }
     return LipScale(width=_range(neutral[commissures, 0]), height=height, depth=depth)

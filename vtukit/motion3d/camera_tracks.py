@@ -33,10 +33,11 @@ class Reconstruction:
     status: np.ndarray  # (F, n) of x and y (the front camera's)
     scale: dict[str, float]  # width, height, depth_<camera>; px (orthogonal) or mm
     extra: dict[str, np.ndarray] = field(default_factory=dict)  # x_mm, y_mm, z_mm, reproj_px
-    scale_gaps: dict[str, list[int]] = field(default_factory=dict)  # see scale_gaps()
-    scale_completed: dict[str, list[int]] = field(default_factory=dict)  # see complete_neutral()
+    scale_gaps: dict[str, list[int]] = field(default_factory=dict)  # missing at neutral
+    scale_completed: dict[str, list[int]] = field(default_factory=dict)  # from the template
     z_status: np.ndarray | None = None  # (F, n) of z on its own (None: that of x and y)
-    scale_source: dict[str, str] = field(default_factory=dict)  # see neutral.measured_neutral
+    scale_source: dict[str, str] = field(default_factory=dict)  # see neutral.measure_scale
+    scale_near_rest: dict[str, list[int]] = field(default_factory=dict)  # measured near rest
 
     def z_statuses(self) -> np.ndarray:
         return self.status if self.z_status is None else self.z_status

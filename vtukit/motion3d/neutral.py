@@ -1,8 +1,28 @@
 """The neutral frame's lip scale (width, height, depth per side camera) and lip-relative units.
 
-See vtukit.motion3d.reconstruct for how markers missing or merged at neutral are completed."""
+Each scale is measured on its own coordinate (width: front x of the commissures; height: front
+y of the lip rows; depth of a side camera: that camera's z of the half-lip it sees, commissure
+to centre column, core.lipscale), marker by marker (measure_scale):
+
+- neutral: the marker is `seen` on that coordinate in the neutral frame (frame 0);
+- near-rest: it is not (missing, or `filled`: the tracker's estimate of a merged blob, which on
+  the demo study made the lip depth 6-15 % too large), so it is measured in the frames where it
+  is seen alone and the lips are near rest (NEAR_REST), less the displacement its nearest seen
+  neighbours have there;
+- front-view (triangulate mode, x and y): the marker was not triangulated at neutral, its x, y
+  come from the front camera's ray (triangulate.front_rays);
+- template: no such frame: predicted from the layout template fitted to the measured markers
+  (a per-axis scale and offset; the chin joins the fit only when the lips cannot give one).
+
+A scale's source is the least direct one any of its markers needed; the motion XML says it
+(<scale width_from=...>). The translations stay relative to the measured frame 0: only the
+divisor is measured this way.
+"""
 
 from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -10,78 +30,160 @@ from vtukit.core.layout import MarkerLayout
 from vtukit.core.lipscale import lip_scale
 from vtukit.motion3d.camera_tracks import ReconstructionError
 
+# A frame is near rest when its front-camera lip shape (translation removed) is within this RMS
+# of the neutral frame's, in neutral lip widths; the NEAR_REST_FRAMES nearest such frames count.
+NEAR_REST = 0.08
+NEAR_REST_FRAMES = 5
+NEIGHBOURS = 3  # seen markers whose displacement is taken off a near-rest measurement
 
-def scale_gaps(neutral: np.ndarray, layout: MarkerLayout) -> dict[str, list[int]]:
-    """Marker ids each lip scale should be measured on but the neutral frame lacks. A gap makes
-    that scale (and every translation divided by it) biased unless complete_neutral predicted
-    the marker from the layout: reported, not hidden."""
-    gaps = {}
-    for key, (axis, rows) in _scale_rows(layout).items():
-        missing = [layout.ids[i] for i in rows if not np.isfinite(neutral[i, axis])]
-        if missing:
-            gaps[key] = missing
-    return gaps
-
-
-# A layout fit needs at least this many trusted markers spread over this much of the template (mm)
+# A layout fit needs at least this many measured markers spread over this much of the template (mm)
 FIT_MARKERS = 2
-
-
 FIT_SPREAD_MM = 2.0
 
+SOURCES = ("neutral", "front-view", "near-rest", "template")  # from the most direct
 
-def _scale_rows(layout: MarkerLayout) -> dict[str, tuple[int, list[int]]]:
-    """Each lip scale's (axis, marker rows), as core.lipscale.lip_scale measures it."""
-    rows = {
-        "width": (0, layout.indices("commissure")),
-        "height": (1, layout.indices("upper") + layout.indices("lower")),
+
+@dataclass(frozen=True)
+class Coordinate:
+    """What one lip scale is measured on: a coordinate of every marker over the take."""
+
+    axis: int  # 0, 1, 2: which template coordinate it corresponds to
+    rows: list[int]  # the markers the scale spans
+    values: np.ndarray  # (F, n), NaN where unknown
+    seen: np.ndarray  # (F, n) bool: a `seen` observation behind the value
+    front_view: np.ndarray | None = None  # (n,) bool: x, y from the front ray at neutral
+
+
+@dataclass
+class NeutralScale:
+    scale: dict[str, float]  # width, height, depth_<camera>
+    gaps: dict[str, list[int]] = field(default_factory=dict)  # ids missing at neutral
+    near_rest: dict[str, list[int]] = field(default_factory=dict)  # ids measured near rest
+    completed: dict[str, list[int]] = field(default_factory=dict)  # ids from the template
+    source: dict[str, str] = field(default_factory=dict)  # per scale: one of SOURCES
+
+
+def coordinates(
+    positions: np.ndarray,
+    xy_seen: np.ndarray,
+    depth: dict[str, tuple[np.ndarray, np.ndarray]],
+    layout: MarkerLayout,
+    front_view: np.ndarray | None = None,
+) -> dict[str, Coordinate]:
+    """Each scale's Coordinate: x, y of `positions` (F, n, 3) seen where `xy_seen`; per side
+    camera its own z and where it is seen, `depth` {camera: ((F, n) z, (F, n) bool)}."""
+    lips = layout.indices("upper") + layout.indices("lower")
+    out = {
+        "width": Coordinate(
+            0, layout.indices("commissure"), positions[..., 0], xy_seen, front_view
+        ),
+        "height": Coordinate(1, lips, positions[..., 1], xy_seen, front_view),
     }
     for camera in layout.depth_cameras:
-        rows[f"depth_{camera}"] = (2, layout.depth_rows(camera, lips_only=True))
-    return rows
+        z, seen = depth[camera]
+        out[f"depth_{camera}"] = Coordinate(2, layout.half_lip_rows(camera), z, seen)
+    return out
 
 
-def complete_neutral(
-    neutral: np.ndarray, trusted: np.ndarray, layout: MarkerLayout, shared_depth: bool
-) -> tuple[np.ndarray, dict[str, list[int]]]:
-    """The neutral frame the lip scale is measured on, with each scale's untrusted markers
-    (missing, or filled: the tracker's estimate of a merged blob) predicted from the layout.
-
-    neutral (n, 3) y-up positions, trusted (n, 3) bool (a `seen` observation behind that
-    coordinate). Per scale and axis, the layout template's neutral coordinate is fitted to the
-    trusted lip markers (the chin too only if they cannot) by a scale and an offset,
-    c = a c_layout + b (the speaker's lips are the template scaled per axis, plus a few tenths
-    of a mm), and the untrusted markers of that scale get the fit's prediction. The fit uses
-    markers in the same units: for x, y all lip markers (front camera); for z those of the same
-    depth camera, or every lip marker if `shared_depth` (triangulated mm). Without FIT_MARKERS
-    trusted markers spread over FIT_SPREAD_MM of the template, a scale keeps what the frame has.
-    Only for the divisor: the translations stay relative to the measured frame 0.
-
-    Returns the completed frame and, per scale, the marker ids whose coordinate was predicted."""
-    out = neutral.copy()
-    trusted = trusted & np.isfinite(neutral)
-    lips = [i for i, r in enumerate(layout.roles) if r != "chin"]
-    predicted: dict[str, list[int]] = {}
-    for key, (axis, rows) in _scale_rows(layout).items():
-        todo = [i for i in rows if not trusted[i, axis]]
-        if not todo:
-            continue
-        groups = [lips, list(range(layout.n))]  # the chin only if the lips cannot fit
-        if axis == 2 and not shared_depth:
-            camera = key.removeprefix("depth_")
-            mine = set(layout.depth_rows(camera))
-            groups = [[i for i in g if i in mine] for g in groups]
-        template = layout.neutral_mm[:, axis]
-        for group in groups:
-            fit = [i for i in group if trusted[i, axis]]
-            if len(fit) >= FIT_MARKERS and np.ptp(template[fit]) >= FIT_SPREAD_MM:
-                break
+def measure_scale(coords: dict[str, Coordinate], layout: MarkerLayout, label: str) -> NeutralScale:
+    """The lip scale, each coordinate's markers measured as the module docstring says."""
+    rest = rest_distance(coords["width"], coords["height"])
+    result = NeutralScale({})
+    neutral = np.full((layout.n, 3), np.nan)
+    depth_z = {}
+    for key, coord in coords.items():
+        values, sources = _measure(coord, rest, layout)
+        ids = {s: [layout.ids[i] for i in coord.rows if sources[i] == s] for s in SOURCES}
+        gaps = [layout.ids[i] for i in coord.rows if not np.isfinite(coord.values[0, i])]
+        for name, found in (("gaps", gaps), ("near_rest", ids["near-rest"]),
+                            ("completed", ids["template"])):  # fmt: skip
+            if found:
+                getattr(result, name)[key] = found
+        result.source[key] = max((sources[i] for i in coord.rows), key=SOURCES.index)
+        if key.startswith("depth_"):
+            depth_z[key.removeprefix("depth_")] = values
         else:
+            neutral[:, coord.axis] = values
+    result.scale = lip_scale(neutral, layout, depth_z).as_dict()
+    bad = [k for k, v in result.scale.items() if not (np.isfinite(v) and v > 0)]
+    if bad:
+        raise ReconstructionError(
+            f"{label}: the neutral frame cannot give the lip {', '.join(bad)} (markers missing)"
+        )
+    return result
+
+
+def rest_distance(x: Coordinate, y: Coordinate) -> np.ndarray:
+    """(F,) how far each frame's front-view lip shape is from the neutral frame's: RMS over the
+    markers seen in both of the displacement less its mean, in neutral lip widths."""
+    xy = np.stack([x.values, y.values], axis=-1)
+    both = x.seen & x.seen[:1]
+    at_rest = x.values[0][x.seen[0]]
+    width = np.ptp(at_rest) if len(at_rest) >= 2 else np.nan  # ~ the lip width
+    move = np.where(both[..., None], xy - xy[:1], np.nan)
+    with np.errstate(invalid="ignore", divide="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        move = move - np.nanmean(move, axis=1, keepdims=True)
+        rms = np.sqrt(np.nanmean(np.sum(move**2, axis=-1), axis=1))
+    out = rms / width
+    out[~(both.sum(axis=1) >= 3)] = np.inf
+    return np.where(np.isfinite(out), out, np.inf)
+
+
+def _measure(coord: Coordinate, rest: np.ndarray, layout: MarkerLayout):
+    """(n,) the coordinate's neutral values for the scale, (n,) how each row was obtained."""
+    values = np.where(coord.seen[0], coord.values[0], np.nan)
+    sources = np.full(layout.n, "neutral", dtype=object)
+    if coord.front_view is not None:
+        sources[coord.front_view & coord.seen[0]] = "front-view"
+    todo = [i for i in coord.rows if not coord.seen[0, i]]
+    for i in todo:
+        values[i] = _near_rest(coord, rest, layout, i)
+        if np.isfinite(values[i]):
+            sources[i] = "near-rest"
+    left = [i for i in todo if not np.isfinite(values[i])]
+    predicted = _template_fit(values, left, coord.axis, layout)
+    for i in left:
+        if np.isfinite(predicted[i]):
+            values[i], sources[i] = predicted[i], "template"
+        else:  # nothing better: what the frame has (a gap stays a WARNING in the summary)
+            values[i] = coord.values[0, i]
+    return values, sources
+
+
+def _near_rest(coord: Coordinate, rest: np.ndarray, layout: MarkerLayout, i: int) -> float:
+    """Marker row i's neutral value from frames near rest where it is seen, NaN if none."""
+    frames = np.flatnonzero(coord.seen[:, i] & (rest <= NEAR_REST))
+    frames = frames[np.argsort(rest[frames], kind="stable")][:NEAR_REST_FRAMES]
+    distance = np.linalg.norm(layout.neutral_mm - layout.neutral_mm[i], axis=1)
+    estimates = []
+    for f in frames:
+        refs = np.flatnonzero(coord.seen[0] & coord.seen[f])
+        refs = refs[refs != i]
+        if not len(refs):
             continue
-        a, b = np.polyfit(template[fit], neutral[fit, axis], 1)
-        out[todo, axis] = a * template[todo] + b
-        predicted[key] = [layout.ids[i] for i in todo]
-    return out, predicted
+        refs = refs[np.argsort(distance[refs], kind="stable")][:NEIGHBOURS]
+        shift = np.mean(coord.values[f, refs] - coord.values[0, refs])
+        estimates.append(coord.values[f, i] - shift)
+    return float(np.median(estimates)) if estimates else np.nan
+
+
+def _template_fit(values: np.ndarray, todo: list[int], axis: int, layout: MarkerLayout):
+    """(n,) the layout template's coordinate fitted (c = a c_layout + b) to the measured values
+    of the lip markers (the chin too only if they cannot), NaN without FIT_MARKERS measured
+    markers spread over FIT_SPREAD_MM of the template."""
+    out = np.full(layout.n, np.nan)
+    if not todo:
+        return out
+    template = layout.neutral_mm[:, axis]
+    lips = [i for i, r in enumerate(layout.roles) if r != "chin"]
+    for group in (lips, list(range(layout.n))):
+        fit = [i for i in group if np.isfinite(values[i])]
+        if len(fit) >= FIT_MARKERS and np.ptp(template[fit]) >= FIT_SPREAD_MM:
+            a, b = np.polyfit(template[fit], values[fit], 1)
+            out[todo] = a * template[todo] + b
+            return out
+    return out
 
 
 def divisor(scale: dict[str, float], layout: MarkerLayout) -> np.ndarray:
@@ -90,22 +192,9 @@ def divisor(scale: dict[str, float], layout: MarkerLayout) -> np.ndarray:
     )
 
 
-def relative_units(
-    positions: np.ndarray, layout: MarkerLayout, label: str, neutral: np.ndarray | None = None
-) -> tuple[np.ndarray, dict[str, float]]:
-    """(F, n, 3) y-up positions -> (lip-relative translations from frame 0, the scale).
-
-    `neutral` (n, 3), if given, is what the scale is measured on (default: frame 0); it may hold
-    markers that frame 0 lacks for some axis, e.g. the front camera's x, y of a marker that no
-    side camera sees."""
-    neutral = positions[0] if neutral is None else neutral
-    scale = lip_scale(neutral, layout).as_dict()
-    bad = [k for k, v in scale.items() if not (np.isfinite(v) and v > 0)]
-    if bad:
-        raise ReconstructionError(
-            f"{label}: the neutral frame cannot give the lip {', '.join(bad)} (markers missing)"
-        )
-    return (positions - positions[0]) / divisor(scale, layout), scale
+def relative_units(positions: np.ndarray, scale: dict[str, float], layout: MarkerLayout):
+    """(F, n, 3) y-up positions -> lip-relative translations from frame 0."""
+    return (positions - positions[0]) / divisor(scale, layout)
 
 
 def drop_unreferenced(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import warnings
+from dataclasses import replace
 
 import numpy as np
 
@@ -18,10 +19,10 @@ from vtukit.motion3d.camera_tracks import (
 )
 from vtukit.motion3d.dome import DOME_PASSES, dome_offset_mm, marker_normals
 from vtukit.motion3d.neutral import (
-    complete_neutral,
+    coordinates,
     drop_unreferenced,
+    measure_scale,
     relative_units,
-    scale_gaps,
 )
 
 # Line of sight (camera to marker) of each camera in the head frame, as orthogonal mode assumes.
@@ -40,6 +41,32 @@ def orthogonal(
     triangulate mode but with orthographic views along SIGHT (see _orthogonal_dome_bases)."""
     tracks = synchronize(tracks, label)
     front = tracks[FRONT]
+    positions, depth = _positions(tracks, layout, label, dome_bases)
+    sides = {}
+    for camera in layout.depth_cameras:  # each side camera's own z of the half-lip it sees
+        mine = _depth_layout(layout, camera)
+        z = positions if mine == layout else _positions(tracks, mine, label, dome_bases)[0]
+        rows = [i for i, c in enumerate(mine.depth_from) if c == camera]
+        own = np.full(front.status.shape, np.nan)
+        own[:, rows] = z[:, rows, 2]
+        sides[camera] = (own, np.isfinite(own) & (tracks[camera].status == "seen"))
+    coords = coordinates(positions, front.status == "seen", sides, layout)
+    neutral = measure_scale(coords, layout, label)
+    relative = relative_units(positions, neutral.scale, layout)
+    relative, status, z_status = drop_unreferenced(relative, front.status, depth.status)
+    return Reconstruction(
+        relative, status, neutral.scale, scale_gaps=neutral.gaps,
+        scale_completed=neutral.completed, z_status=z_status, scale_source=neutral.source,
+        scale_near_rest=neutral.near_rest,
+    )  # fmt: skip
+
+
+def _positions(
+    tracks: dict[str, CameraTracks], layout: MarkerLayout, label: str, dome_bases: bool
+) -> tuple[np.ndarray, CameraTracks]:
+    """(F, n, 3) orthogonal-mode pixels (front x, y; the `depth_from` camera's x as z), NaN per
+    axis where its camera lacks the marker, and the depth cameras' view."""
+    front = tracks[FRONT]
     positions = np.full(front.uv.shape[:2] + (3,), np.nan)
     positions[..., 0] = front.uv[..., 0]
     positions[..., 1] = -front.uv[..., 1]
@@ -51,14 +78,15 @@ def orthogonal(
     positions[depth.status == "missing", 2] = np.nan
     if dome_bases:
         positions = _orthogonal_dome_bases(positions, tracks, depth, layout)
-    trusted = seen_axes(front.status[0], depth.status[0])
-    neutral, completed = complete_neutral(positions[0], trusted, layout, shared_depth=False)
-    relative, scale = relative_units(positions, layout, label, neutral=neutral)
-    gaps = scale_gaps(positions[0], layout)
-    relative, status, z_status = drop_unreferenced(relative, front.status, depth.status)
-    return Reconstruction(
-        relative, status, scale, scale_gaps=gaps, scale_completed=completed, z_status=z_status
-    )
+    return positions, depth
+
+
+def _depth_layout(layout: MarkerLayout, camera: str) -> MarkerLayout:
+    """The layout with the half-lip `camera` sees taking its depth from it (for its lip depth:
+    e.g. the right camera's own z of the centre column, whose depth the left camera gives)."""
+    half = set(layout.half_lip_rows(camera))
+    depth_from = tuple(camera if i in half else c for i, c in enumerate(layout.depth_from))
+    return layout if depth_from == layout.depth_from else replace(layout, depth_from=depth_from)
 
 
 def seen_axes(xy_status: np.ndarray, z_status: np.ndarray) -> np.ndarray:

@@ -19,17 +19,17 @@ triangulate: the front camera at the origin, each side camera placed by its ster
 Either way a marker is missing in a frame when a camera it needs is missing there, and filled when
 any input it uses was filled by the tracker. Missing stays NaN, never zero.
 
-Neutral lip scale with markers missing (both modes; complete_neutral): the side cameras see
-markers 4+6+8 and 5+7+9 (left; 8+10+12, 9+11+13 right) along their line of sight, merged into one
-blob, so in the neutral frame some of a depth set are missing or filled (the tracker's estimate of
-the merged blob: on the demo study it made the lip depth ~6 % too large, up to 15 %). The z
-range over what is there is biased. For the scale only, each scale's markers
-without a `seen` coordinate on its axis are predicted from the layout template fitted to the
-seen lip markers by a per-axis scale and offset (z: those of the same side camera in orthogonal
-mode, every lip marker in triangulated mm); the chin joins the fit only when the lips cannot give
-one. Reconstruction.scale_gaps still lists the markers missing at neutral, scale_completed those
-predicted (missing and filled), and the summary says so; a gap no fit could fill stays a WARNING.
-The motion's missing markers stay missing: only the divisor changes.
+Neutral lip scale (both modes; vtukit.motion3d.neutral): width from the commissures' front x,
+height from the lip rows' front y, each side camera's depth from its own z of the half-lip it
+sees (commissure to the centre column, config/markers.yaml `cameras.<c>.sees`), so a symmetric
+mouth gets equal left and right depths. The side cameras see markers 4+6+8 and 5+7+9 (left;
+8+10+12, 9+11+13 right) along their line of sight, merged into one blob, so at neutral some are
+missing or filled (the tracker's estimate of the merged blob: it made the demo study's lip depth
+~6 % too large, up to 15 %). Such a marker is measured in the frames near rest where it is seen
+alone (less its neighbours' displacement there); failing that, predicted from the layout
+template fitted to the measured markers. The motion XML says how each scale was obtained
+(<scale width_from=... depth_left_from=...>: neutral, front-view, near-rest, template), the
+summary lists the markers. The motion's missing markers stay missing: only the divisor changes.
 
 Dome bases (both modes, on by default; `dome_bases=False` takes the centroids as the markers): the
 tracker (and the simulator's pixel truth) gives each dome's visible-region centroid, but the marker
@@ -224,20 +224,27 @@ def summary(result: Reconstruction, label: str, mode: str) -> str:
         reproj = result.extra["reproj_px"]
         text += f", reprojection median {np.nanmedian(reproj):.3f} px, max {np.nanmax(reproj):.3f}"
     for key, missing in result.scale_gaps.items():
-        if set(missing) <= set(result.scale_completed.get(key, ())):
-            continue  # reported with the completion below
+        measured = set(result.scale_completed.get(key, ())) | set(
+            result.scale_near_rest.get(key, ())
+        )
+        if set(missing) <= measured:
+            continue  # reported with the measurement below
         text += (
             f"\nWARNING lip {key} measured without markers {missing} (missing in the neutral"
             " frame): that axis's lip-relative values are biased"
         )
+    for key, ids in result.scale_near_rest.items():
+        text += f"\nNOTE lip {key}: markers {ids} (not seen alone at neutral) measured near rest"
     for key, ids in result.scale_completed.items():
-        missing = result.scale_gaps.get(key, [])
+        missing = [m for m in result.scale_gaps.get(key, []) if m in ids]
         filled = [m for m in ids if m not in missing]
         parts = [f"missing {missing}"] * bool(missing) + [f"filled {filled}"] * bool(filled)
         text += (
             f"\nNOTE lip {key}: neutral-frame markers {', '.join(parts)}; their position for"
-            " the scale predicted from the layout fitted to the seen markers"
+            " the scale predicted from the layout fitted to the measured markers"
         )
+    if result.scale_source:
+        text += "\nlip scale from: " + ", ".join(f"{k} {v}" for k, v in result.scale_source.items())
     return text
 
 

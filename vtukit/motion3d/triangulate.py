@@ -18,8 +18,7 @@ from vtukit.motion3d.camera_tracks import (
     synchronize,
 )
 from vtukit.motion3d.dome import DOME_PASSES, dome_offset_mm, marker_normals
-from vtukit.motion3d.neutral import complete_neutral, drop_unreferenced, relative_units, scale_gaps
-from vtukit.motion3d.orthogonal import seen_axes
+from vtukit.motion3d.neutral import coordinates, drop_unreferenced, measure_scale, relative_units
 
 
 @dataclass(frozen=True)
@@ -213,12 +212,17 @@ def triangulate(
     z_status = _triangulated_status(tracks, used)
     front = tracks[FRONT]
     positions = head_frame(front_rays(points, z_status, front, rig.K[FRONT]))
-    # trusted: z triangulated from seen views only; x, y where the front camera saw the marker
-    trusted = seen_axes(front.status[0], z_status[0])
-    neutral, completed = complete_neutral(positions[0], trusted, layout, shared_depth=True)
-    relative, scale = relative_units(positions, layout, label, neutral=neutral)
+    # seen: z triangulated from seen views only; x, y where the front camera saw the marker
+    z_seen = (z_status == "seen") & np.isfinite(positions[..., 2])
+    depth = {c: (positions[..., 2], z_seen) for c in layout.depth_cameras}
+    front_view = (z_status[0] != "seen") & (front.status[0] == "seen")
+    coords = coordinates(positions, front.status == "seen", depth, layout, front_view)
+    neutral = measure_scale(coords, layout, label)
+    relative = relative_units(positions, neutral.scale, layout)
     mm = positions - positions[0]
     extra = {"x_mm": mm[..., 0], "y_mm": mm[..., 1], "z_mm": mm[..., 2], "reproj_px": reproj}
-    gaps = scale_gaps(positions[0], layout)
     relative, status, z_status = drop_unreferenced(relative, front.status, z_status)
-    return Reconstruction(relative, status, scale, extra, gaps, completed, z_status=z_status)
+    return Reconstruction(
+        relative, status, neutral.scale, extra, neutral.gaps, neutral.completed,
+        z_status=z_status, scale_source=neutral.source, scale_near_rest=neutral.near_rest,
+    )  # fmt: skip
