@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -38,6 +39,7 @@ from vtukit.capture.stereo import (
 )
 from vtukit.core.config import load_config, resolve
 from vtukit.core.layout import load_layout
+from vtukit.core.lipscale import to_lip_relative
 from vtukit.motion3d.camera_tracks import FRONT
 from vtukit.motion3d.neutral import divisor
 from vtukit.motion3d.reconstruct import load_take, reconstruct
@@ -127,9 +129,12 @@ def _take_inputs(config, layout, results, participant, take, stereo, pixels):
 def bench_take(
     config, layout, results, participant, take, stereo, pixels, use=("seen",)
 ) -> dict[str, dict]:
-    truth_rel, truth_mm = read_truth(
+    _, truth_mm = read_truth(
         Path(config["truth_dir"]) / participant / "takes" / take / "markers.csv", layout
     )
+    # the truth's lip-relative units under this tree's lip scale definition (core.lipscale), so
+    # truth simulated before a change of definition still compares like with like
+    truth_rel = to_lip_relative(truth_mm, layout)
     tracks, rig = _take_inputs(config, layout, results, participant, take, stereo, pixels)
     out = {}
     for mode in MODES:
@@ -137,23 +142,40 @@ def bench_take(
         result = reconstruct(tracks, layout, mode, rig, take)
         seconds = time.perf_counter() - start
         out[mode] = {
-            "percent": rom_rmse_percent(result.relative, result.status, truth_rel, use),
+            "percent": per_axis_percent(result, truth_rel, use),
             "seen": float((result.status == "seen").mean()),
             "filled": float((result.status == "filled").mean()),
+            "z_seen": float((_z_status(result) == "seen").mean()),
+            "z_filled": float((_z_status(result) == "filled").mean()),
             "seconds": seconds,
             "reproj": result.extra.get("reproj_px"),
             "mm_error": _mm_error(result, truth_mm),
             "scale_gaps": result.scale_gaps,
             "scale_completed": result.scale_completed,
+            "scale_source": getattr(result, "scale_source", {}),
         }
         centroids = reconstruct(tracks, layout, mode, rig, take, dome_bases=False)
-        out[mode]["centroids"] = rom_rmse_percent(
-            centroids.relative, centroids.status, truth_rel, use
-        )
+        out[mode]["centroids"] = per_axis_percent(centroids, truth_rel, use)
     out["triangulate"]["true_scale"] = _true_scale_percent(
         config, layout, participant, result, truth_rel, use
     )
     return out
+
+
+def _z_status(result) -> np.ndarray:
+    """z's own status (issue 10), or the marker's where the tree has none."""
+    return (
+        getattr(result, "z_status", None)
+        if getattr(result, "z_status", None) is not None
+        else result.status
+    )
+
+
+def per_axis_percent(result, truth_rel: np.ndarray, use) -> np.ndarray:
+    """(n, 3) rom_rmse_percent with x, y over their status's frames and z over z's."""
+    xy = rom_rmse_percent(result.relative, result.status, truth_rel, use)
+    z = rom_rmse_percent(result.relative, _z_status(result), truth_rel, use)
+    return np.concatenate([xy[:, :2], z[:, 2:]], axis=1)
 
 
 def _true_scale_percent(config, layout, participant, result, truth_rel, use) -> np.ndarray:
@@ -163,7 +185,8 @@ def _true_scale_percent(config, layout, participant, result, truth_rel, use) -> 
     scale = {"width": speaker["lip_width_mm"], "height": speaker["lip_height_mm"]}
     scale.update({f"depth_{k}": v for k, v in speaker["lip_depth_mm"].items()})
     mm = np.stack([result.extra[k] for k in ("x_mm", "y_mm", "z_mm")], axis=-1)
-    return rom_rmse_percent(mm / divisor(scale, layout), result.status, truth_rel, use)
+    relative = mm / divisor(scale, layout)
+    return per_axis_percent(replace(result, relative=relative), truth_rel, use)
 
 
 def _mm_error(result, truth_mm: np.ndarray) -> np.ndarray | None:
@@ -241,11 +264,27 @@ def report(rows: dict[str, list[dict]], use: tuple[str, ...] = ("seen",)) -> Non
                 listed = ", ".join(f"{k} in {v}" for k, v in sorted(counts.items()))
                 print(f"{mode}: {text}: {listed} takes")
     for mode in MODES:
+        sources: dict[str, dict[str, int]] = {}
+        for r in rows[mode]:
+            for key, source in r["scale_source"].items():
+                sources.setdefault(key, {}).setdefault(source, 0)
+                sources[key][source] += 1
+        if sources:
+            listed = "; ".join(
+                f"{k} " + ", ".join(f"{s} {n}" for s, n in sorted(v.items()))
+                for k, v in sorted(sources.items())
+            )
+            print(f"{mode}: lip scale obtained from (takes): {listed}")
+    for mode in MODES:
         seen = np.mean([r["seen"] for r in rows[mode]])
         filled = np.mean([r["filled"] for r in rows[mode]])
+        z_seen = np.mean([r["z_seen"] for r in rows[mode]])
+        z_filled = np.mean([r["z_filled"] for r in rows[mode]])
         seconds = np.sum([r["seconds"] for r in rows[mode]])
         print(
-            f"{mode}: {100 * seen:.1f} % marker-frames seen, {100 * filled:.1f} % filled, "
+            f"{mode}: marker-frames x, y {100 * seen:.1f} % seen, {100 * filled:.1f} % filled; "
+            f"z {100 * z_seen:.1f} % seen, {100 * z_filled:.1f} % filled; "
+            f"marker-axis-frames seen {100 * (2 * seen + z_seen) / 3:.1f} %; "
             f"{seconds:.2f} s to reconstruct all takes (loading aside)"
         )
     reproj = np.concatenate([r["reproj"].ravel() for r in rows["triangulate"]])
