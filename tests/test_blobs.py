@@ -75,12 +75,13 @@ def _isolated(truth: np.ndarray) -> np.ndarray:
     return gaps.min(axis=1) > 2.0 * np.maximum(diameter, diameter[gaps.argmin(axis=1)])
 
 
-def test_hd_masks_give_the_centroids_of_their_crops():
+@pytest.mark.parametrize("shape", [(720, 1280), (1080, 1920), (2160, 3840)])
+def test_hd_masks_give_the_centroids_of_their_crops(shape):
     """Above 9 x 65535 px the labels are CV_32S (OpenCV morphology refuses them): the weighted
-    centroids of a 1920x1080 mask equal those of a crop small enough for 16-bit labels."""
+    centroids of a 720p to 4K mask equal those of a crop small enough for 16-bit labels."""
     rng = np.random.default_rng(3)
     centres = [(int(x), int(y)) for x, y in rng.uniform((900, 400), (1300, 700), (30, 2))]
-    mask = _disc_mask(centres, [6] * len(centres), shape=(1080, 1920))
+    mask = _disc_mask(centres, [6] * len(centres), shape=shape)
     weights = cv2.GaussianBlur(mask, (5, 5), 1.0)  # the raw mask: wider than the opened one
     mask = cv2.erode(mask, np.ones((3, 3), np.uint8))
     whole = detect_blobs(mask, 6, 5000, 4, weights)
