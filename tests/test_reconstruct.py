@@ -370,8 +370,8 @@ def one_frame_coords(neutral: np.ndarray, z_seen: np.ndarray, layout):
     """Scale coordinates of a single (neutral) frame, x, y seen, z seen where `z_seen`."""
     positions = neutral[None]
     seen = np.ones((1, layout.n), bool)
-    depth = {c: (positions[..., 2], z_seen[None]) for c in layout.depth_cameras}
-    return coordinates(positions, seen, depth, layout)
+    depth = {c: (positions[..., 2], z_seen[None], z_seen[None]) for c in layout.depth_cameras}
+    return coordinates(positions, (seen, seen), depth, layout)
 
 
 def test_untrusted_markers_at_neutral_are_predicted_from_the_layout(layout):
@@ -506,3 +506,15 @@ def test_the_lip_scale_is_measured_on_the_dome_bases(tiny_study, cameras, layout
         assert abs(corrected - true_depth) < 0.5 * abs(centroids - true_depth), side
     width = triangulate(tracks, layout, rig).scale["width"]
     assert width == pytest.approx(speaker["lip_width_mm"], rel=0.005)
+
+
+def test_a_marker_next_to_another_is_not_alone():
+    """Near-rest measurements take only markers alone in their view: a dome partly hidden by a
+    neighbour (the tracker calls it seen) has a biased centroid (-0.8 to -2.9 mm of depth on
+    the demo study's lower lip)."""
+    uv = np.array([[[10.0, 10.0], [14.0, 10.0], [40.0, 10.0], [np.nan, np.nan]]])
+    status = np.array([["seen", "seen", "seen", "missing"]])
+    area = np.array([[12.6, 12.6, 12.6, np.nan]])  # blobs 4 px across
+    alone = CameraTracks(uv, status, area).alone()
+    assert alone.tolist() == [[False, False, True, False]]
+    assert CameraTracks(uv, status).alone().tolist() == [[True, True, True, False]]  # no areas

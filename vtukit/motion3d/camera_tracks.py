@@ -25,6 +25,25 @@ class ReconstructionError(ValueError):
 class CameraTracks:
     uv: np.ndarray  # (F, n, 2) undistorted px (K as the new matrix), NaN where missing
     status: np.ndarray  # (F, n) seen | missing | filled
+    area: np.ndarray | None = None  # (F, n) blob px of seen markers (NaN else); None: unknown
+
+    def alone(self) -> np.ndarray:
+        """(F, n) bool: seen, with no other marker of this view within ALONE_DIAMETERS blob
+        diameters (the median seen blob's): its dome neither merged nor partly hidden. All
+        seen markers count as alone when the blob areas are unknown."""
+        seen = self.status == "seen"
+        if self.area is None or not np.isfinite(self.area[seen]).any():
+            return seen
+        diameter = 2.0 * np.sqrt(np.nanmedian(self.area[seen]) / np.pi)
+        gaps = np.linalg.norm(self.uv[:, :, None] - self.uv[:, None], axis=-1)
+        n = gaps.shape[1]
+        gaps[:, np.arange(n), np.arange(n)] = np.inf
+        nearest = np.nanmin(np.where(np.isnan(gaps), np.inf, gaps), axis=2)
+        return seen & (nearest >= ALONE_DIAMETERS * diameter)
+
+
+# How far (in blob diameters) a marker must be from every other in a view to count as alone.
+ALONE_DIAMETERS = 2.0
 
 
 @dataclass
@@ -48,21 +67,24 @@ def load_tracks(path: str | Path, layout: MarkerLayout) -> CameraTracks:
     data = read_tracks(Path(path))
     n_frames = int(data["frame"].max()) + 1 if len(data["frame"]) else 0
     uv = np.full((n_frames, layout.n, 2), np.nan)
+    area = np.full((n_frames, layout.n), np.nan)
     status = np.full((n_frames, layout.n), "missing", dtype="<U7")
     column = {marker: j for j, marker in enumerate(layout.ids)}
-    for f, marker, u, v, s in zip(
-        data["frame"], data["marker"], data["u"], data["v"], data["status"], strict=True
-    ):
+    for f, marker, u, v, a, s in zip(
+        data["frame"], data["marker"], data["u"], data["v"], data["area"], data["status"],
+        strict=True,
+    ):  # fmt: skip
         j = column.get(int(marker))
         if j is None:
             raise ReconstructionError(f"{path}: marker {marker} is not in the layout")
         status[f, j] = s
         if s != "missing":
             uv[f, j] = (u, v)
+            area[f, j] = a
     bad = (status != "missing") & ~np.isfinite(uv).all(axis=2)
     if bad.any():
         raise ReconstructionError(f"{path}: a {status[bad][0]} marker without u, v")
-    return CameraTracks(uv, status)
+    return CameraTracks(uv, status, area)
 
 
 def synchronize(tracks: dict[str, CameraTracks], label: str) -> dict[str, CameraTracks]:

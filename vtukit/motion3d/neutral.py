@@ -33,6 +33,7 @@ from vtukit.motion3d.camera_tracks import ReconstructionError
 # A frame is near rest when its front-camera lip shape (translation removed) is within this RMS
 # of the neutral frame's, in neutral lip widths; the NEAR_REST_FRAMES nearest such frames count.
 NEAR_REST = 0.08
+NEAR_REST_MARKER = 0.02  # and the marker itself within this of its neutral place (~1 mm)
 NEAR_REST_FRAMES = 5
 NEIGHBOURS = 3  # seen markers whose displacement is taken off a near-rest measurement
 
@@ -51,6 +52,7 @@ class Coordinate:
     rows: list[int]  # the markers the scale spans
     values: np.ndarray  # (F, n), NaN where unknown
     seen: np.ndarray  # (F, n) bool: a `seen` observation behind the value
+    alone: np.ndarray  # (F, n) bool: seen and no other marker near it (CameraTracks.alone)
     front_view: np.ndarray | None = None  # (n,) bool: x, y from the front ray at neutral
 
 
@@ -65,23 +67,22 @@ class NeutralScale:
 
 def coordinates(
     positions: np.ndarray,
-    xy_seen: np.ndarray,
-    depth: dict[str, tuple[np.ndarray, np.ndarray]],
+    xy: tuple[np.ndarray, np.ndarray],
+    depth: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
     layout: MarkerLayout,
     front_view: np.ndarray | None = None,
 ) -> dict[str, Coordinate]:
-    """Each scale's Coordinate: x, y of `positions` (F, n, 3) seen where `xy_seen`; per side
-    camera its own z and where it is seen, `depth` {camera: ((F, n) z, (F, n) bool)}."""
+    """Each scale's Coordinate: x, y of `positions` (F, n, 3), seen and alone where `xy`
+    ((F, n) bool, (F, n) bool) says; per side camera its own z, where it is seen and where
+    alone, `depth` {camera: ((F, n) z, (F, n) bool, (F, n) bool)}."""
     lips = layout.indices("upper") + layout.indices("lower")
+    x, y = positions[..., 0], positions[..., 1]
     out = {
-        "width": Coordinate(
-            0, layout.indices("commissure"), positions[..., 0], xy_seen, front_view
-        ),
-        "height": Coordinate(1, lips, positions[..., 1], xy_seen, front_view),
+        "width": Coordinate(0, layout.indices("commissure"), x, *xy, front_view),
+        "height": Coordinate(1, lips, y, *xy, front_view),
     }
     for camera in layout.depth_cameras:
-        z, seen = depth[camera]
-        out[f"depth_{camera}"] = Coordinate(2, layout.half_lip_rows(camera), z, seen)
+        out[f"depth_{camera}"] = Coordinate(2, layout.half_lip_rows(camera), *depth[camera])
     return out
 
 
@@ -113,9 +114,10 @@ def measure_scale(coords: dict[str, Coordinate], layout: MarkerLayout, label: st
     return result
 
 
-def rest_distance(x: Coordinate, y: Coordinate) -> np.ndarray:
-    """(F,) how far each frame's front-view lip shape is from the neutral frame's: RMS over the
-    markers seen in both of the displacement less its mean, in neutral lip widths."""
+def rest_distance(x: Coordinate, y: Coordinate) -> tuple[np.ndarray, np.ndarray]:
+    """How far each frame's front-view lip shape is from the neutral frame's, in neutral lip
+    widths, the mean displacement of the markers seen in both taken off: (F,) the RMS over
+    those markers, (F, n) each marker's own (inf where unknown)."""
     xy = np.stack([x.values, y.values], axis=-1)
     both = x.seen & x.seen[:1]
     at_rest = x.values[0][x.seen[0]]
@@ -124,13 +126,13 @@ def rest_distance(x: Coordinate, y: Coordinate) -> np.ndarray:
     with np.errstate(invalid="ignore", divide="ignore"), warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         move = move - np.nanmean(move, axis=1, keepdims=True)
-        rms = np.sqrt(np.nanmean(np.sum(move**2, axis=-1), axis=1))
-    out = rms / width
-    out[~(both.sum(axis=1) >= 3)] = np.inf
-    return np.where(np.isfinite(out), out, np.inf)
+        own = np.sqrt(np.sum(move**2, axis=-1)) / width
+        rms = np.sqrt(np.nanmean(own**2, axis=1))
+    rms[~(both.sum(axis=1) >= 3)] = np.inf
+    return np.where(np.isfinite(rms), rms, np.inf), np.where(np.isfinite(own), own, np.inf)
 
 
-def _measure(coord: Coordinate, rest: np.ndarray, layout: MarkerLayout):
+def _measure(coord: Coordinate, rest, layout: MarkerLayout):
     """(n,) the coordinate's neutral values for the scale, (n,) how each row was obtained."""
     values = np.where(coord.seen[0], coord.values[0], np.nan)
     sources = np.full(layout.n, "neutral", dtype=object)
@@ -151,10 +153,15 @@ def _measure(coord: Coordinate, rest: np.ndarray, layout: MarkerLayout):
     return values, sources
 
 
-def _near_rest(coord: Coordinate, rest: np.ndarray, layout: MarkerLayout, i: int) -> float:
-    """Marker row i's neutral value from frames near rest where it is seen, NaN if none."""
-    frames = np.flatnonzero(coord.seen[:, i] & (rest <= NEAR_REST))
-    frames = frames[np.argsort(rest[frames], kind="stable")][:NEAR_REST_FRAMES]
+def _near_rest(coord: Coordinate, rest, layout: MarkerLayout, i: int) -> float:
+    """Marker row i's neutral value from frames near rest where it is seen alone (no other
+    marker near it in that view: a dome partly hidden by a neighbour has a biased centroid),
+    NaN if none: the lips near rest (NEAR_REST) and the marker itself, in the front view,
+    within NEAR_REST_MARKER of its neutral place."""
+    lips, own = rest
+    near = coord.alone[:, i] & (lips <= NEAR_REST) & (own[:, i] <= NEAR_REST_MARKER)
+    frames = np.flatnonzero(near)
+    frames = frames[np.argsort(own[frames, i], kind="stable")][:NEAR_REST_FRAMES]
     distance = np.linalg.norm(layout.neutral_mm - layout.neutral_mm[i], axis=1)
     estimates = []
     for f in frames:

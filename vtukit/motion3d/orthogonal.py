@@ -49,8 +49,9 @@ def orthogonal(
         rows = [i for i, c in enumerate(mine.depth_from) if c == camera]
         own = np.full(front.status.shape, np.nan)
         own[:, rows] = z[:, rows, 2]
-        sides[camera] = (own, np.isfinite(own) & (tracks[camera].status == "seen"))
-    coords = coordinates(positions, front.status == "seen", sides, layout)
+        seen = np.isfinite(own) & (tracks[camera].status == "seen")
+        sides[camera] = (own, seen, seen & tracks[camera].alone())
+    coords = coordinates(positions, (front.status == "seen", front.alone()), sides, layout)
     neutral = measure_scale(coords, layout, label)
     relative = relative_units(positions, neutral.scale, layout)
     relative, status, z_status = drop_unreferenced(relative, front.status, depth.status)

@@ -190,7 +190,7 @@ def _dome_bases(
                 uv[here] -= dome_shift_px(
                     points[here], normals[here], rig, camera, layout.radius_mm
                 )
-            corrected[camera] = CameraTracks(uv, t.status)
+            corrected[camera] = CameraTracks(uv, t.status, t.area)
         points, _ = _triangulate_points(corrected, rig)
     return corrected, points
 
@@ -214,9 +214,14 @@ def triangulate(
     positions = head_frame(front_rays(points, z_status, front, rig.K[FRONT]))
     # seen: z triangulated from seen views only; x, y where the front camera saw the marker
     z_seen = (z_status == "seen") & np.isfinite(positions[..., 2])
-    depth = {c: (positions[..., 2], z_seen) for c in layout.depth_cameras}
+    alone = z_seen.copy()  # near rest: alone in every side view that has the marker
+    for camera, t in tracks.items():
+        if camera != FRONT:
+            alone &= (t.status == "missing") | t.alone()
+    depth = {c: (positions[..., 2], z_seen, alone) for c in layout.depth_cameras}
     front_view = (z_status[0] != "seen") & (front.status[0] == "seen")
-    coords = coordinates(positions, front.status == "seen", depth, layout, front_view)
+    xy = (front.status == "seen", front.alone())
+    coords = coordinates(positions, xy, depth, layout, front_view)
     neutral = measure_scale(coords, layout, label)
     relative = relative_units(positions, neutral.scale, layout)
     mm = positions - positions[0]
