@@ -39,7 +39,7 @@ from vtukit.capture.stereo import (
 )
 from vtukit.core.config import load_config, resolve
 from vtukit.core.layout import load_layout
-from vtukit.core.lipscale import to_lip_relative
+from vtukit.core.lipscale import lip_scale, to_lip_relative
 from vtukit.motion3d.camera_tracks import FRONT
 from vtukit.motion3d.neutral import divisor
 from vtukit.motion3d.reconstruct import load_take, reconstruct
@@ -182,8 +182,9 @@ def _true_scale_percent(config, layout, participant, result, truth_rel, use) -> 
     """% of ROM of the triangulated mm translation divided by the truth's neutral lip scale:
     what is left when the scale measured on the (dome-centroid) neutral frame is not used."""
     speaker = yaml.safe_load((Path(config["truth_dir"]) / participant / "speaker.yaml").read_text())
-    scale = {"width": speaker["lip_width_mm"], "height": speaker["lip_height_mm"]}
-    scale.update({f"depth_{k}": v for k, v in speaker["lip_depth_mm"].items()})
+    # the speaker's neutral under this tree's lip scale definition (as truth_rel in bench_take)
+    neutral = np.array([speaker["neutral_mm"][i] for i in layout.ids], dtype=float)
+    scale = lip_scale(neutral, layout).as_dict()
     mm = np.stack([result.extra[k] for k in ("x_mm", "y_mm", "z_mm")], axis=-1)
     relative = mm / divisor(scale, layout)
     return per_axis_percent(replace(result, relative=relative), truth_rel, use)
