@@ -56,6 +56,43 @@ def test_bad_config_key_stops_the_run_and_names_the_key(tmp_path):
 
 def test_tracks_agree_with_the_simulator_truth(workdir):
     """End to end through snakemake: calibration, threshold, blobs, identities -> tracks CSV."""
+    tracks_agree_with_the_truth(workdir)
+
+
+@pytest.fixture(scope="module")
+def hd_workdir(tmp_path_factory) -> Path:
+    """The tiny study at 1280x720 (same field of view, supersample 1), the whole workflow."""
+    root = tmp_path_factory.mktemp("wf_hd")
+    config = yaml.safe_load(TINY.read_text())
+    config["simulate"]["supersample"] = 1
+    config["simulate"]["rig"]["resolution"] = [1280, 720]
+    for camera in config["simulate"]["rig"]["cameras"].values():
+        camera["focal_px"] *= 3
+    (root / "config.yaml").write_text(yaml.safe_dump(config))
+    snakemake(root, "--cores", "2")
+    return root
+
+
+def test_the_whole_workflow_runs_at_720p(hd_workdir):
+    """Issue 10, point 1: every camera of 720p or more crashed in its first track job."""
+    import numpy as np
+
+    from vtukit.core.motionxml import read_motion
+
+    # p99 unchecked: with supersample 1 (to keep this fast) a thin sliver of a hidden marker is
+    # rendered aliased, and the left camera takes the 7+9 blob of w_map_1 for 7 alone (2.8 px
+    # off; 9 at 7.7 px); the tiny study shows the same at 320x240 with supersample 1, not with
+    # 2 or 3. Accuracy at HD: tests/test_track.py::test_hd_tracking_accuracy.
+    tracks_agree_with_the_truth(hd_workdir, p99_px=None)
+    calib = yaml.safe_load((hd_workdir / "results/T01/calibration/front.yaml").read_text())
+    assert calib["image_size"] == [1280, 720]
+    motion = read_motion(hd_workdir / "results/T01/motion/w_map_1.xml")
+    assert (motion.status == "seen").all()  # x, y: the front camera sees every marker
+    assert 0.5 < np.mean(motion.z_statuses() == "seen") < 1.0
+    assert (hd_workdir / "results/bank/merged.xml").is_file()
+
+
+def tracks_agree_with_the_truth(workdir: Path, p99_px: float | None = 1.5) -> None:
     import csv
 
     import cv2
@@ -86,7 +123,8 @@ def test_tracks_agree_with_the_simulator_truth(workdir):
         tracked = np.array([[float(r["u"]), float(r["v"])] for r in rows])
         error = np.linalg.norm(tracked - expected, axis=1)
         # a swapped identity would put a seen marker several pixels from its own truth
-        assert np.median(error) < 0.3 and np.percentile(error, 99) < 1.5, name
+        assert np.median(error) < 0.3, name
+        assert p99_px is None or np.percentile(error, 99) < p99_px, name
     summary = yaml.safe_load((workdir / "results/T01/qc/w_map_1/summary.yaml").read_text())
     assert summary
 
