@@ -21,8 +21,15 @@ include: "workflow/rules/stereo.smk"
 include: "workflow/rules/track.smk"
 include: "workflow/rules/qc.smk"
 include: "workflow/rules/reconstruct.smk"
+include: "workflow/rules/align.smk"
 include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
+include: "workflow/rules/synth.smk"
+include: "workflow/rules/evaluate.smk"
+
+
+# The report's front page: the evaluation's overview (intro + summary table) once it exists.
+report: overview_page()
 
 
 rule all:
@@ -33,3 +40,5 @@ rule all:
         track_outputs(),
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
+        synth_targets(config),
+        evaluation_targets(config),

@@ -182,9 +182,38 @@ properties:
     type: object
     additionalProperties: false
     default: {}
+    # a ChArUco board must state its squares and marker size
+    if: {properties: {board: {const: charuco}}, required: [board]}
+    then: {required: [squares, marker_mm]}
     properties:
-      board: {type: string, pattern: "^[0-9]+x[0-9]+$", default: "9x6"}
+      board:
+        description: chessboard inner corners COLSxROWS, or charuco (the keys below)
+        type: string
+        pattern: "^([0-9]+x[0-9]+|charuco)$"
+        default: "9x6"
       square_mm: {type: number, exclusiveMinimum: 0, default: 10.0}
+      squares:
+        description: ChArUco squares across, down
+        type: array
+        items: {type: integer, minimum: 3}
+        minItems: 2
+        maxItems: 2
+      marker_mm:
+        description: ChArUco marker side (smaller than square_mm)
+        type: number
+        exclusiveMinimum: 0
+      dictionary:
+        description: OpenCV predefined ArUco dictionary of the ChArUco markers
+        enum: [DICT_4X4_50, DICT_4X4_100, DICT_4X4_250, DICT_4X4_1000, DICT_5X5_50, DICT_5X5_100,
+               DICT_5X5_250, DICT_5X5_1000, DICT_6X6_50, DICT_6X6_100, DICT_6X6_250, DICT_6X6_1000,
+               DICT_7X7_50, DICT_7X7_100, DICT_7X7_250, DICT_7X7_1000, DICT_ARUCO_ORIGINAL,
+               DICT_APRILTAG_16h5, DICT_APRILTAG_25h9, DICT_APRILTAG_36h10, DICT_APRILTAG_36h11]
+        default: DICT_5X5_100
+      min_corners:
+        description: a ChArUco view with fewer detected corners is rejected
+        type: integer
+        minimum: 4
+        default: 6
       min_views: {type: integer, minimum: 3, default: 8}
       max_blur_px:
         description: views whose corner edges are blurrier than this (px) are rejected
@@ -283,7 +312,7 @@ properties:
         enum: [orthogonal, triangulate]
         default: orthogonal
   bank:
-    description: VTU banks (vtukit/bank.py)
+    description: VTU banks (vtukit/vtu/bank.py)
     type: object
     additionalProperties: false
     default: {}
@@ -304,6 +333,97 @@ properties:
           - {type: string, enum: [median]}
           - {type: integer, minimum: 2}
         default: median
+  synth:
+    description: synthesis from the banks (vtukit/synth, rule synth)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      words:
+        description: words (or phrases) synthesized from every bank; empty = the words of simulate.direct_words
+        type: array
+        items: {type: string, pattern: "^[a-z']+( [a-z']+)*$"}
+        default: []
+      methods:
+        description: vtu (bank units, blended joints) and the static-viseme baselines
+        type: array
+        items: {enum: [vtu, linear, cosine, cohen-massaro]}
+        minItems: 1
+        uniqueItems: true
+        default: [vtu, linear, cosine, cohen-massaro]
+      fps:
+        description: output frame rate; null = the bank's
+        oneOf:
+          - {type: "null"}
+          - {type: number, exclusiveMinimum: 0}
+        default: null
+      rate:
+        description: speaking rate (2 = every unit twice as fast); a TextGrid's timing ignores it
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+      blend_ms:
+        description: velocity blending window each side of a joint, milliseconds (at most half a unit)
+        type: number
+        minimum: 0
+        default: 100
+      velocity_weight:
+        description: weight of the joints' velocity jumps against the curvature of their correction (0 = no velocity blending)
+        type: number
+        minimum: 0
+        default: 10.0
+      lexicon:
+        description: CMUdict-format lexicon file asked before CMUdict (null = none)
+        oneOf:
+          - {type: "null"}
+          - {$ref: "#/$defs/path"}
+        default: null
+  evaluate:
+    description: synthesis against direct recordings (vtukit/evaluate, rules evaluate and plots)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      recordings:
+        description: >-
+          {word: [take, ...]}: the direct recordings of each evaluated word (every participant
+          that has one of these takes is evaluated on it); empty = the simulator's direct takes
+          w_<word>_<k> of the synth words
+        type: object
+        additionalProperties:
+          type: array
+          items: {$ref: "#/$defs/id"}
+          minItems: 1
+        default: {}
+  align:
+    description: forced alignment of take audio to its text (vtukit/speech/align.py, rule align)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      lexicon:
+        description: CMUdict-format lexicon (WORD  PH1 PH2 ...) asked before the dictionaries (null = none)
+        oneOf:
+          - {type: "null"}
+          - {$ref: "#/$defs/path"}
+        default: null
+      text:
+        description: what a take says, by take id (default = its capture-script entry or direct word)
+        type: object
+        propertyNames: {$ref: "#/$defs/id"}
+        additionalProperties: {type: string, minLength: 1}
+        default: {}
+      min_score:
+        description: >-
+          the lowest mean acoustic score per speech frame (PocketSphinx log-likelihood units)
+          accepted; below it the text does not fit the audio
+        type: number
+        default: -60
+      max_phone_s:
+        description: the longest phone (seconds) accepted; longer = the text does not fit the audio
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
   hsv:
     $ref: "#/$defs/hsv_range"
     default: {low: [89, 90, 40], high: [160, 255, 255]}

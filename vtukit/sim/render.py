@@ -1,4 +1,5 @@
-"""Synthetic camera images: a deformable face with blue dome markers, and chessboard views.
+"""Synthetic camera images: a deformable face with blue dome markers, and chessboard / ChArUco
+views.
 
 Face: a height field z(x, y) over the head frame (mm) with lips, chin and a nose, built so that it
 passes exactly through the markers' neutral positions; it deforms with the markers through an
@@ -26,6 +27,7 @@ the blurred blob), area_px is the mean per sub-frame and projected_uv the mean p
 
 from __future__ import annotations
 
+import functools
 from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Any
@@ -1118,6 +1120,62 @@ def render_chessboard(
     return image
 
 
+def render_charuco(
+    camera: Camera,
+    board: Any,
+    pose: tuple,
+    rng: np.random.Generator,
+    blur_sigma: float = 0.0,
+    noise_sigma: float = 2.0 / 255,
+    supersample: int = 4,
+) -> np.ndarray:
+    """A ChArUco view of `board` (vtukit.capture.calibrate.CharucoBoard), rendered as
+    render_chessboard renders a chessboard: `pose` maps the same board frame (origin at the first
+    inner corner, x along a row, mm) to the world, the squares lie inside a white margin one square
+    wide, and the printed pattern is OpenCV's own (CharucoBoard.generateImage)."""
+    rotation, translation = _board_to_camera(camera, pose)
+    to_board = np.linalg.inv(np.column_stack([rotation[:, 0], rotation[:, 1], translation]))
+    to_board[:2] /= board.square_mm
+    x, y = _full_image_rays(camera, supersample)
+    image = _charuco_value(x, y, to_board.astype(np.float32), board).mean(0)
+    image = cv2.GaussianBlur(image, (0, 0), float(np.hypot(LENS_PSF_SIGMA_PX, blur_sigma)))
+    image = cv2.merge([image * 0.97, image, image * 1.02])
+    add_sensor_noise(image, noise_sigma, rng)
+    return image
+
+
+_CHARUCO_TEXELS_PER_SQUARE = 200  # printed pattern resolution (1/200 square)
+
+
+@functools.cache
+def _charuco_texture(board: Any) -> np.ndarray:
+    """The printed squares area, float32 (squares_y * t, squares_x * t) board black / white."""
+    t = _CHARUCO_TEXELS_PER_SQUARE
+    size = (board.squares_x * t, board.squares_y * t)
+    printed = board.opencv().generateImage(size, marginSize=0, borderBits=1)
+    return np.where(printed > 127, _BOARD_WHITE, _BOARD_BLACK).astype(np.float32)
+
+
+def _charuco_value(x: np.ndarray, y: np.ndarray, to_board: np.ndarray, board: Any) -> np.ndarray:
+    """As _board_value, with the printed texture: board coordinates in squares from the first inner
+    corner, so the squares span [-1, squares - 1) and the paper one square more."""
+    m = to_board
+    w = m[2, 0] * x + m[2, 1] * y + m[2, 2]
+    inv = 1.0 / np.where(w > 0, w, 1.0)
+    qx = (m[0, 0] * x + m[0, 1] * y + m[0, 2]) * inv
+    qy = (m[1, 0] * x + m[1, 1] * y + m[1, 2]) * inv
+    texture = _charuco_texture(board)
+    t = _CHARUCO_TEXELS_PER_SQUARE
+    on_paper = (w > 0) & (qx >= -2) & (qx < board.squares_x) & (qy >= -2) & (qy < board.squares_y)
+    tx = np.floor((np.clip(qx, -1.0, board.squares_x - 1) + 1.0) * t).astype(np.int32)
+    ty = np.floor((np.clip(qy, -1.0, board.squares_y - 1) + 1.0) * t).astype(np.int32)
+    tx = np.minimum(tx, texture.shape[1] - 1)
+    ty = np.minimum(ty, texture.shape[0] - 1)
+    printed = (qx >= -1) & (qx < board.squares_x - 1) & (qy >= -1) & (qy < board.squares_y - 1)
+    value = np.where(printed, texture[ty, tx], _BOARD_WHITE)
+    return np.where(on_paper, value, _BOARD_BACKGROUND).astype(np.float32)
+
+
 _BOARD_BLACK, _BOARD_WHITE, _BOARD_BACKGROUND = 0.08, 0.86, 0.42
 _FULL_RAYS: OrderedDict[tuple, tuple[np.ndarray, np.ndarray]] = OrderedDict()
 _PATTERN_SEED = 20150  # the sensor's fixed sub-sample pattern; not scene randomness
@@ -1256,18 +1314,20 @@ def chessboard_poses(
     cols: int = 9,
     rows: int = 6,
     square_mm: float = 10.0,
+    n_cut_off: int | None = None,
 ) -> list[tuple[np.ndarray, np.ndarray, str]]:
     """Board->world poses in front of `camera`: n_good fully visible views spread over the image
     (tilts up to MAX_BOARD_TILT_DEG), then n_bad alternating "cut_off" (a third to a half of the
     corners outside the image) and "blurred" (fully visible; render it with blur_sigma =
     BLURRED_VIEW_SIGMA_PX: cv2.findChessboardCorners then fails, or finds corners ~1 px off, a
-    per-view outlier)."""
+    per-view outlier). n_cut_off of the n_bad are cut off (default: every other one, the first
+    included); when one kind runs out the rest are of the other kind."""
     whole = _board_extent(cols, rows, square_mm, 0.5 * square_mm)
     corners = board_object_points(cols, rows, square_mm)
     targets = _spread_targets(camera, n_good, rng)
     poses = [(*_good_pose(camera, rng, t, whole, cols, rows, square_mm), "good") for t in targets]
-    for k in range(n_bad):
-        if k % 2 == 0:
+    for cut_off in _bad_kinds(n_bad, (n_bad + 1) // 2 if n_cut_off is None else n_cut_off):
+        if cut_off:
             poses.append((*_cut_off_pose(camera, rng, corners, cols, rows, square_mm), "cut_off"))
         else:
             target = np.array(camera.size, float) / 2 + rng.uniform(-60, 60, 2)
@@ -1275,6 +1335,16 @@ def chessboard_poses(
                 (*_good_pose(camera, rng, target, whole, cols, rows, square_mm), "blurred")
             )
     return poses
+
+
+def _bad_kinds(n_bad: int, n_cut_off: int) -> list[bool]:
+    """True = cut off, False = blurred: alternating from a cut-off one while both kinds last."""
+    cut, blurred, kinds = min(n_cut_off, n_bad), n_bad - min(n_cut_off, n_bad), []
+    while cut or blurred:
+        take_cut = cut > 0 and (blurred == 0 or not kinds or not kinds[-1])
+        kinds.append(take_cut)
+        cut, blurred = (cut - 1, blurred) if take_cut else (cut, blurred - 1)
+    return kinds
 
 
 def _spread_targets(camera: Camera, n: int, rng: np.random.Generator) -> list[np.ndarray]:

@@ -11,6 +11,7 @@ from vtukit.speech.study import participant_takes, take_spec
 from vtukit.capture.track import missing_inputs
 from vtukit.motion3d.reconstruct import motion_targets
 from vtukit.vtu.bank import bank_targets
+from vtukit.evaluate.evaluate import evaluation_targets
 
 DATA = config["data_dir"]
 TRUTH = config["truth_dir"]
@@ -26,6 +27,13 @@ wildcard_constraints:
 
 
 ENV = "../envs/vtu.yaml"
+
+
+def overview_page():
+    """Front page of `snakemake --report`: the evaluation's overview once written, else the
+    static introduction."""
+    overview = Path(paths.OVERVIEW_RST).resolve()
+    return str(overview) if overview.is_file() else "workflow/report/workflow.rst"
 
 
 def log_path(rule_name, *parts):
