@@ -56,6 +56,43 @@ def test_bad_config_key_stops_the_run_and_names_the_key(tmp_path):
 
 def test_tracks_agree_with_the_simulator_truth(workdir):
     """End to end through snakemake: calibration, threshold, blobs, identities -> tracks CSV."""
+    tracks_agree_with_the_truth(workdir)
+
+
+@pytest.fixture(scope="module")
+def hd_workdir(tmp_path_factory) -> Path:
+    """The tiny study at 1280x720 (same field of view, supersample 1), the whole workflow."""
+    root = tmp_path_factory.mktemp("wf_hd")
+    config = yaml.safe_load(TINY.read_text())
+    config["simulate"]["supersample"] = 1
+    config["simulate"]["rig"]["resolution"] = [1280, 720]
+    for camera in config["simulate"]["rig"]["cameras"].values():
+        camera["focal_px"] *= 3
+    (root / "config.yaml").write_text(yaml.safe_dump(config))
+    snakemake(root, "--cores", "2")
+    return root
+
+
+def test_the_whole_workflow_runs_at_720p(hd_workdir):
+    """Issue 10, point 1: every camera of 720p or more crashed in its first track job."""
+    import numpy as np
+
+    from vtukit.core.motionxml import read_motion
+
+    # p99 unchecked: with supersample 1 (to keep this fast) a thin sliver of a hidden marker is
+    # rendered aliased, and the left camera takes the 7+9 blob of w_map_1 for 7 alone (2.8 px
+    # off; 9 at 7.7 px); the tiny study shows the same at 320x240 with supersample 1, not with
+    # 2 or 3. Accuracy at HD: tests/test_track.py::test_hd_tracking_accuracy.
+    tracks_agree_with_the_truth(hd_workdir, p99_px=None)
+    calib = yaml.safe_load((hd_workdir / "results/T01/calibration/front.yaml").read_text())
+    assert calib["image_size"] == [1280, 720]
+    motion = read_motion(hd_workdir / "results/T01/motion/w_map_1.xml")
+    assert (motion.status == "seen").all()  # x, y: the front camera sees every marker
+    assert 0.5 < np.mean(motion.z_statuses() == "seen") < 1.0
+    assert (hd_workdir / "results/bank/merged.xml").is_file()
+
+
+def tracks_agree_with_the_truth(workdir: Path, p99_px: float | None = 1.5) -> None:
     import csv
 
     import cv2
@@ -86,7 +123,8 @@ def test_tracks_agree_with_the_simulator_truth(workdir):
         tracked = np.array([[float(r["u"]), float(r["v"])] for r in rows])
         error = np.linalg.norm(tracked - expected, axis=1)
         # a swapped identity would put a seen marker several pixels from its own truth
-        assert np.median(error) < 0.3 and np.percentile(error, 99) < 1.5, name
+        assert np.median(error) < 0.3, name
+        assert p99_px is None or np.percentile(error, 99) < p99_px, name
     summary = yaml.safe_load((workdir / "results/T01/qc/w_map_1/summary.yaml").read_text())
     assert summary
 
@@ -100,6 +138,37 @@ def test_missing_take_folder_is_an_error_at_dag_construction(workdir, tmp_path):
     result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
     assert result.returncode != 0
     assert "no_such_take" in result.stdout + result.stderr
+
+
+def test_cameras_named_otherwise_give_the_same_motion(workdir, tmp_path):
+    """Issue 10, point 6: the tiny study's raw folders renamed (front -> cam0, left -> cam1,
+    right -> cam2) and `cameras: {front: cam0, ...}`: the same motion XML, byte for byte."""
+    names = {"front": "cam0", "left": "cam1", "right": "cam2"}
+    raw = tmp_path / "raw/T01"
+    source = workdir / "raw/T01"
+    take = source / "takes/w_map_1"
+    for role, name in names.items():
+        for here, there in (
+            (take, raw / "takes/w_map_1"),
+            (source / "calibration", raw / "calibration"),
+        ):
+            there.mkdir(parents=True, exist_ok=True)
+            (there / name).symlink_to(here / role, target_is_directory=True)
+        (raw / "calibration/extrinsics").mkdir(exist_ok=True)
+        (raw / "calibration/extrinsics" / name).symlink_to(
+            source / "calibration/extrinsics" / role, target_is_directory=True
+        )
+    shutil.copy(source / "participant.yaml", raw / "participant.yaml")
+    config = yaml.safe_load(TINY.read_text())
+    config.update({"cameras": names, "data_dir": str(tmp_path / "raw"), "takes": ["w_map_1"]})
+    config["simulate"]["enabled"] = False
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    motion = "results/T01/motion/w_map_1.xml"
+    snakemake(tmp_path, "--cores", "2", motion)
+    assert (tmp_path / motion).read_bytes() == (workdir / motion).read_bytes()
+    assert (tmp_path / "results/T01/tracks/w_map_1/cam1.csv").read_bytes() == (
+        workdir / "results/T01/tracks/w_map_1/left.csv"
+    ).read_bytes()
 
 
 def test_evaluation_compares_every_method_with_the_recording(workdir):

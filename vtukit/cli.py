@@ -99,12 +99,13 @@ def _stereo(args: argparse.Namespace) -> int:
 
 def _reconstruct(args: argparse.Namespace) -> int:
     """What rule reconstruct does for one take (scripts/reconstruct.py): the config's cameras'
-    <camera>.csv in --tracks, <camera>.yaml (and stereo_front_<side>.yaml when triangulating) in
-    --calibration."""
+    <folder>.csv in --tracks, <folder>.yaml (and stereo_<front>_<side>.yaml when triangulating)
+    in --calibration."""
+    from vtukit.core.config import camera_folders
     from vtukit.motion3d.reconstruct import stereo_inputs, write_take
 
     config = load_config(args.config)
-    cameras = config["cameras"]
+    cameras = list(camera_folders(config).values())
     stereo = [args.calibration / Path(s).name for s in stereo_inputs(config, args.participant)]
     text = write_take(
         config, args.participant, args.take,

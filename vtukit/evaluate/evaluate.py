@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from vtukit.core import csvio, paths
+from vtukit.core.config import camera_folders
 from vtukit.core.fsutil import atomic_file
 from vtukit.core.layout import MarkerLayout
 from vtukit.core.motionxml import Motion, read_motion, safe_parse
@@ -354,7 +355,7 @@ def run_plots(config: dict, participant: str, root: Path = Path(".")) -> None:
     takes = participant_takes(config, participant)
     qc = {t: root / paths.QC_SUMMARY.format(participant=participant, take=t) for t in takes}
     calib = {c: root / paths.CALIBRATION.format(participant=participant, camera=c)
-             for c in config["cameras"]}  # fmt: skip
+             for c in camera_folders(config).values()}  # fmt: skip
     plots.qc_figure(participant, qc, calib, bank, out["qc"])
     vmap, order = viseme_map(config), []
     for word in evaluation_takes(config, participant):

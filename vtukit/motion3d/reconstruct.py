@@ -19,17 +19,17 @@ triangulate: the front camera at the origin, each side camera placed by its ster
 Either way a marker is missing in a frame when a camera it needs is missing there, and filled when
 any input it uses was filled by the tracker. Missing stays NaN, never zero.
 
-Neutral lip scale with markers missing (both modes; complete_neutral): the side cameras see
-markers 4+6+8 and 5+7+9 (left; 8+10+12, 9+11+13 right) along their line of sight, merged into one
-blob, so in the neutral frame some of a depth set are missing or filled (the tracker's estimate of
-the merged blob: on the demo study it made the lip depth ~6 % too large, up to 15 %). The z
-range over what is there is biased. For the scale only, each scale's markers
-without a `seen` coordinate on its axis are predicted from the layout template fitted to the
-seen lip markers by a per-axis scale and offset (z: those of the same side camera in orthogonal
-mode, every lip marker in triangulated mm); the chin joins the fit only when the lips cannot give
-one. Reconstruction.scale_gaps still lists the markers missing at neutral, scale_completed those
-predicted (missing and filled), and the summary says so; a gap no fit could fill stays a WARNING.
-The motion's missing markers stay missing: only the divisor changes.
+Neutral lip scale (both modes; vtukit.motion3d.neutral): width from the commissures' front x,
+height from the lip rows' front y, each side camera's depth from its own z of the half-lip it
+sees (commissure to the centre column, config/markers.yaml `cameras.<c>.sees`), so a symmetric
+mouth gets equal left and right depths. The side cameras see markers 4+6+8 and 5+7+9 (left;
+8+10+12, 9+11+13 right) along their line of sight, merged into one blob, so at neutral some are
+missing or filled (the tracker's estimate of the merged blob: it made the demo study's lip depth
+~6 % too large, up to 15 %). Such a marker is measured in the frames near rest where it is seen
+alone (less its neighbours' displacement there); failing that, predicted from the layout
+template fitted to the measured markers. The motion XML says how each scale was obtained
+(<scale width_from=... depth_left_from=...>: neutral, front-view, near-rest, template), the
+summary lists the markers. The motion's missing markers stay missing: only the divisor changes.
 
 Dome bases (both modes, on by default; `dome_bases=False` takes the centroids as the markers): the
 tracker (and the simulator's pixel truth) gives each dome's visible-region centroid, but the marker
@@ -54,7 +54,7 @@ from typing import Any
 import numpy as np
 
 from vtukit.core import paths
-from vtukit.core.config import load_participant
+from vtukit.core.config import camera_folders, load_participant
 from vtukit.core.layout import MarkerLayout
 from vtukit.core.motionxml import Motion
 from vtukit.motion3d.camera_tracks import (
@@ -91,15 +91,25 @@ def to_motion(
     if mode == "triangulate":
         scale = {"width_mm": result.scale["width"], "height_mm": result.scale["height"]}
         scale.update({f"{k}_mm": v for k, v in result.scale.items() if k.startswith("depth_")})
-    frames = np.where((result.status == "missing")[..., None], np.nan, result.relative)
+    z_status = result.z_statuses()
+    frames = result.relative.copy()
+    frames[result.status == "missing", :2] = np.nan
+    frames[z_status == "missing", 2] = np.nan
+    gone = {"x_mm": result.status, "y_mm": result.status, "z_mm": z_status}
+    extra = {
+        k: np.where(gone.get(k, result.status) == "missing", np.nan, v)
+        for k, v in result.extra.items()
+    }
     return Motion(
         attrs={**attrs, "kind": "take", "mode": mode, "units": "lip-relative"},
         ids=layout.ids,
         frames=frames,
         status=result.status.copy(),
         source=np.arange(n_frames),
-        extra={k: np.where(result.status == "missing", np.nan, v) for k, v in result.extra.items()},
+        extra=extra,
         scale=scale,
+        z_status=z_status.copy(),
+        scale_source=dict(result.scale_source),
     )
 
 
@@ -164,7 +174,8 @@ def write_take(
     participant_yaml: str | Path | None = None,
 ) -> str:
     """The rule's job: reconstruct a take and write results/<p>/motion/<take>.xml. Files are
-    matched to cameras by name (<camera>.csv, <camera>.yaml, stereo_front_<side>.yaml)."""
+    matched to camera roles by their folder names (config `cameras`): <folder>.csv,
+    <folder>.yaml, stereo_<front folder>_<side folder>.yaml."""
     from vtukit.core.config import resolve
     from vtukit.core.layout import load_layout
     from vtukit.core.motionxml import write_motion
@@ -173,10 +184,11 @@ def write_take(
     mode = reconstruct_options(config)["mode"]
     layout = load_layout(resolve(config["layout"]))
     label = f"{participant}/{take}"
+    folders = camera_folders(config)
+    stereo_names = {r: f"stereo_{folders[FRONT]}_{f}" for r, f in folders.items() if r != FRONT}
     result = reconstruct_take(
-        {Path(p).stem: p for p in track_paths}, layout, mode,
-        {Path(p).stem: p for p in calibration_paths},
-        {Path(p).stem.split("_")[-1]: p for p in stereo_paths}, label,
+        by_role(track_paths, folders), layout, mode, by_role(calibration_paths, folders),
+        by_role(stereo_paths, stereo_names), label,
     )  # fmt: skip
     attrs = {
         "participant": participant, "take": take, "fps": f"{take_fps(config, participant_yaml):g}",
@@ -186,32 +198,53 @@ def write_take(
     return summary(result, label, mode)
 
 
+def by_role(files: list[str | Path], roles: dict[str, str]) -> dict[str, str | Path]:
+    """{role: file} of files named <name>.<ext>, `roles` {role: name}; a file of another
+    name is an error naming it."""
+    role_of = {name: role for role, name in roles.items()}
+    unknown = [str(p) for p in files if Path(p).stem not in role_of]
+    if unknown:
+        raise ReconstructionError(f"{unknown}: not named after a camera of config cameras")
+    return {role_of[Path(p).stem]: p for p in files}
+
+
 def take_fps(config: dict[str, Any], participant_yaml: str | Path | None) -> float:
     """fps from the participant's participant.yaml if it states one, else the study's."""
     return float(load_participant(participant_yaml).get("fps", config["fps"]))
 
 
 def summary(result: Reconstruction, label: str, mode: str) -> str:
-    counts = {s: int((result.status == s).sum()) for s in ("seen", "filled", "missing")}
-    text = f"{label}: {mode}, {len(result.status)} frames, marker-frames {counts}"
+    states = ("seen", "filled", "missing")
+    counts = {s: int((result.status == s).sum()) for s in states}
+    z_counts = {s: int((result.z_statuses() == s).sum()) for s in states}
+    text = (
+        f"{label}: {mode}, {len(result.status)} frames, marker-frames x, y {counts}, z {z_counts}"
+    )
     if "reproj_px" in result.extra and np.isfinite(result.extra["reproj_px"]).any():
         reproj = result.extra["reproj_px"]
         text += f", reprojection median {np.nanmedian(reproj):.3f} px, max {np.nanmax(reproj):.3f}"
     for key, missing in result.scale_gaps.items():
-        if set(missing) <= set(result.scale_completed.get(key, ())):
-            continue  # reported with the completion below
+        measured = set(result.scale_completed.get(key, ())) | set(
+            result.scale_near_rest.get(key, ())
+        )
+        if set(missing) <= measured:
+            continue  # reported with the measurement below
         text += (
             f"\nWARNING lip {key} measured without markers {missing} (missing in the neutral"
             " frame): that axis's lip-relative values are biased"
         )
+    for key, ids in result.scale_near_rest.items():
+        text += f"\nNOTE lip {key}: markers {ids} (not seen alone at neutral) measured near rest"
     for key, ids in result.scale_completed.items():
-        missing = result.scale_gaps.get(key, [])
+        missing = [m for m in result.scale_gaps.get(key, []) if m in ids]
         filled = [m for m in ids if m not in missing]
         parts = [f"missing {missing}"] * bool(missing) + [f"filled {filled}"] * bool(filled)
         text += (
             f"\nNOTE lip {key}: neutral-frame markers {', '.join(parts)}; their position for"
-            " the scale predicted from the layout fitted to the seen markers"
+            " the scale predicted from the layout fitted to the measured markers"
         )
+    if result.scale_source:
+        text += "\nlip scale from: " + ", ".join(f"{k} {v}" for k, v in result.scale_source.items())
     return text
 
 
@@ -219,8 +252,17 @@ def stereo_inputs(config: dict[str, Any], participant: str) -> list[str]:
     """The stereo files a take's reconstruction needs (none in orthogonal mode)."""
     if reconstruct_options(config)["mode"] != "triangulate":
         return []
-    sides = [c for c in config["cameras"] if c != FRONT]
-    return [paths.STEREO.format(participant=participant, a=FRONT, b=s) for s in sides]
+    return stereo_files(config, participant)
+
+
+def stereo_files(config: dict[str, Any], participant: str) -> list[str]:
+    """The stereo files of the front camera with each side camera (by their folder names)."""
+    folders = camera_folders(config)
+    if FRONT not in folders:
+        return []
+    front = folders[FRONT]
+    sides = [f for r, f in folders.items() if r != FRONT]
+    return [paths.STEREO.format(participant=participant, a=front, b=s) for s in sides]
 
 
 def motion_targets(
@@ -231,11 +273,10 @@ def motion_targets(
     """For rule all: every take's motion XML, and the stereo files where they can be made (in
     orthogonal mode too, as the rig's calibration record, if the participant has extrinsic
     views: simulated ones, or a calibration/extrinsics folder in data_dir)."""
-    sides = [c for c in config["cameras"] if c != FRONT]
     outputs = []
     for p in participants:
         if _has_extrinsics(config, p):
-            outputs += [paths.STEREO.format(participant=p, a=FRONT, b=s) for s in sides]
+            outputs += stereo_files(config, p)
         outputs += [paths.MOTION.format(participant=p, take=t) for t in takes[p]]
     return outputs
 
