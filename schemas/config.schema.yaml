@@ -128,6 +128,12 @@ properties:
         type: integer
         minimum: 1
         default: 3
+      coarticulation:
+        description: >
+          the articulation model's coarticulation: 'dominance' = Cohen-Massaro dominance
+          blending; 'ohman' = Öhman's vowel-to-vowel carrier with consonant perturbations
+        enum: [dominance, ohman]
+        default: dominance
       calibration:
         type: object
         additionalProperties: false

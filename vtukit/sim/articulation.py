@@ -13,7 +13,9 @@ Pipeline of the model, per take:
    different before (anticipation) and after (carry-over) and per parameter; the target track of
    a parameter is the dominance-weighted mean of all gestures' targets. Rounding reaches several
    segments ahead; bilabial closure is highly dominant; the jaw is weak for most consonants.
-   Silence is a rest target of low dominance.
+   Silence is a rest target of low dominance. This is the default coarticulation model
+   (`dominance`); `ohman` (vtukit/sim/ohman.py, config simulate.coarticulation) replaces this
+   step by Öhman's vowel-to-vowel carrier with consonant perturbations.
 4. Second-order dynamics per parameter (near-critically damped, 8-15 Hz; the closure is
    under-damped, which gives the release bounce), integrated exactly (zero-order hold) on a
    ~1 kHz grid that contains every frame time.
@@ -36,11 +38,13 @@ import numpy as np
 from scipy.linalg import expm
 
 from vtukit.core.layout import MarkerLayout
+from vtukit.sim import ohman
 
 PARAMS = ("jaw", "spread", "protrusion", "upper_raise", "lower_tuck", "closure")
 JAW, SPREAD, PROTRUSION, UPPER_RAISE, LOWER_TUCK, CLOSURE = range(len(PARAMS))
 LIP_ROLES = ("commissure", "upper", "lower")
 ROLES = (*LIP_ROLES, "chin")
+COARTICULATION_MODELS = ("dominance", "ohman")
 
 # Dominance shape per parameter: exponent c, reach before (anticipation) and after (carry-over).
 _EXPONENT = np.array([1.5, 1.0, 1.0, 1.5, 2.0, 2.0])
@@ -330,6 +334,7 @@ class _GestureTrack:
     sigma_ant: np.ndarray  # (G, P)
     sigma_car: np.ndarray  # (G, P)
     is_rest: np.ndarray  # (G,) bool
+    kind: tuple[str, ...] = ()  # (G,) gesture class (_CLASSES)
 
 
 def _gestures(segments: list[Segment]) -> _GestureTrack:
@@ -363,6 +368,7 @@ def _gestures(segments: list[Segment]) -> _GestureTrack:
         sigma_ant=sigma_ant,
         sigma_car=sigma_car,
         is_rest=rest,
+        kind=tuple(g.kind for _, _, g, _ in rows),
     )
 
 
@@ -476,9 +482,14 @@ def articulatory_parameters(
     speaker: Speaker,
     rng: np.random.Generator,
     neutral_frames: int = 3,
+    coarticulation: str = "dominance",
 ) -> np.ndarray:
     """(n_frames, len(PARAMS)) articulatory parameter tracks sampled at the frame times."""
     _validate(segments, fps, neutral_frames)
+    if coarticulation not in COARTICULATION_MODELS:
+        raise ValueError(
+            f"unknown coarticulation model {coarticulation!r}: one of {COARTICULATION_MODELS}"
+        )
     total = segments[-1].end
     n_frames = int(round(total * fps))
     substeps = int(np.ceil(_INTERNAL_HZ / fps))
@@ -487,7 +498,10 @@ def articulatory_parameters(
     track = _gestures(segments)
     target = _speaker_targets(track, speaker, rng)
     window = _speech_window(t, neutral_frames / fps, total)
-    goal = _target_tracks(t, track, target, window)
+    if coarticulation == "ohman":
+        goal = ohman.target_tracks(t, track.kind, track.core_start, track.core_end, target, window)
+    else:
+        goal = _target_tracks(t, track, target, window)
     state = _second_order_response(goal, dt, speaker.natural_hz, speaker.damping)
     return state[::substeps]
 
@@ -595,14 +609,16 @@ def articulate(
     speaker: Speaker,
     rng: np.random.Generator,
     neutral_frames: int = 3,
+    coarticulation: str = "dominance",
 ) -> np.ndarray:
     """(n_frames, n, 3) marker positions (mm); n_frames = round(total * fps), frame i at i/fps.
+    `coarticulation`: COARTICULATION_MODELS (the targets, timing and dynamics are shared).
 
     Frames 0..neutral_frames-1 equal speaker.neutral_mm exactly; the last frames are back at
     rest within 0.05 mm when lead-out >= RAMP_OUT_S + SETTLE_S (shorter lead-outs fade the last
     phone early to keep that guarantee).
     """
-    params = articulatory_parameters(segments, fps, speaker, rng, neutral_frames)
+    params = articulatory_parameters(segments, fps, speaker, rng, neutral_frames, coarticulation)
     positions = markers_from_parameters(params, speaker)
     positions[:neutral_frames] = speaker.neutral_mm  # already exact (zero input); made explicit
     return positions

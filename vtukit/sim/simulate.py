@@ -251,7 +251,9 @@ def simulate_take(
     ses = session(config, participant)
     rng = rng_for(sim["seed"], participant, "take", spec.take)
     segments = plan_timing([list(w) for w in spec.words], ses.speaker, rng)
-    positions = articulate(segments, fps, ses.speaker, rng, neutral_frames=sim["neutral_frames"])
+    positions = articulate(
+        segments, fps, ses.speaker, rng, sim["neutral_frames"], sim["coarticulation"]
+    )
     subframes = _subframe_positions(positions, sim["motion_blur_subframes"])
     scene = FaceScene(ses.layout, ses.speaker.neutral_mm)
     with atomic_dir(raw_dir) as raw, atomic_dir(truth_dir) as truth:
