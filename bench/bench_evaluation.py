@@ -13,7 +13,12 @@ results/reports/summary.csv (means over participants and recordings):
 - the noise floor beside them: the same metrics between two direct recordings of the word by
   the same speaker (only for words recorded more than once).
 
-Heavy: it renders a whole study per model (the demo's: ~10-15 CPU minutes each).
+Heavy: it renders a whole study per model (the demo's: ~10-15 CPU minutes each; with
+`--words map wash --repeats 2` 9 min wall each on a loaded 2-core machine). A smaller study is
+not the demo: the evaluated recordings are themselves in the speaker's bank (and the other
+speaker's recordings of the same word in the leave-one-out bank), and with fewer script takes
+they make up a larger share of its units, so the figures rise. Compare the models within one
+run, not runs with different words.
 """
 
 from __future__ import annotations
@@ -65,7 +70,7 @@ def run_study(workdir: Path, config: dict, cores: int) -> float:
     command = [
         "nice", "-n", "10", snakemake_bin(), "-s", str(PROJECT_DIR / "Snakefile"),
         "--directory", str(workdir), "--configfile", str(workdir / "config.yaml"),
-        "--cores", str(cores), paths.SUMMARY_CSV,
+        "--cores", str(cores), "--rerun-incomplete", paths.SUMMARY_CSV,
     ]  # fmt: skip
     env = {**os.environ, "PYTHONPATH": str(PROJECT_DIR)}
     start = time.perf_counter()
