@@ -191,6 +191,12 @@ properties:
         minimum: 0
         maximum: 10
         default: 0
+      coarticulation:
+        description: >
+          the articulation model's coarticulation: 'dominance' = Cohen-Massaro dominance
+          blending; 'ohman' = Öhman's vowel-to-vowel carrier with consonant perturbations
+        enum: [dominance, ohman]
+        default: dominance
       calibration:
         type: object
         additionalProperties: false
