@@ -193,6 +193,9 @@ def test_a_take_simulated_with_it_tracks_and_reconstructs(tmp_path):
     result = reconstruct_take(tracks, LAYOUT, "orthogonal")
     truth_rel, _ = read_truth(truth / "markers.csv", LAYOUT)
     assert (result.status == "seen").mean() > 0.4
-    error = np.nanmedian(rom_rmse_percent(result.relative, result.status, truth_rel), axis=0)
+    percent = rom_rmse_percent(result.relative, result.status, truth_rel)
+    # marker-axes that barely move (the midline's x) give % of ~0: left out, as bench_presets
+    percent[np.ptp(truth_rel, axis=0) < 0.02] = np.nan
+    error = np.nanmedian(percent, axis=0)
     assert np.all(error < 5.0), error  # orthogonal mode, the tracker's centroids
     assert np.ptp(truth_rel[:, LAYOUT.index_of(17), 1]) > 0.1  # and the jaw did move
