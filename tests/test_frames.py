@@ -13,7 +13,9 @@ from vtukit.capture.frames import (
     camera_source,
     iter_frames,
     list_frames,
+    numbering_problem,
     read_frame,
+    take_frames,
     write_frame,
 )
 
@@ -134,3 +136,49 @@ def test_list_frames_ignores_other_files(tmp_path):
     write_frame(tmp_path / "000000", _image(np.random.default_rng(5)), "png")
     (tmp_path / "notes.txt").write_text("x")
     assert [p.name for p in list_frames(tmp_path)] == ["000000.png", "000001.jpg"]
+
+
+def test_unpadded_frames_stream_in_natural_order(tmp_path):
+    """frame_2 before frame_10 (text order would read 0, 1, 10, 11, 2, ...)."""
+    rng = np.random.default_rng(6)
+    images = [_image(rng, 8, 8) for _ in range(12)]
+    for k, image in enumerate(images):
+        write_frame(tmp_path / f"frame_{k}", image, "png")
+    frames = list(iter_frames(tmp_path))
+    assert [n for _, n, _, _ in frames] == [f"frame_{k}" for k in range(12)]
+    for (_, _, bgr, _), image in zip(frames, images, strict=True):
+        assert np.array_equal(bgr, np.round(image * 255).astype(np.uint8))
+
+
+def test_hidden_files_are_never_frames(tmp_path):
+    write_frame(tmp_path / "frame_0001", _image(np.random.default_rng(7)), "png")
+    (tmp_path / "._frame_0001.png").write_bytes(b"\x00\x05\x16\x07 mac resource fork")
+    (tmp_path / ".DS_Store").write_bytes(b"\x00\x00\x00\x01Bud1")
+    (tmp_path / ".frame_0002.png").write_bytes(b"editor temporary")
+    assert [p.name for p in list_frames(tmp_path)] == ["frame_0001.png"]
+    assert [n for _, n, _, e in iter_frames(tmp_path) if e is None] == ["frame_0001"]
+
+
+@pytest.mark.parametrize(
+    ("stems", "problem"),
+    [
+        (["frame_01", "frame_2", "frame_10"], "mixed-width frame numbers"),
+        (["frame_001", "frame_02"], "mixed-width frame numbers"),
+        (["frame_0", "frame_0002"], "mixed-width frame numbers"),
+        (["frame_1", "frame_01"], "carry the same number"),
+        (["frame_0001", "img_0002"], "2 patterns"),
+        (["neutral", "open"], "no frame number"),
+    ],
+)
+def test_ambiguous_numbering_is_refused(tmp_path, stems, problem):
+    for stem in stems:
+        write_frame(tmp_path / stem, _image(np.random.default_rng(8), 4, 4), "png")
+    with pytest.raises(FrameError, match=problem) as info:
+        take_frames(tmp_path)
+    assert str(tmp_path) in str(info.value)
+
+
+def test_consistent_numbering_is_accepted():
+    assert numbering_problem([f"f{k:03d}" for k in range(1001)]) is None  # f999 then f1000
+    assert numbering_problem([f"cam1_frame_{k}" for k in range(20)]) is None
+    assert numbering_problem(["000000", "000001"]) is None

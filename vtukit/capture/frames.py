@@ -13,6 +13,7 @@ Frames are decoded one at a time, so memory does not grow with the take's length
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -63,9 +64,69 @@ def _write_tiff16(path: Path, image: np.ndarray) -> None:
         raise OSError(f"{path}: could not write frame ({oiio.geterror()})")
 
 
+def natural_key(name: str) -> tuple:
+    """Sort key reading digit runs as numbers: frame_2 before frame_10."""
+    parts = re.split(r"(\d+)", name)
+    return (*(int(p) if i % 2 else p for i, p in enumerate(parts)), name)
+
+
+def is_hidden(path: Path) -> bool:
+    """Dotfiles: macOS `._frame_0001.png` resource forks, `.DS_Store`, editors' temporaries."""
+    return path.name.startswith(".")
+
+
 def list_frames(folder: Path) -> list[Path]:
-    """A camera's frame files in file-name order."""
-    return sorted(p for p in Path(folder).iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
+    """A folder's image files (hidden files left out) in natural order (frame_2 before
+    frame_10); see `take_frames` for the checks a take's frames get on top."""
+    images = (
+        p
+        for p in Path(folder).iterdir()
+        if p.suffix.lower() in IMAGE_SUFFIXES and not is_hidden(p) and p.is_file()
+    )
+    return sorted(images, key=lambda p: natural_key(p.name))
+
+
+def take_frames(folder: Path) -> list[Path]:
+    """A camera's frames of a take in natural order; FrameError when the names do not give
+    one order (mixed name patterns, the same number twice, padded and unpadded numbers)."""
+    frames = list_frames(folder)
+    problem = numbering_problem([p.stem for p in frames])
+    if problem:
+        raise FrameError(f"{folder}: {problem}; rename the frames to one zero-padded pattern")
+    return frames
+
+
+_LAST_NUMBER = re.compile(r"(\d+)(?!.*\d)")
+
+
+def numbering_problem(stems: list[str]) -> str | None:
+    """Why these frame names do not give one frame order (None when they do)."""
+    if len(stems) < 2:
+        return None
+    numbered = [
+        (_LAST_NUMBER.sub("#", s), m.group(1) if (m := _LAST_NUMBER.search(s)) else None)
+        for s in stems
+    ]
+    digits = [d for _, d in numbered]
+    if None in digits:
+        unnumbered = stems[digits.index(None)]
+        return f"frame name {unnumbered!r} carries no frame number"
+    patterns = sorted({pattern for pattern, _ in numbered})
+    if len(patterns) > 1:
+        return f"frame names follow {len(patterns)} patterns ({', '.join(patterns[:3])})"
+    by_value: dict[int, list[str]] = {}
+    for stem, d in zip(stems, digits, strict=True):
+        by_value.setdefault(int(d), []).append(stem)
+    twice = next((names for names in by_value.values() if len(names) > 1), None)
+    if twice:
+        return f"frames {' and '.join(twice)} carry the same number"
+    padded = sorted((d for d in digits if len(d) > 1 and d.startswith("0")), key=len)
+    width = len(padded[-1]) if padded else 0
+    short = [d for d in digits if d not in padded and len(d) < width]
+    if len({len(d) for d in padded}) > 1 or short:
+        example, other = padded[0], short[0] if short else padded[-1]
+        return f"mixed-width frame numbers ({example!r} and {other!r})"
+    return None
 
 
 def camera_source(take_dir: Path, camera: str) -> Path:
@@ -98,7 +159,7 @@ def iter_frames(source: Path) -> Iterator[Frame]:
 
 
 def _iter_folder(folder: Path) -> Iterator[Frame]:
-    for index, path in enumerate(list_frames(folder)):
+    for index, path in enumerate(take_frames(folder)):
         try:
             yield index, path.stem, read_frame(path), None
         except FrameError as exc:
