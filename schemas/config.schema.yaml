@@ -252,6 +252,43 @@ properties:
         type: string
         pattern: "^(all|none|every:[1-9][0-9]*)$"
         default: "every:10"
+  quality:
+    description: >-
+      when a take is bad - its neutral frame does not match the marker layout, too many
+      markers missing or stray blobs, a large reprojection error, an alignment that does not
+      fit its frames - the job fails (naming take, camera and frame) or the take is skipped
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      on_bad_take:
+        description: >-
+          fail = the job stops with a message saying what to do; skip = the take is left out
+          of the bank and listed in its QC summary and in the bank's provenance
+        enum: [fail, skip]
+        default: fail
+      max_missing_fraction:
+        description: a camera whose share of missing marker-frames exceeds this makes the take bad
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.5
+      max_stray_blob_fraction:
+        description: a camera whose share of frames with more blobs than markers exceeds this makes the take bad
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.1
+      max_reprojection_px:
+        description: a take whose median reprojection error (triangulate mode) exceeds this is bad
+        type: number
+        exclusiveMinimum: 0
+        default: 2.0
+      alignment_tolerance_s:
+        description: a take whose alignment ends more than this before or after its last frame is bad
+        type: number
+        minimum: 0
+        default: 0.5
   reconstruct:
     description: 3D reconstruction of every take
     type: object

@@ -2,11 +2,20 @@
 
 from vtukit.core.logs import job_log
 from vtukit.speech.study import viseme_map
-from vtukit.vtu.segment import segment_participant
+from vtukit.vtu.segment import excluded_takes, segment_participant
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with job_log(sm.log[0]) as log:
     written = segment_participant(
-        list(sm.input.motion), list(sm.input.takes), viseme_map(sm.config), sm.output.vtu
+        list(sm.input.motion),
+        list(sm.input.takes),
+        viseme_map(sm.config),
+        sm.output.vtu,
+        list(sm.input.qc),
+        sm.config.get("quality"),
     )
     log.info("%d VTU files in %s", len(written), sm.output.vtu)
+    for item in excluded_takes(sm.output.vtu):
+        log.warning(
+            "take %s left out (quality.on_bad_take: skip): %s", item["take"], item["problems"]
+        )

@@ -152,7 +152,9 @@ def summarise_take(qc_dirs: dict[str, Path], out_yaml: Path, out_csv: Path) -> d
         cameras[camera] = _camera_summary(stats)
         with (Path(qc_dir) / "frames.csv").open() as handle:
             rows += [{"camera": camera, **row} for row in csv.DictReader(handle)]
-    summary = {"cameras": cameras}
+    problems = [f"camera {c}: {p}" for c, stats in cameras.items() for p in stats["problems"]]
+    # a bad take (quality.on_bad_take: skip) is listed here and left out of the bank
+    summary = {"status": "bad" if problems else "ok", "problems": problems, "cameras": cameras}
     write_yaml(out_yaml, summary)
     with atomic_file(out_csv) as handle:
         writer = csv.DictWriter(handle, ["camera", *FrameLog.HEADER], lineterminator="\n")
@@ -178,4 +180,5 @@ def _camera_summary(stats: dict) -> dict:
         "wrong_blob_count": stats["wrong_blob_count"],
         "unreadable_frames": stats["unreadable"],
         "seed": stats["seed"],
+        "problems": stats.get("problems", []),
     }

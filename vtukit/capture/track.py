@@ -20,6 +20,7 @@ from vtukit.capture.tracker import (
     TrackError,
     TrackParams,
     camera_template,
+    seed_problems,
 )
 from vtukit.capture.tracks import COLUMNS, FILLED, MISSING, SEEN, FrameResult, csv_rows
 from vtukit.core import csvio
@@ -47,6 +48,7 @@ class TrackSummary:
     unreadable: list[dict] = field(default_factory=list)
     merges: int = 0
     seed: dict = field(default_factory=dict)
+    problems: list[str] = field(default_factory=list)  # why the take is bad (quality.*)
 
     def count(self, result: FrameResult) -> None:
         self.frames += 1
@@ -70,6 +72,7 @@ class TrackSummary:
             "wrong_blob_count": self.wrong_blob_count,
             "unreadable": self.unreadable,
             "seed": self.seed,
+            "problems": self.problems,
         }
 
 
@@ -81,10 +84,12 @@ def track_stream(
     write_row: Callable[[list[str]], None],
     on_frame: FrameHook | None = None,
     on_final: Callable[[FrameResult], None] | None = None,
+    on_seed: Callable[[dict], None] | None = None,
 ) -> TrackSummary:
     """Run the tracker over a stream of frames; rows go to `write_row` in frame order.
     `on_frame(result, bgr)` sees each frame as it is tracked (QC overlays), `on_final(result)`
-    each frame once gap filling has decided its statuses."""
+    each frame once gap filling has decided its statuses, `on_seed(report)` the seed report
+    as soon as the neutral frame is identified (it may raise to stop a bad take early)."""
     tracker = Tracker(template, params)
     filler = GapFiller(template.k, params.fill_gaps)
     summary = TrackSummary(template.camera, template.ids)
@@ -99,13 +104,19 @@ def track_stream(
 
     for index, name, bgr, error in frames:
         result = _track_frame(tracker, detect, index, name, bgr, error, params, summary)
+        if tracker.seeded and not summary.seed:
+            summary.seed = _seed_report(tracker, template, name)
+            if on_seed is not None:
+                on_seed(summary.seed)
         if on_frame is not None:
             on_frame(result, bgr)
         emit(filler.push(result))
     emit(filler.flush())
     if tracker.seed_info is None:
-        raise TrackError(f"camera {template.camera}: no readable frame to seed the markers on")
-    summary.seed = _seed_report(tracker.seed_info, template)
+        raise TrackError(
+            f"camera {template.camera}: no readable frame to seed the markers on "
+            f"({summary.frames} frames, {len(summary.unreadable)} unreadable)"
+        )
     return summary
 
 
@@ -126,9 +137,12 @@ def _track_frame(tracker, detect, index, name, bgr, error, params, summary) -> F
     return result
 
 
-def _seed_report(info: Seed, template: Template) -> dict:
+def _seed_report(tracker: Tracker, template: Template, name: str) -> dict:
+    info: Seed = tracker.seed_info
     grouped = {m for _, members in info.groups for m in members}
     return {
+        "frame": tracker.seed_frame,
+        "name": str(name),
         "method": info.method,
         "blobs": info.n_blobs,
         "expected": template.k,
@@ -138,8 +152,47 @@ def _seed_report(info: Seed, template: Template) -> dict:
             template.ids[m] for m in np.flatnonzero(info.assignment < 0) if m not in grouped
         ],
         "merged_groups": [[template.ids[m] for m in members] for _, members in info.groups],
+        "hidden": [template.ids[m] for m in info.hidden],
         "notes": info.notes,
+        "problems": seed_problems(info, template),
     }
+
+
+def take_problems(summary: TrackSummary, quality: dict) -> list[str]:
+    """Why a tracked camera makes its take bad: its neutral frame, or a `quality` limit."""
+    problems = [f"frame {summary.seed['frame']}: {p}" for p in summary.seed.get("problems", [])]
+    marker_frames = summary.frames * len(summary.markers)
+    missing = sum(summary.missing.values()) / marker_frames if marker_frames else 1.0
+    if missing > quality["max_missing_fraction"]:
+        problems.append(
+            f"{missing:.0%} of marker-frames missing (quality.max_missing_fraction "
+            f"{quality['max_missing_fraction']})"
+        )
+    stray = [w["frame"] for w in summary.wrong_blob_count if w["blobs"] > w["expected"]]
+    share = len(stray) / summary.frames if summary.frames else 0.0
+    if share > quality["max_stray_blob_fraction"]:
+        problems.append(
+            f"{len(stray)} of {summary.frames} frames have more blobs than markers, first frame "
+            f"{stray[0]} (quality.max_stray_blob_fraction {quality['max_stray_blob_fraction']})"
+        )
+    return problems
+
+
+def quality_settings(config: dict) -> dict:
+    """config `quality` with the schema's defaults."""
+    return {**section_defaults("quality"), **(config.get("quality") or {})}
+
+
+BAD_TAKE_ADVICE = (
+    "What to do: look at the take's first frame (the neutral template: every marker visible and "
+    "apart), check the HSV range (`vtu hsv TAKE_DIR --camera CAMERA`), or set "
+    "quality.on_bad_take: skip to leave this take out of the bank."
+)
+
+
+def bad_take_error(take_dir: Path, camera: str, problems: list[str]) -> TrackError:
+    listed = "\n  ".join(problems)
+    return TrackError(f"take {take_dir}, camera {camera}: bad take\n  {listed}\n{BAD_TAKE_ADVICE}")
 
 
 def write_summary_json(path: Path, summary: TrackSummary) -> None:
@@ -188,7 +241,9 @@ def track_camera(
     from vtukit.core.config import resolve
     from vtukit.core.layout import load_layout
 
-    undistorter = Undistorter(*load_calibration(calibration))
+    K, dist, image_size = load_calibration(calibration)
+    undistorter = Undistorter(K, dist, image_size)
+    quality = quality_settings(config)
     chain = FrameChain(
         hsv_range(config, participant, participant_yaml),
         undistorter,
@@ -220,7 +275,15 @@ def track_camera(
     def numbered(stream):
         for item in stream:
             frame_index[0] = item[0]
+            check_frame_size(item, image_size, source, calibration)
             yield item
+
+    def on_seed(report: dict) -> None:
+        if report["problems"] and quality["on_bad_take"] == "fail":
+            problems = [
+                f"frame {report['frame']} ({report['name']}): {p}" for p in report["problems"]
+            ]
+            raise bad_take_error(Path(take_dir), camera, problems)
 
     frame_index = [0]
     with (
@@ -239,6 +302,14 @@ def track_camera(
             rows.writerow,
             on_frame,
             frame_log.add,
+            on_seed,
+        )
+        summary.problems = take_problems(summary, quality)
+        if summary.problems and quality["on_bad_take"] == "fail":
+            raise bad_take_error(Path(take_dir), camera, summary.problems)
+    for problem in summary.problems:
+        log.warning(
+            "%s %s: bad take, skipped (quality.on_bad_take: skip): %s", take_dir, camera, problem
         )
     contact = sheet.image()
     if contact is not None:
@@ -253,6 +324,20 @@ def track_camera(
         len(summary.wrong_blob_count),
     )
     return summary
+
+
+def check_frame_size(frame: Frame, size: tuple[int, int], source: Path, calibration: Path) -> None:
+    """Every frame must have the size the camera was calibrated at (K, the distortion and the
+    undistortion maps hold only for it)."""
+    index, name, bgr, _ = frame
+    if bgr is None or (bgr.shape[1], bgr.shape[0]) == tuple(size):
+        return
+    raise TrackError(
+        f"{Path(source) / name}: frame {index} is {bgr.shape[1]}x{bgr.shape[0]} pixels, but the "
+        f"camera's calibration {calibration} was made at {size[0]}x{size[1]}: every frame "
+        "of a camera must have its calibration views' size (re-export the frames, or "
+        "calibrate from views of this size)"
+    )
 
 
 def missing_inputs(

@@ -175,6 +175,7 @@ class Seed:
     n_blobs: int
     notes: list[str] = field(default_factory=list)
     groups: list[tuple[int, list[int]]] = field(default_factory=list)  # merged at neutral
+    hidden: list[int] = field(default_factory=list)  # behind another marker's blob at neutral
 
 
 def sort_rule(template: Template, uv: np.ndarray) -> np.ndarray | None:
@@ -428,7 +429,7 @@ def _seed_merged(template: Template, uv: np.ndarray, areas, extent) -> Seed:
         notes.append(f"markers {[ids[m] for m in hidden]} lie on a blob too small to hold them")
     if not groups:
         return _seed_one_to_one(template, uv, notes)
-    return Seed(assignment, aligned, "template_merged", rms, None, len(uv), notes, groups)
+    return Seed(assignment, aligned, "template_merged", rms, None, len(uv), notes, groups, hidden)
 
 
 def _seed_one_to_one(template: Template, uv: np.ndarray, notes: list[str] | None = None) -> Seed:
@@ -461,6 +462,30 @@ def _seed_one_to_one(template: Template, uv: np.ndarray, notes: list[str] | None
     return Seed(assignment, aligned, method, rms, agrees, len(uv), notes)
 
 
+def seed_problems(info: Seed, template: Template) -> list[str]:
+    """Why a neutral frame does not match the layout: markers without a blob that neither a
+    merged group nor a hidden-behind-a-blob placement explains, or blobs no marker explains.
+    Either means the fit may have shifted identities (a hidden marker slides a whole column)."""
+    grouped = {m for _, members in info.groups for m in members}
+    explained = grouped | set(info.hidden)
+    absent = [m for m in np.flatnonzero(info.assignment < 0) if m not in explained]
+    used = {int(j) for j in info.assignment[info.assignment >= 0]} | {j for j, _ in info.groups}
+    stray = info.n_blobs - len(used)
+    problems = []
+    if absent:
+        problems.append(
+            f"{info.n_blobs} blobs where the layout expects {template.k} markers: "
+            f"{len(absent)} marker(s) have no blob that merging or one marker hiding another "
+            "explains (a marker covered, out of frame or outside the HSV range?)"
+        )
+    if stray > 0:
+        problems.append(
+            f"{info.n_blobs} blobs where the layout expects {template.k} markers: {stray} "
+            "blob(s) no marker explains (a stray blue object or reflection?)"
+        )
+    return problems
+
+
 # ----------------------------------------------------------------------------- tracking
 
 
@@ -478,6 +503,7 @@ class Tracker:
         # offsets from the group blob's centroid, per member set (sorted tuple) ever merged
         self.offsets: dict[tuple[int, ...], np.ndarray] = {}
         self.seed_info: Seed | None = None
+        self.seed_frame: int | None = None
 
     @property
     def seeded(self) -> bool:
@@ -496,7 +522,7 @@ class Tracker:
 
     def _seed(self, frame, uv, areas, extent) -> FrameResult:
         info = seed(self.template, uv, areas, extent)
-        self.seed_info = info
+        self.seed_info, self.seed_frame = info, int(frame)
         for note in info.notes:
             log.warning("%s frame %d: %s", self.template.camera, frame, note)
         assignment = info.assignment.copy()

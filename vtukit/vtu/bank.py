@@ -47,6 +47,7 @@ from vtukit.core.motionxml import (
 from vtukit.speech.capture_script import script_transitions
 from vtukit.speech.study import script_entries, viseme_map
 from vtukit.speech.visemes import VisemeMap
+from vtukit.vtu.segment import excluded_takes
 
 Transition = tuple[int, int]
 REPRESENTATIVES = ("medoid", "mean")
@@ -90,6 +91,7 @@ class Bank:
     attrs: dict[str, str]  # kind, participant, study, map, fps, units, mode, markers, ...
     units: dict[Transition, Unit]
     coverage: dict[Transition, str] = field(default_factory=dict)  # missing -> reason
+    excluded: list[dict[str, str]] = field(default_factory=list)  # {participant, take, reason}
 
 
 # ---------------------------------------------------------------- settings and targets
@@ -322,7 +324,11 @@ def build_speaker_bank(vtu_dir: str | Path, config: dict, participant: str) -> B
     attrs = _header(config, "speaker", participant, vmap, first)
     attrs.update(method=_method(settings), min_seen_fraction=fmt(settings["min_seen_fraction"]))
     attrs["participants"] = participant
-    return Bank(attrs, units, coverage(vmap, set(units), set(grouped), in_script))
+    excluded = [
+        {"participant": participant, "take": item["take"], "reason": "; ".join(item["problems"])}
+        for item in excluded_takes(vtu_dir)
+    ]
+    return Bank(attrs, units, coverage(vmap, set(units), set(grouped), in_script), excluded)
 
 
 def _method(settings: dict) -> str:
@@ -365,7 +371,8 @@ def merge_banks(
     attrs.update(kind=kind, participant=held_out, method="mean-of-speakers")
     attrs["min_seen_fraction"] = fmt(settings["min_seen_fraction"])
     attrs["participants"] = " ".join(b.attrs["participant"] for b in banks)
-    return Bank(attrs, units, coverage(vmap, set(units), set(units) | lost, in_script))
+    excluded = [item for bank in banks for item in bank.excluded]
+    return Bank(attrs, units, coverage(vmap, set(units), set(units) | lost, in_script), excluded)
 
 
 def _merged_unit(transition: Transition, pairs: list[tuple[Bank, Unit]], settings: dict) -> Unit:
@@ -410,6 +417,9 @@ def bank_element(bank: Bank) -> etree._Element:
     )
     for (a, b), reason in sorted(bank.coverage.items()):
         etree.SubElement(table, "missing", {"from": str(a), "to": str(b), "reason": reason})
+    for item in bank.excluded:  # takes left out as bad (quality.on_bad_take: skip)
+        keys = ("participant", "take", "reason")
+        etree.SubElement(root, "excluded", {key: str(item[key]) for key in keys})
     return root
 
 
@@ -477,7 +487,8 @@ def read_bank(path: str | Path) -> Bank:
         (int(m.get("from")), int(m.get("to"))): m.get("reason")
         for m in root.iterfind("coverage/missing")
     }
-    return Bank(dict(root.attrib), units, reasons)
+    excluded = [dict(e.attrib) for e in root.iterfind("excluded")]
+    return Bank(dict(root.attrib), units, reasons, excluded)
 
 
 def _read_unit(element: etree._Element, name: str) -> Unit:

@@ -8,6 +8,11 @@ the take's first frame before speech and to its last frame after it, so the firs
 frame 0 and the last ends at the take's end. Centres are rounded to the nearest frame; adjacent
 units share their boundary frame, which is what concatenation needs (the end pose of a->b is the
 start pose of b->c).
+
+A bad take (config `quality`: its QC summary lists problems from tracking, its median
+reprojection error is too large, or its alignment ends too far from its last frame) fails the
+job, or with `quality.on_bad_take: skip` gives no VTU and is listed in <vtu_dir>/excluded.yaml
+(which the speaker bank copies into its provenance).
 """
 
 from __future__ import annotations
@@ -22,15 +27,21 @@ import numpy as np
 import yaml
 
 from vtukit.core import paths
-from vtukit.core.fsutil import atomic_dir
+from vtukit.core.config import section_defaults
+from vtukit.core.fsutil import atomic_dir, write_yaml
 from vtukit.core.motionxml import Motion, read_motion, write_motion
-from vtukit.core.yamlio import StrictLoader, parse_yaml
+from vtukit.core.yamlio import StrictLoader, parse_yaml, read_yaml
 from vtukit.speech import textgrid
 from vtukit.speech.study import participant_takes
 from vtukit.speech.visemes import UnknownPhoneError, VisemeMap, normalise_phone
 
 PHONE_TIER = "phones"
 ALIGNMENT_NAMES = ("alignment.TextGrid", "alignment.yaml")
+EXCLUDED = "excluded.yaml"  # in the VTU folder: the takes left out, and why
+BAD_TAKE_ADVICE = (
+    "What to do: fix the take (see its QC summary and overlays), or set quality.on_bad_take: "
+    "skip to leave it out of the bank."
+)
 
 
 class SegmentError(ValueError):
@@ -255,7 +266,10 @@ def segment_take(
     motion_path: str | Path, alignment: str | Path, vmap: VisemeMap, out_dir: str | Path
 ) -> list[Path]:
     """Write one VTU XML per transition instance of a take; returns the paths written."""
-    motion = read_motion(motion_path)
+    return _write_cuts(read_motion(motion_path), alignment, vmap, out_dir)
+
+
+def _write_cuts(motion: Motion, alignment: str | Path, vmap: VisemeMap, out_dir) -> list[Path]:
     take = motion.attrs["take"]
     last_frame = int(motion.source.max())
     written = []
@@ -267,15 +281,61 @@ def segment_take(
     return written
 
 
+# ---------------------------------------------------------------- bad takes
+
+
+def alignment_problem(alignment: str | Path, motion: Motion, tolerance_s: float) -> str | None:
+    """An alignment whose last phone ends more than `tolerance_s` away from the take's end
+    (its frame count at the take's fps): timed at another rate, or for another recording."""
+    fps = float(motion.attrs["fps"])
+    phones = read_phones(alignment, fps)
+    frames = int(motion.source.max()) + 1
+    end_s, take_s = phones[-1].end / fps, frames / fps
+    if abs(end_s - take_s) <= tolerance_s:
+        return None
+    return (
+        f"alignment {alignment} ends at {end_s:.2f} s but the take has {frames} frames = "
+        f"{take_s:.2f} s at {fps:g} fps (quality.alignment_tolerance_s {tolerance_s}); the "
+        "alignment must be timed from frame 0 of the video, at the study's fps"
+    )
+
+
+def reprojection_problem(motion: Motion, limit_px: float) -> str | None:
+    reproj = motion.extra.get("reproj_px")
+    if reproj is None or not np.isfinite(reproj).any():
+        return None
+    median = float(np.nanmedian(reproj))
+    if median <= limit_px:
+        return None
+    return (
+        f"median reprojection error {median:.2f} px (quality.max_reprojection_px {limit_px}): "
+        "markers mislabelled, or a calibration that does not fit the frames"
+    )
+
+
+def take_problems(
+    motion: Motion, alignment: str | Path, qc_summary: str | Path | None, quality: dict
+) -> list[str]:
+    """Why a take is bad (empty when it is not): tracking's QC problems, then this stage's."""
+    problems = []
+    if qc_summary is not None:
+        problems += list((read_yaml(qc_summary) or {}).get("problems") or [])
+    problems.append(reprojection_problem(motion, quality["max_reprojection_px"]))
+    problems.append(alignment_problem(alignment, motion, quality["alignment_tolerance_s"]))
+    return [p for p in problems if p]
+
+
 # ---------------------------------------------------------------- workflow
 
 
 def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
-    """Inputs of rule segment: every take's motion XML and raw take folder (its alignment)."""
+    """Inputs of rule segment: every take's motion XML, raw take folder (its alignment) and
+    QC summary (a take tracking found bad)."""
     takes = participant_takes(config, participant)
     return {
         "motion": [paths.MOTION.format(participant=participant, take=take) for take in takes],
         "takes": [f"{config['data_dir']}/{participant}/takes/{take}" for take in takes],
+        "qc": [paths.QC_SUMMARY.format(participant=participant, take=take) for take in takes],
     }
 
 
@@ -284,12 +344,32 @@ def segment_participant(
     take_dirs: Sequence[str | Path],
     vmap: VisemeMap,
     out_dir: str | Path,
+    qc_summaries: Sequence[str | Path] | None = None,
+    quality: dict | None = None,
 ) -> list[Path]:
-    """Segment every take of a participant into `out_dir` (written whole or not at all)."""
+    """Segment every take of a participant into `out_dir` (written whole or not at all). A bad
+    take raises SegmentError, or with quality on_bad_take: skip is listed in excluded.yaml."""
+    quality = {**section_defaults("quality"), **(quality or {})}
+    summaries = list(qc_summaries) if qc_summaries is not None else [None] * len(motion_paths)
     final = Path(out_dir)
-    written = []
+    written, excluded = [], []
     with atomic_dir(final) as tmp:
-        for motion_path, take_dir in zip(motion_paths, take_dirs, strict=True):
-            paths = segment_take(motion_path, find_alignment(take_dir), vmap, tmp)
+        for motion_path, take_dir, summary in zip(motion_paths, take_dirs, summaries, strict=True):
+            motion, alignment = read_motion(motion_path), find_alignment(take_dir)
+            problems = take_problems(motion, alignment, summary, quality)
+            if problems and quality["on_bad_take"] == "fail":
+                listed = "\n  ".join(problems)
+                raise SegmentError(f"take {take_dir}: bad take\n  {listed}\n{BAD_TAKE_ADVICE}")
+            if problems:
+                excluded.append({"take": motion.attrs["take"], "problems": problems})
+                continue
+            paths = _write_cuts(motion, alignment, vmap, tmp)
             written += [final / p.relative_to(tmp) for p in paths]
+        write_yaml(tmp / EXCLUDED, excluded)
     return written
+
+
+def excluded_takes(vtu_dir: str | Path) -> list[dict]:
+    """[{take, problems}] of the takes segmentation left out (quality.on_bad_take: skip)."""
+    path = Path(vtu_dir) / EXCLUDED
+    return list(read_yaml(path) or []) if path.is_file() else []
