@@ -293,3 +293,18 @@ def test_adding_a_participant_reruns_only_its_chain_and_the_merged_banks(tmp_pat
     assert shared <= jobs
     assert {("segment", "T02"), ("speaker_bank", "T02"), ("reconstruct", "T02")} <= jobs
     assert all(participant == "T02" for _, participant in jobs - shared), sorted(jobs)
+
+
+def test_excluded_takes_are_in_the_provenance_of_speaker_and_merged_banks(tmp_path, config):
+    from vtukit.core.fsutil import write_yaml
+
+    vtu_dir = write_vtus(tmp_path / "vtu", {(0, 19): [("a", curve(9))]})
+    write_yaml(vtu_dir / "excluded.yaml", [{"take": "b", "problems": ["camera front: x", "y"]}])
+    bank = build_speaker_bank(vtu_dir, config, "T01")
+    assert bank.excluded == [{"participant": "T01", "take": "b", "reason": "camera front: x; y"}]
+    write_bank(tmp_path / "bank.xml", bank)
+    again = read_bank(tmp_path / "bank.xml")  # validates against bank.xsd
+    assert again.excluded == bank.excluded
+    merged = merge_banks([again, speaker(tmp_path, config, "P2", curve(9))], config)
+    write_bank(tmp_path / "merged.xml", merged)
+    assert read_bank(tmp_path / "merged.xml").excluded == bank.excluded

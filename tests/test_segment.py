@@ -194,3 +194,72 @@ def test_a_silent_take_records_no_transition(tmp_path, vmap):
     path = tmp_path / "alignment.yaml"
     path.write_text("- {phone: sil, start: 0, end: 5}\n- {phone: HH, start: 5, end: 9}\n")
     assert take_cuts(path, vmap, FPS, 8) == []  # HH before silence takes the silence viseme
+
+
+# ---------------------------------------------------------------- bad takes
+
+
+def two_takes(tmp_path, phones_t2=PHONES, xmax_t2=1.8):
+    """Takes t1 (good) and t2 with the given alignment, their motion files and take folders."""
+    dirs = []
+    for take, phones, xmax in (("t1", PHONES, 1.8), ("t2", phones_t2, xmax_t2)):
+        folder = tmp_path / "raw" / take
+        folder.mkdir(parents=True)
+        (folder / "alignment.TextGrid").write_text(textgrid(phones, xmax))
+        write_motion(tmp_path / f"{take}.xml", take_motion(take=take))
+        dirs.append(folder)
+    return [tmp_path / "t1.xml", tmp_path / "t2.xml"], dirs
+
+
+def stretched(factor: float) -> list[tuple[float, float, str]]:
+    return [(a * factor, b * factor, label) for a, b, label in PHONES]
+
+
+def test_an_alignment_longer_than_the_take_fails_naming_both(tmp_path, vmap):
+    """Before: cuts clamped to the last frame, 1-frame instances, exit 0."""
+    motions, dirs = two_takes(tmp_path, stretched(3.0), 5.4)
+    with pytest.raises(SegmentError) as info:
+        segment_participant(motions, dirs, vmap, tmp_path / "vtu")
+    message = str(info.value)
+    assert f"take {dirs[1]}: bad take" in message
+    assert "ends at 5.40 s but the take has 54 frames = 1.80 s at 30 fps" in message
+    assert "on_bad_take: skip" in message and not (tmp_path / "vtu").exists()
+
+
+def test_on_bad_take_skip_leaves_the_take_out_and_lists_it(tmp_path, vmap):
+    from vtukit.vtu.segment import excluded_takes
+
+    motions, dirs = two_takes(tmp_path, stretched(3.0), 5.4)
+    out = tmp_path / "vtu"
+    written = segment_participant(motions, dirs, vmap, out, quality={"on_bad_take": "skip"})
+    assert {p.name for p in written} == {"t1_1.xml"} and len(written) == 4
+    [excluded] = excluded_takes(out)
+    assert excluded["take"] == "t2" and "ends at 5.40 s" in excluded["problems"][0]
+
+
+def test_an_alignment_within_the_tolerance_is_kept(tmp_path, vmap):
+    motions, dirs = two_takes(tmp_path, stretched(1.1), 1.98)  # ends 0.18 s late
+    assert len(segment_participant(motions, dirs, vmap, tmp_path / "vtu")) == 8
+    with pytest.raises(SegmentError, match="alignment_tolerance_s 0.1"):
+        segment_participant(
+            motions, dirs, vmap, tmp_path / "vtu2", quality={"alignment_tolerance_s": 0.1}
+        )
+
+
+def test_tracking_problems_and_reprojection_error_make_a_take_bad(tmp_path, vmap):
+    from vtukit.core.fsutil import write_yaml
+    from vtukit.vtu.segment import excluded_takes
+
+    motions, dirs = two_takes(tmp_path)
+    motion = take_motion(take="t1")
+    motion.extra["reproj_px"] = np.full(motion.frames.shape[:2], 3.5)
+    write_motion(motions[0], motion)
+    qc = [tmp_path / "qc1.yaml", tmp_path / "qc2.yaml"]
+    write_yaml(qc[0], {"status": "ok", "problems": []})
+    write_yaml(qc[1], {"status": "bad", "problems": ["camera front: frame 0: 14 blobs"]})
+    out = tmp_path / "vtu"
+    written = segment_participant(motions, dirs, vmap, out, qc, {"on_bad_take": "skip"})
+    assert written == []
+    problems = {item["take"]: item["problems"] for item in excluded_takes(out)}
+    assert problems["t2"] == ["camera front: frame 0: 14 blobs"]
+    assert problems["t1"][0].startswith("median reprojection error 3.50 px")

@@ -468,3 +468,114 @@ def test_cli_track_writes_the_tracks_the_library_writes(tiny_study, tmp_path):
     assert main(["qc", str(tmp_path / "cli")]) == 0  # the take's QC summary over its cameras
     summary = yaml.safe_load((tmp_path / "cli/summary.yaml").read_text())
     assert list(summary["cameras"]) == ["front"]
+
+
+# ----------------------------------------------------------------------------- bad takes
+
+
+def damaged_copy(tiny_study, tmp_path, frames: int = 8):
+    """The first `frames` frames of the tiny take (every camera) copied to damage, and the
+    true calibrations."""
+    import shutil
+
+    config, root = tiny_study
+    take = tmp_path / "w_map_1"
+    cams = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
+    calibrations = {}
+    for camera in ("front", "left", "right"):
+        (take / camera).mkdir(parents=True)
+        for path in sorted((root / "raw/T01/takes/w_map_1" / camera).iterdir())[:frames]:
+            shutil.copy(path, take / camera / path.name)
+        calibrations[camera] = truth_calibration(cams[camera], tmp_path / f"{camera}.yaml")
+    return config, root, take, calibrations
+
+
+def cover_markers(root: Path, take: Path, camera: str, markers: list[int]) -> None:
+    """A grey patch over `markers` in the camera's neutral frame (at their true raw pixels)."""
+    rows = csv.DictReader((root / f"truth/T01/takes/w_map_1/pixels_{camera}.csv").open())
+    frame = take / camera / "000000.png"
+    image = cv2.imread(str(frame))
+    for r in rows:
+        if int(r["frame"]) == 0 and int(r["marker"]) in markers and r["u"]:
+            centre = (round(float(r["u"])), round(float(r["v"])))
+            cv2.circle(image, centre, 6, (128, 128, 128), -1)
+    cv2.imwrite(str(frame), image)
+
+
+def track_copy(config, take, calibrations, camera, out: Path):
+    from vtukit.capture.track import track_camera
+
+    return track_camera(
+        config, "T01", take, camera, calibrations[camera],
+        out / "tracks.csv", out / "masks", out / "qc",
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize("camera", ["front", "left", "right"])
+def test_a_clean_neutral_frame_has_no_problem(tiny_study, tmp_path, camera):
+    """Merged side-view markers (4+6+8 ...) and one hidden behind another are explained."""
+    config, _, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    summary = track_copy(config, take, calibrations, camera, tmp_path / "out")
+    assert summary.seed["problems"] == [] and summary.problems == []
+
+
+@pytest.mark.parametrize(
+    ("camera", "markers", "blobs"), [("front", [1, 2, 3], 14), ("left", [1], 6)]
+)
+def test_a_marker_hidden_at_neutral_fails_the_take(tiny_study, tmp_path, camera, markers, blobs):
+    """Before: the identities slid by one column for the whole take, and the job exited 0."""
+    config, root, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    cover_markers(root, take, camera, markers)
+    with pytest.raises(TrackError) as info:
+        track_copy(config, take, calibrations, camera, tmp_path / "out")
+    message = str(info.value)
+    assert f"take {take}, camera {camera}" in message and "frame 0 (000000)" in message
+    assert f"{blobs} blobs where the layout expects" in message
+    assert "quality.on_bad_take: skip" in message  # what to do
+    assert not (tmp_path / "out/tracks.csv").exists()
+
+
+def test_a_stray_blob_at_neutral_fails_the_take(tiny_study, tmp_path):
+    config, _, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    frame = take / "front/000000.png"
+    image = cv2.imread(str(frame))
+    cv2.circle(image, (40, 200), 4, (200, 90, 20), -1)  # marker blue, far from the lips
+    cv2.imwrite(str(frame), image)
+    with pytest.raises(TrackError, match="18 blobs .* 1 blob.s. no marker explains"):
+        track_copy(config, take, calibrations, "front", tmp_path / "out")
+
+
+def test_on_bad_take_skip_tracks_the_take_and_lists_it_in_qc(tiny_study, tmp_path):
+    from vtukit.capture.qc import summarise_take
+
+    config, root, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    cover_markers(root, take, "front", [1, 2, 3])
+    config = {**config, "quality": {**config["quality"], "on_bad_take": "skip"}}
+    summary = track_copy(config, take, calibrations, "front", tmp_path / "out")
+    assert len(summary.problems) == 1 and summary.problems[0].startswith("frame 0: 14 blobs")
+    stats = yaml.safe_load((tmp_path / "out/qc/track.json").read_text())
+    assert stats["problems"] == summary.problems
+    qc = summarise_take({"front": tmp_path / "out/qc"}, tmp_path / "s.yaml", tmp_path / "s.csv")
+    assert qc["status"] == "bad" and qc["problems"] == [f"camera front: {summary.problems[0]}"]
+
+
+def test_too_many_missing_markers_make_the_take_bad(tiny_study, tmp_path):
+    config, _, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    for frame in sorted((take / "front").iterdir())[1:]:  # markers gone after the neutral frame
+        image = cv2.imread(str(frame))
+        cv2.imwrite(str(frame), np.full_like(image, 128))
+    with pytest.raises(TrackError, match=r"88% of marker-frames missing .*max_missing_fraction"):
+        track_copy(config, take, calibrations, "front", tmp_path / "out")
+
+
+@pytest.mark.parametrize("which", ["one", "all"])
+def test_a_frame_of_another_size_than_the_calibration_is_an_error(tiny_study, tmp_path, which):
+    config, _, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    frames = sorted((take / "front").iterdir())
+    for frame in frames[3:4] if which == "one" else frames:
+        cv2.imwrite(str(frame), cv2.resize(cv2.imread(str(frame)), (256, 192)))
+    first = 3 if which == "one" else 0
+    with pytest.raises(TrackError) as info:
+        track_copy(config, take, calibrations, "front", tmp_path / "out")
+    assert f"{take / 'front' / frames[first].stem}: frame {first} is 256x192" in str(info.value)
+    assert "was made at 320x240" in str(info.value)
