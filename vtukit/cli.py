@@ -75,6 +75,14 @@ def _qc(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check(args: argparse.Namespace) -> int:
+    from vtukit.intake.check import check_study, report
+
+    problems = check_study(load_config(args.config))
+    print(report(problems), file=sys.stderr if problems else sys.stdout)
+    return 1 if problems else 0
+
+
 def _add_track_cli(sub: argparse._SubParsersAction) -> None:
     track = sub.add_parser(
         "track", help="threshold, blobs and marker identities of one take folder and camera"
@@ -110,6 +118,12 @@ def build_parser() -> argparse.ArgumentParser:
     plan = sub.add_parser("plan", help="list every participant's takes with text and phones")
     plan.add_argument("--config", type=Path, default=Path("config/config.yaml"))
     plan.set_defaults(func=_plan)
+
+    check = sub.add_parser(
+        "check", help="check a real study's raw folders before running (every problem at once)"
+    )
+    check.add_argument("config", type=Path, help="the study's config file")
+    check.set_defaults(func=_check)
 
     from vtukit.capture.calibrate import add_cli as add_calibrate_cli
 

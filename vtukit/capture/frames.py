@@ -182,6 +182,70 @@ def _iter_video(video: Path) -> Iterator[Frame]:
         capture.release()
 
 
+def image_size(path: Path) -> tuple[int, int]:
+    """(width, height) of an image file from its header (PNG, JPEG; others through
+    OpenImageIO), without decoding the pixels; FrameError when the header cannot be read."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    try:
+        with path.open("rb") as handle:
+            head = handle.read(65536)
+    except OSError as exc:
+        raise FrameError(f"{path}: {exc.strerror or exc}") from exc
+    if suffix == ".png":
+        if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+            raise FrameError(f"{path}: not a PNG file")
+        return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+    if suffix in (".jpg", ".jpeg"):
+        return _jpeg_size(path, head)
+    return _oiio_size(path)
+
+
+def _jpeg_size(path: Path, head: bytes) -> tuple[int, int]:
+    """Walk the JPEG markers to the first start-of-frame (SOF0-SOF15 but DHT, JPG, DAC)."""
+    at = 2
+    while head[:2] == b"\xff\xd8" and at + 9 < len(head):
+        if head[at] != 0xFF:
+            break
+        marker = head[at + 1]
+        length = int.from_bytes(head[at + 2 : at + 4], "big")
+        if 0xC0 <= marker <= 0xCF and marker not in (0xC4, 0xC8, 0xCC):
+            height = int.from_bytes(head[at + 5 : at + 7], "big")
+            return int.from_bytes(head[at + 7 : at + 9], "big"), height
+        at += 2 + length
+    image = read_frame(path)  # a frame header past the first 64 KiB, or a damaged one
+    return image.shape[1], image.shape[0]
+
+
+def _oiio_size(path: Path) -> tuple[int, int]:
+    import OpenImageIO as oiio
+
+    image = oiio.ImageInput.open(str(path))
+    if image is None:
+        raise FrameError(f"{path}: cannot open ({oiio.geterror().strip()})")
+    try:
+        return image.spec().width, image.spec().height
+    finally:
+        image.close()
+
+
+def video_info(video: Path) -> tuple[int, float, tuple[int, int]]:
+    """(frame count, frame rate, (width, height)) from a video's metadata."""
+    capture = cv2.VideoCapture(str(video))
+    if not capture.isOpened():
+        raise FrameError(f"{video}: cannot open the video")
+    try:
+        count = int(capture.get(cv2.CAP_PROP_FRAME_COUNT))
+        fps = float(capture.get(cv2.CAP_PROP_FPS))
+        size = (
+            int(capture.get(cv2.CAP_PROP_FRAME_WIDTH)),
+            int(capture.get(cv2.CAP_PROP_FRAME_HEIGHT)),
+        )
+    finally:
+        capture.release()
+    return count, fps, size
+
+
 def read_frame(path: Path) -> np.ndarray:
     """One frame file as 8-bit BGR; FrameError when it is unreadable or truncated."""
     path = Path(path)

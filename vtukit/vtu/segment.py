@@ -287,9 +287,16 @@ def _write_cuts(motion: Motion, alignment: str | Path, vmap: VisemeMap, out_dir)
 def alignment_problem(alignment: str | Path, motion: Motion, tolerance_s: float) -> str | None:
     """An alignment whose last phone ends more than `tolerance_s` away from the take's end
     (its frame count at the take's fps): timed at another rate, or for another recording."""
-    fps = float(motion.attrs["fps"])
-    phones = read_phones(alignment, fps)
     frames = int(motion.source.max()) + 1
+    return alignment_span_problem(alignment, frames, float(motion.attrs["fps"]), tolerance_s)
+
+
+def alignment_span_problem(
+    alignment: str | Path, frames: int, fps: float, tolerance_s: float
+) -> str | None:
+    phones = read_phones(alignment, fps)
+    if not phones:
+        return f"alignment {alignment} has no phones"
     end_s, take_s = phones[-1].end / fps, frames / fps
     if abs(end_s - take_s) <= tolerance_s:
         return None

@@ -8,7 +8,7 @@ from vtukit.core import paths
 from vtukit.core.paths import path
 from vtukit.core.config import ID_PATTERN
 from vtukit.speech.study import participant_takes, take_spec
-from vtukit.capture.track import missing_inputs
+from vtukit.intake.check import check_study, report
 from vtukit.motion3d.reconstruct import motion_targets
 from vtukit.vtu.bank import bank_targets
 
@@ -64,23 +64,24 @@ def calibration_input(wildcards):
 
 def track_outputs():
     """Every tracks CSV and every take's QC summary (for rule all)."""
+    check_raw_study()
     outputs = []
     for p in PARTICIPANTS:
-        check_track_inputs(p)
         for t in TAKES[p]:
             outputs += expand(paths.TRACKS, participant=p, take=t, camera=CAMERAS)
             outputs.append(paths.QC_SUMMARY.format(participant=p, take=t))
     return outputs
 
 
-def check_track_inputs(participant):
-    """A real study (simulate off) must bring every take and camera folder: fail at DAG
-    construction naming the paths. With the simulator on, the DAG produces them."""
+def check_raw_study():
+    """A real study (simulate off) is checked whole before any job runs (`vtu check`): fail at
+    DAG construction listing every problem with its path. With the simulator on, the DAG
+    produces the raw study."""
     if config["simulate"]["enabled"]:
         return
-    missing = missing_inputs(DATA, participant, TAKES[participant], CAMERAS)
-    if missing:
-        raise ValueError("missing raw input:\n  " + "\n  ".join(missing))
+    problems = check_study(config, PARTICIPANTS)
+    if problems:
+        raise ValueError(report(problems))
 
 
 def participant_yaml(wildcards):

@@ -1,0 +1,93 @@
+"""`vtu check CONFIG`: a damaged copy of the tiny study, every problem listed at once."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import cv2
+import pytest
+import yaml
+
+from vtukit.cli import main
+from vtukit.intake.check import check_study
+
+
+@pytest.fixture
+def study(tiny_study, tmp_path) -> tuple[dict, Path]:
+    """A real-study config (simulate off) over a copy of the tiny study's raw folder."""
+    config, root = tiny_study
+    raw = tmp_path / "raw"
+    shutil.copytree(root / "raw", raw)
+    (raw / "T01/participant.yaml").write_text("participant: T01\nfps: 30\n")
+    config = {**config, "data_dir": str(raw), "takes": ["w_map_1"]}
+    config["simulate"] = {**config["simulate"], "enabled": False}
+    return config, raw / "T01"
+
+
+def problems(config) -> list[str]:
+    return [str(p) for p in check_study(config)]
+
+
+def test_a_clean_study_has_no_problem_and_the_cli_says_so(study, tmp_path, capsys):
+    config, _ = study
+    assert problems(config) == []
+    path = tmp_path / "study.yaml"
+    path.write_text(yaml.safe_dump(config))
+    assert main(["check", str(path)]) == 0
+    assert "raw study ok" in capsys.readouterr().out
+
+
+def test_every_problem_is_listed_at_once_with_its_path(study, tmp_path, capsys):
+    config, p = study
+    take = p / "takes/w_map_1"
+    (p / "participant.yaml").write_text("fps: fast\nhvs: {low: [1, 2, 3]}\n")
+    for frame in sorted((take / "left").iterdir())[-2:]:  # left: 37 frames, right: 39
+        frame.unlink()
+    frame = take / "front/000005.png"
+    cv2.imwrite(str(frame), cv2.resize(cv2.imread(str(frame)), (256, 192)))
+    (take / "front/._000005.png").write_bytes(b"\x00\x05\x16\x07")  # hidden: ignored
+    (take / "front/.DS_Store").write_bytes(b"Bud1")
+    (take / "right/000007.png").rename(take / "right/7.png")  # mixed-width numbering
+    shutil.rmtree(p / "calibration/right")
+    (p / "calibration/right").mkdir()
+    grid = take / "alignment.TextGrid"
+    grid.write_text(grid.read_text().replace("1.2867754516458023", "3.8603263549374067"))
+    found = problems(config)
+    expected = [
+        f"{p}/participant.yaml: invalid participant.yaml",
+        f"{p}/calibration/right: 0 chessboard views, calibration.min_views is 5",
+        f"{frame}: 256x192 pixels, the other front frames are 320x240",
+        f"{take}/right: mixed-width frame numbers ('000000' and '7')",
+        f"{take}: cameras have different frame counts (front 39, left 37, right 39)",
+        f"{grid}: ends at 3.86 s but the take has 37 frames = 1.23 s at 30 fps",
+    ]
+    assert len(found) == len(expected)
+    for line, start in zip(found, expected, strict=True):
+        assert line.startswith(start), (line, start)
+    assert "fps: 'fast' is not of type 'number'" in found[0]
+    assert "Additional properties are not allowed ('hvs' was unexpected)" in found[0]
+    path = tmp_path / "study.yaml"
+    path.write_text(yaml.safe_dump(config))
+    assert main(["check", str(path)]) == 1
+    assert "6 problem(s) in the raw study" in capsys.readouterr().err
+
+
+def test_missing_and_empty_folders_and_calibration_sizes(study):
+    config, p = study
+    take = p / "takes/w_map_1"
+    shutil.rmtree(take / "left")
+    for frame in (take / "right").iterdir():
+        frame.unlink()
+    for view in (p / "calibration/front").iterdir():
+        cv2.imwrite(str(view), cv2.resize(cv2.imread(str(view)), (640, 480)))
+    (take / "alignment.TextGrid").unlink()
+    config = {**config, "takes": ["w_map_1", "w_map_2"]}
+    assert problems(config) == [
+        f"{take}/front: frames are 320x240 pixels but the front calibration views are 640x480 "
+        "(calibrate from views of the frames' size)",
+        f"{take}/left: no frame folder for camera 'left' (nor left.mp4, left.avi, left.mkv)",
+        f"{take}/right: no frames (.png, .jpg, .tif, .exr, .dpx; hidden files ignored)",
+        f"{take}: no alignment file (alignment.TextGrid or alignment.yaml)",
+        f"{p}/takes/w_map_2: take folder does not exist",
+    ]

@@ -1,0 +1,231 @@
+"""`vtu check CONFIG`: the whole raw study checked before any job runs (the workflow runs the
+same check at its start when simulate.enabled is false). Every problem is collected, each with
+its path, so one run lists everything to fix:
+
+- every participant, calibration, take and camera folder (or video) exists and holds frames;
+- participant.yaml is valid against schemas/participant.schema.yaml;
+- one image size per camera, equal across its calibration views and its takes' frames;
+- a take's frame names give one natural order (no mixed-width numbering), hidden files ignored;
+- equal frame counts across a take's cameras;
+- an alignment per take whose span fits the frame count at the participant's fps.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+
+from vtukit.capture.frames import (
+    FrameError,
+    camera_source,
+    image_size,
+    list_frames,
+    numbering_problem,
+    video_info,
+)
+from vtukit.capture.stereo import paired_views, stereo_pairs
+from vtukit.core.config import ConfigError, load_participant, section_defaults
+from vtukit.speech.study import participant_takes
+from vtukit.speech.textgrid import TextGridError
+from vtukit.vtu.segment import SegmentError, alignment_span_problem, find_alignment
+
+Size = tuple[int, int]
+
+
+@dataclass(frozen=True)
+class Problem:
+    path: Path
+    message: str
+
+    def __str__(self) -> str:
+        separator = "" if self.message.startswith(":") else ": "  # file:line: message
+        return f"{self.path}{separator}{self.message}"
+
+
+def check_study(config: dict, participants: list[str] | None = None) -> list[Problem]:
+    """Every problem of the raw study `config` describes (empty when it is ready to run)."""
+    problems: list[Problem] = []
+    for participant in participants or list(config["participants"]):
+        problems += check_participant(config, participant)
+    return problems
+
+
+def check_participant(config: dict, participant: str) -> list[Problem]:
+    root = Path(config["data_dir"]) / participant
+    if not root.is_dir():
+        return [Problem(root, "participant folder does not exist")]
+    problems: list[Problem] = []
+    fps = float(config["fps"])
+    try:
+        fps = float(load_participant(root / "participant.yaml").get("fps", fps))
+    except ConfigError as exc:
+        problems.append(Problem(root / "participant.yaml", _without_path(exc, root)))
+    sizes, found = calibration_sizes(config, root)
+    problems += found
+    try:
+        takes = participant_takes(config, participant)
+    except ConfigError as exc:
+        return [*problems, Problem(root, str(exc))]
+    for take in takes:
+        problems += check_take(config, root / "takes" / take, sizes, fps)
+    return problems
+
+
+def _without_path(exc: Exception, root: Path) -> str:
+    text = str(exc)
+    prefix = f"{root / 'participant.yaml'}: "
+    return text[len(prefix) :] if text.startswith(prefix) else text
+
+
+def calibration_sizes(config: dict, root: Path) -> tuple[dict[str, Size], list[Problem]]:
+    """Each camera's calibration view size, and the calibration folders' problems."""
+    sizes: dict[str, Size] = {}
+    problems: list[Problem] = []
+    min_views = {**section_defaults("calibration"), **config.get("calibration", {})}["min_views"]
+    for camera in config["cameras"]:
+        folder = root / "calibration" / camera
+        if not folder.is_dir():
+            problems.append(Problem(folder, "calibration folder does not exist"))
+            continue
+        views = list_frames(folder)
+        if len(views) < min_views:
+            problems.append(
+                Problem(
+                    folder, f"{len(views)} chessboard views, calibration.min_views is {min_views}"
+                )
+            )
+        size, found = one_size(views, folder, f"camera {camera}'s calibration views")
+        problems += found
+        if size:
+            sizes[camera] = size
+    if (config.get("reconstruct") or {}).get("mode") == "triangulate":
+        problems += extrinsic_problems(config, root)
+    return sizes, problems
+
+
+def extrinsic_problems(config: dict, root: Path) -> list[Problem]:
+    """Triangulate mode: calibration/extrinsics/<camera>/ with views shared by each pair."""
+    folder = root / "calibration" / "extrinsics"
+    problems = []
+    for a, b in stereo_pairs(list(config["cameras"])):
+        missing = [folder / c for c in (a, b) if not (folder / c).is_dir()]
+        if missing:
+            problems += [
+                Problem(m, "extrinsics folder does not exist (triangulate mode)") for m in missing
+            ]
+            continue
+        shared, _ = paired_views(folder / a, folder / b)
+        if not shared:
+            problems.append(
+                Problem(folder, f"no view name shared by {a}/ and {b}/ (synchronized board views)")
+            )
+    return [p for k, p in enumerate(problems) if p not in problems[:k]]
+
+
+def one_size(frames: list[Path], folder: Path, what: str) -> tuple[Size | None, list[Problem]]:
+    """The frames' common size (the most frequent), and a problem per odd or unreadable frame
+    (the first few, then a count)."""
+    sizes: dict[Path, Size] = {}
+    problems = []
+    for frame in frames:
+        try:
+            sizes[frame] = image_size(frame)
+        except FrameError as exc:
+            problems.append(Problem(frame, f"unreadable ({str(exc).removeprefix(f'{frame}: ')})"))
+    if not sizes:
+        return None, problems
+    common = Counter(sizes.values()).most_common(1)[0][0]
+    odd = [f for f, s in sizes.items() if s != common]
+    for frame in odd[:3]:
+        w, h = sizes[frame]
+        problems.append(Problem(frame, f"{w}x{h} pixels, the other {what} are {_size(common)}"))
+    if len(odd) > 3:
+        problems.append(Problem(folder, f"{len(odd) - 3} more {what} not {_size(common)}"))
+    return common, problems
+
+
+def _size(size: Size) -> str:
+    return f"{size[0]}x{size[1]}"
+
+
+def check_take(
+    config: dict, take_dir: Path, calibration: dict[str, Size], fps: float
+) -> list[Problem]:
+    if not take_dir.is_dir():
+        return [Problem(take_dir, "take folder does not exist")]
+    problems: list[Problem] = []
+    counts: dict[str, int] = {}
+    for camera in config["cameras"]:
+        try:
+            source = camera_source(take_dir, camera)
+        except FileNotFoundError as exc:
+            problems.append(Problem(take_dir / camera, str(exc).split(": ", 1)[-1]))
+            continue
+        count, found = check_camera(source, camera, calibration.get(camera))
+        problems += found
+        if count:
+            counts[camera] = count
+    if len(set(counts.values())) > 1:
+        listed = ", ".join(f"{c} {n}" for c, n in counts.items())
+        problems.append(Problem(take_dir, f"cameras have different frame counts ({listed})"))
+    problems += alignment_problems(config, take_dir, min(counts.values(), default=0), fps)
+    return problems
+
+
+def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[int, list[Problem]]:
+    """A camera's frames in a take: (frame count, problems)."""
+    if source.is_file():
+        try:
+            count, _, size = video_info(source)
+        except FrameError as exc:
+            return 0, [Problem(source, str(exc).split(": ", 1)[-1])]
+        problems = [] if count else [Problem(source, "the video has no frames")]
+    else:
+        frames = list_frames(source)
+        if not frames:
+            return 0, [
+                Problem(source, "no frames (.png, .jpg, .tif, .exr, .dpx; hidden files ignored)")
+            ]
+        problems = []
+        order = numbering_problem([f.stem for f in frames])
+        if order:
+            problems.append(
+                Problem(source, f"{order}; rename the frames to one zero-padded pattern")
+            )
+        size, found = one_size(frames, source, f"{camera} frames")
+        problems += found
+        count = len(frames)
+    if size and calibration and size != calibration:
+        problems.append(
+            Problem(
+                source,
+                f"frames are {_size(size)} pixels but the {camera} calibration views are "
+                f"{_size(calibration)} (calibrate from views of the frames' size)",
+            )
+        )
+    return count, problems
+
+
+def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) -> list[Problem]:
+    try:
+        alignment = find_alignment(take_dir)
+    except SegmentError as exc:
+        return [Problem(take_dir, str(exc).split(": ", 1)[-1])]
+    if not frames:
+        return []
+    tolerance = {**section_defaults("quality"), **config.get("quality", {})}[
+        "alignment_tolerance_s"
+    ]
+    try:
+        problem = alignment_span_problem(alignment, frames, fps, tolerance)
+    except (SegmentError, TextGridError) as exc:
+        return [Problem(alignment, str(exc).removeprefix(str(alignment)).removeprefix(": "))]
+    return [Problem(alignment, problem.split(f"alignment {alignment} ", 1)[-1])] if problem else []
+
+
+def report(problems: list[Problem]) -> str:
+    if not problems:
+        return "raw study ok"
+    lines = [str(p) for p in problems]
+    return f"{len(problems)} problem(s) in the raw study:\n  " + "\n  ".join(lines)
