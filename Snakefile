@@ -1,9 +1,13 @@
 # vtu-pipeline: lip-marker motion capture -> Viseme Transition Units.
 # Run: snakemake --cores N [--configfile config/config.yaml]. See README.md and config/README.md.
-from snakemake.utils import min_version, validate
+import sys
+
+from snakemake.utils import min_version
 
 min_version("9.0")
+sys.path.insert(0, workflow.basedir)
 
+from vtukit.core.config import ConfigError, validate_config
 
 # --configfile replaces the demo config rather than merging into it (Snakemake merges dicts).
 if not config:
@@ -11,7 +15,13 @@ if not config:
     configfile: "config/config.yaml"
 
 
-validate(config, "schemas/config.schema.yaml")
+# the schema's checks and defaults, with short errors (the key, what is allowed)
+try:
+    config.update(
+        validate_config(config, " ".join(map(str, workflow.configfiles)) or "config")
+    )
+except ConfigError as exc:
+    sys.exit(f"Error: {exc}")
 
 
 include: "workflow/rules/common.smk"

@@ -66,7 +66,7 @@ def test_every_problem_is_listed_at_once_with_its_path(study, tmp_path, capsys):
     for line, start in zip(found, expected, strict=True):
         assert line.startswith(start), (line, start)
     assert "fps: 'fast' is not of type 'number'" in found[0]
-    assert "Additional properties are not allowed ('hvs' was unexpected)" in found[0]
+    assert "unknown key(s) 'hvs'; allowed: fps, hsv, participant" in found[0]
     path = tmp_path / "study.yaml"
     path.write_text(yaml.safe_dump(config))
     assert main(["check", str(path)]) == 1

@@ -63,3 +63,36 @@ def test_unreadable_config_names_the_file(tmp_path):
     path.write_text("study: [unclosed\n")
     with pytest.raises(ConfigError, match="broken.yaml"):
         load_config(path)
+
+
+def test_config_errors_are_short_and_name_the_key_and_what_is_allowed(demo):
+    """Before: a typo printed the ~550-line schema dump."""
+    bad = copy.deepcopy(demo)
+    bad["simulate"]["supersampel"] = 3
+    bad["reconstruct"] = {"mode": "stereo"}
+    bad["bank"] = {"length": "longest"}
+    with pytest.raises(ConfigError) as info:
+        validate_config(bad, "my_study.yaml")
+    lines = str(info.value).splitlines()
+    assert lines[0] == "my_study.yaml: invalid config" and len(lines) == 4
+    assert lines[1].startswith("  bank.length: 'longest' is not allowed; allowed: median; or")
+    assert (
+        lines[2] == "  reconstruct.mode: 'stereo' is not allowed; allowed: orthogonal, triangulate"
+    )
+    assert lines[3].startswith("  simulate: unknown key(s) 'supersampel'; allowed: calibration,")
+    assert "supersample" in lines[3]
+
+
+def test_participant_yaml_is_validated_against_its_schema(tmp_path):
+    from vtukit.core.config import load_participant
+
+    path = tmp_path / "participant.yaml"
+    path.write_text("fps: fast\nhvs: {low: [1, 2, 3]}\n")
+    with pytest.raises(ConfigError) as info:
+        load_participant(path)
+    assert str(info.value).splitlines() == [
+        f"{path}: invalid participant.yaml",
+        "  unknown key(s) 'hvs'; allowed: fps, hsv, participant",
+        "  fps: 'fast' is not of type 'number' - the participant's frame rate (replaces the "
+        "study's fps)",
+    ]

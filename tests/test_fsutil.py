@@ -28,3 +28,24 @@ def test_a_killed_attempts_partials_are_cleared_by_the_next_write(tmp_path):
     names = sorted(p.name for p in tmp_path.iterdir())
     assert names == [".other.csv.q.partial", "masks", "tracks.csv"]
     assert final.read_text() == "frame,marker\n"
+
+
+@pytest.mark.parametrize(
+    ("umask", "file_mode", "dir_mode"), [(0o022, 0o644, 0o755), (0o027, 0o640, 0o750)]
+)
+def test_outputs_honour_the_umask(tmp_path, umask, file_mode, dir_mode):
+    """Before: every result was 0600 and every folder 0700 (tempfile's modes), whatever the
+    umask, so colleagues on a shared cluster could not read them."""
+    import os
+
+    before = os.umask(umask)
+    try:
+        with atomic_file(tmp_path / "tracks.csv") as handle:
+            handle.write("frame\n")
+        with atomic_dir(tmp_path / "vtu") as folder:
+            (folder / "0-19").mkdir()
+    finally:
+        os.umask(before)
+    assert (tmp_path / "tracks.csv").stat().st_mode & 0o777 == file_mode
+    assert (tmp_path / "vtu").stat().st_mode & 0o777 == dir_mode
+    assert (tmp_path / "vtu/0-19").stat().st_mode & 0o777 == dir_mode

@@ -23,7 +23,7 @@ import cv2
 import numpy as np
 
 from vtukit.core.config import load_participant, schema_default
-from vtukit.core.fsutil import atomic_file
+from vtukit.core.fsutil import atomic_file, current_umask
 
 OPEN_KERNEL = cv2.getStructuringElement(cv2.MORPH_RECT, (3, 3))
 # undistortPoints' default stops after 5 iterations, which leaves up to ~0.1 px with the
@@ -200,6 +200,7 @@ class MaskWriter:
             fd, tmp = tempfile.mkstemp(
                 prefix=f".{self.path.name}.", suffix=".partial", dir=self.path.parent
             )
+            os.fchmod(fd, 0o666 & ~current_umask())  # mkstemp's 0600 would ignore the umask
             os.close(fd)
             self._tmp = Path(tmp)
             self._zip = zipfile.ZipFile(self._tmp, "w", compression=zipfile.ZIP_DEFLATED)

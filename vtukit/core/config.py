@@ -21,16 +21,56 @@ class ConfigError(ValueError):
 
 
 def validate_config(config: dict, source: str = "config") -> dict:
-    """Validate against schemas/config.schema.yaml and fill defaults; returns a new dict."""
-    from snakemake.exceptions import WorkflowError
+    """Validate against schemas/config.schema.yaml and fill defaults; returns a new dict.
+    A ConfigError lists each problem in a line or two: the key, what is wrong, what is allowed."""
     from snakemake.utils import validate
 
     config = copy.deepcopy(config)
-    try:
-        validate(config, str(SCHEMA), set_default=True)
-    except WorkflowError as exc:
-        raise ConfigError(f"{source}: {exc}") from None
+    problems = schema_problems(config, _schema())
+    if problems:
+        raise ConfigError(f"{source}: invalid config\n  " + "\n  ".join(problems))
+    validate(config, str(SCHEMA), set_default=True)  # cannot fail now: only fills defaults
     return config
+
+
+MAX_PROBLEMS = 10
+
+
+def schema_problems(data: Any, schema: dict) -> list[str]:
+    """Short messages of every schema violation (at most MAX_PROBLEMS, then a count)."""
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(data), key=lambda e: [str(p) for p in e.absolute_path])
+    lines = [_problem(error) for error in errors[:MAX_PROBLEMS]]
+    if len(errors) > MAX_PROBLEMS:
+        lines.append(f"... and {len(errors) - MAX_PROBLEMS} more")
+    return lines
+
+
+def _problem(error) -> str:
+    key = ".".join(str(p) for p in error.absolute_path) or "(top level)"
+    schema = error.schema if isinstance(error.schema, dict) else {}
+    if error.validator == "additionalProperties":
+        allowed = ", ".join(sorted(schema.get("properties", {}))) or "none"
+        unknown = sorted(set(error.instance) - set(schema.get("properties", {})))
+        where = f"{key}: " if error.absolute_path else ""
+        return f"{where}unknown key(s) {', '.join(map(repr, unknown))}; allowed: {allowed}"
+    if error.validator == "enum":
+        allowed = ", ".join(map(str, error.validator_value))
+        return f"{key}: {error.instance!r} is not allowed; allowed: {allowed}"
+    if error.validator == "oneOf":
+        options = "; or ".join(_describe(option) for option in error.validator_value)
+        return f"{key}: {error.instance!r} is not allowed; allowed: {options}"
+    described = f" - {schema['description']}" if "description" in schema else ""
+    return f"{key}: {error.message}{described}"[:300]
+
+
+def _describe(schema: dict) -> str:
+    if "enum" in schema:
+        return ", ".join(map(str, schema["enum"]))
+    bounds = [f"{k} {schema[k]}" for k in ("minimum", "maximum", "exclusiveMinimum") if k in schema]
+    return " ".join([schema.get("type", "a value"), *bounds])
 
 
 def load_config(path: str | Path) -> dict:
@@ -58,13 +98,9 @@ def load_participant(path: str | Path | None) -> dict:
     data = read_yaml(path, ConfigError)
     if data is None:
         return {}
-    import jsonschema
-
-    validator = jsonschema.Draft202012Validator(read_yaml(PARTICIPANT_SCHEMA))
-    problems = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
+    problems = schema_problems(data, read_yaml(PARTICIPANT_SCHEMA))
     if problems:
-        lines = [f"{'.'.join(map(str, e.absolute_path)) or '(top)'}: {e.message}" for e in problems]
-        raise ConfigError(f"{path}: invalid participant.yaml\n  " + "\n  ".join(lines))
+        raise ConfigError(f"{path}: invalid participant.yaml\n  " + "\n  ".join(problems))
     return data
 
 

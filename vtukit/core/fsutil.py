@@ -22,6 +22,13 @@ def clear_stale_partials(final: Path) -> None:
             stale.unlink(missing_ok=True)
 
 
+def current_umask() -> int:
+    """The process's umask (os.umask can only be read by setting it: set it back at once)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def _partial_sibling(final: Path) -> dict[str, str | Path]:
     """tempfile.mkstemp / mkdtemp arguments for a fresh temporary next to `final` (same file
     system, so the rename into place is atomic), after clearing a killed attempt's leftovers."""
@@ -35,6 +42,7 @@ def atomic_dir(final: str | Path) -> Iterator[Path]:
     """Yield a temporary sibling directory; on success it replaces `final` in one rename."""
     final = Path(final)
     tmp = Path(tempfile.mkdtemp(**_partial_sibling(final)))
+    os.chmod(tmp, 0o777 & ~current_umask())  # mkdtemp makes it 0700 whatever the umask
     try:
         yield tmp
         if final.exists():
@@ -49,6 +57,7 @@ def atomic_dir(final: str | Path) -> Iterator[Path]:
 def atomic_file(final: str | Path, mode: str = "w") -> Iterator:
     """Open a temporary sibling of `final` for writing; rename it into place on success."""
     fd, tmp = tempfile.mkstemp(**_partial_sibling(Path(final)))
+    os.fchmod(fd, 0o666 & ~current_umask())  # mkstemp makes it 0600 whatever the umask
     try:
         with os.fdopen(fd, mode) as handle:
             yield handle

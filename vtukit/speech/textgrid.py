@@ -17,6 +17,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
 
+from vtukit.core.fsutil import current_umask
+
 TOLERANCE = 1e-9  # seconds; adjacent intervals must meet within this
 _NUMBER = re.compile(r"^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?$")
 _LABEL = re.compile(r"^(?:[A-Za-z]+[?:]?|=|:)$")
@@ -93,6 +95,7 @@ def write_textgrid(
     except TextGridError as exc:
         raise TextGridError(f"{path}: {exc}") from None
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.fchmod(fd, 0o666 & ~current_umask())  # mkstemp's 0600 would ignore the umask
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
             handle.write(text)
