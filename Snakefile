@@ -8,6 +8,7 @@ min_version("9.0")
 sys.path.insert(0, workflow.basedir)
 
 from vtukit.core.config import ConfigError, validate_config
+from vtukit.intake.discover import resolve_auto
 
 # --configfile replaces the demo config rather than merging into it (Snakemake merges dicts).
 if not config:
@@ -15,10 +16,13 @@ if not config:
     configfile: "config/config.yaml"
 
 
-# the schema's checks and defaults, with short errors (the key, what is allowed)
+# participants / takes: auto from data_dir, then the schema's checks and defaults, with
+# short errors (the key, what is allowed)
 try:
     config.update(
-        validate_config(config, " ".join(map(str, workflow.configfiles)) or "config")
+        validate_config(
+            resolve_auto(config), " ".join(map(str, workflow.configfiles)) or "config"
+        )
     )
 except ConfigError as exc:
     sys.exit(f"Error: {exc}")

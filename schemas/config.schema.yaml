@@ -59,6 +59,9 @@ properties:
     exclusiveMinimum: 0
     default: 30
   participants:
+    description: >-
+      participant ids (folder names in data_dir) with their overrides; `participants: auto`
+      (resolved by the workflow and the vtu CLI before validation) = every folder with takes/
     type: object
     minProperties: 1
     propertyNames: {$ref: "#/$defs/id"}
@@ -67,6 +70,7 @@ properties:
     description: >
       take ids recorded for every participant. Empty with simulate.enabled: the takes the
       simulator plans (capture-script takes covering the direct words, plus the direct words).
+      `takes: auto` (resolved before validation) = each participant's folders in takes/.
     type: array
     items: {$ref: "#/$defs/id"}
     uniqueItems: true

@@ -6,7 +6,18 @@ import argparse
 import sys
 from pathlib import Path
 
-from vtukit.core.config import ConfigError, load_config
+from vtukit.core.config import ConfigError, validate_config
+from vtukit.core.yamlio import read_yaml
+
+
+def load_config(path: Path) -> dict:
+    """A config file validated, with `participants: auto` / `takes: auto` resolved first."""
+    from vtukit.intake.discover import resolve_auto
+
+    data = read_yaml(path, ConfigError)
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: the config must be a mapping of keys")
+    return validate_config(resolve_auto(data), source=str(path))
 
 
 def _simulate(args: argparse.Namespace) -> int:
@@ -83,6 +94,56 @@ def _check(args: argparse.Namespace) -> int:
     return 1 if problems else 0
 
 
+def _init(args: argparse.Namespace) -> int:
+    from vtukit.intake.discover import write_config
+
+    if args.out.exists() and not args.force:
+        raise ConfigError(f"{args.out}: exists (--force replaces it)")
+    text = write_config(args.data_dir, args.out, args.study)
+    print(text, end="")
+    print(f"-> {args.out}; next: vtu check {args.out}", file=sys.stderr)
+    return 0
+
+
+def _hsv(args: argparse.Namespace) -> int:
+    from vtukit.capture.threshold import hsv_range
+    from vtukit.intake.hsv import report, suggest_hsv, write_mask_picture
+
+    config = load_config(args.config)
+    participant_yaml = args.take_dir.resolve().parent.parent / "participant.yaml"
+    current = hsv_range(config, args.participant, participant_yaml)
+    suggestion, frames = suggest_hsv(args.take_dir, args.camera, config, current, args.frames)
+    out = args.out or Path(f"hsv_{args.camera}.png")
+    write_mask_picture(out, frames[0][1], suggestion.hsv, config)
+    print(report(args.camera, suggestion))
+    print(f"# mask of frame {frames[0][0]} with the suggested range -> {out}", file=sys.stderr)
+    return 0
+
+
+def _add_study_cli(sub: argparse._SubParsersAction) -> None:
+    init = sub.add_parser("init", help="write a commented config for a raw study folder")
+    init.add_argument("data_dir", type=Path, help="the raw folder: <participant>/takes/...")
+    init.add_argument("--out", type=Path, required=True, help="the config file to write")
+    init.add_argument("--study", help="the study's name (default: the folder's name)")
+    init.add_argument("--force", action="store_true", help="replace an existing --out file")
+    init.set_defaults(func=_init)
+
+    check = sub.add_parser(
+        "check", help="check a real study's raw folders before running (every problem at once)"
+    )
+    check.add_argument("config", type=Path, help="the study's config file")
+    check.set_defaults(func=_check)
+
+    hsv = sub.add_parser("hsv", help="suggest the marker HSV range from a take's frames")
+    hsv.add_argument("take_dir", type=Path, help="a take folder: <camera>/ frames or video")
+    hsv.add_argument("--camera", required=True)
+    hsv.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    hsv.add_argument("--participant", default="", help="for its HSV override in config")
+    hsv.add_argument("--frames", type=int, default=5, help="frames sampled (the first included)")
+    hsv.add_argument("--out", type=Path, help="the mask picture (default hsv_<camera>.png)")
+    hsv.set_defaults(func=_hsv)
+
+
 def _add_track_cli(sub: argparse._SubParsersAction) -> None:
     track = sub.add_parser(
         "track", help="threshold, blobs and marker identities of one take folder and camera"
@@ -119,11 +180,7 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--config", type=Path, default=Path("config/config.yaml"))
     plan.set_defaults(func=_plan)
 
-    check = sub.add_parser(
-        "check", help="check a real study's raw folders before running (every problem at once)"
-    )
-    check.add_argument("config", type=Path, help="the study's config file")
-    check.set_defaults(func=_check)
+    _add_study_cli(sub)
 
     from vtukit.capture.calibrate import add_cli as add_calibrate_cli
 

@@ -1,0 +1,77 @@
+"""`vtu init DATA_DIR --out FILE` and `participants: auto` / `takes: auto` on a copy of the tiny
+study's raw folder."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+import yaml
+
+from vtukit.cli import load_config, main
+from vtukit.core.config import ConfigError, validate_config
+from vtukit.intake.check import check_study
+from vtukit.intake.discover import resolve_auto
+
+
+@pytest.fixture
+def raw(tiny_study, tmp_path):
+    _, root = tiny_study
+    shutil.copytree(root / "raw", tmp_path / "raw")
+    (tmp_path / "raw/T01/participant.yaml").write_text("fps: 30\n")
+    return tmp_path / "raw"
+
+
+def test_init_writes_a_valid_commented_config_that_checks_clean(raw, tmp_path, capsys):
+    out = tmp_path / "my_study.yaml"
+    assert main(["init", str(raw), "--out", str(out), "--study", "lab"]) == 0
+    text = out.read_text()
+    assert text.startswith("# Written by `vtu init`")
+    assert "#   front: 320x240 (1 takes)" in text and "fps: 30   # from participant.yaml" in text
+    config = validate_config(yaml.safe_load(text))
+    assert config["study"] == "lab" and config["data_dir"] == str(raw.resolve())
+    assert list(config["participants"]) == ["T01"] and config["takes"] == ["w_map_1"]
+    assert config["cameras"] == ["front", "left", "right"] and config["fps"] == 30
+    assert config["simulate"]["enabled"] is False
+    assert config["reconstruct"]["mode"] == "triangulate"  # calibration/extrinsics/ is there
+    assert check_study(config) == []
+    assert main(["init", str(raw), "--out", str(out)]) == 2  # never overwrites unasked
+    assert "exists" in capsys.readouterr().err
+
+
+def test_init_finds_per_participant_takes_and_a_video_frame_rate(raw, tmp_path):
+    import cv2
+    import numpy as np
+
+    shutil.copytree(raw / "T01", raw / "T02")
+    (raw / "T02/participant.yaml").unlink()
+    shutil.rmtree(raw / "T02/takes/w_map_1/front")
+    video = cv2.VideoWriter(
+        str(raw / "T02/takes/w_map_1/front.avi"), cv2.VideoWriter_fourcc(*"MJPG"), 25, (320, 240)
+    )
+    for _ in range(3):
+        video.write(np.zeros((240, 320, 3), np.uint8))
+    video.release()
+    shutil.copytree(raw / "T01/takes/w_map_1", raw / "T01/takes/w_map_2")
+    (raw / "T01/takes/.DS_Store").write_bytes(b"Bud1")  # not a take
+    (raw / "notes").mkdir()  # no takes/: not a participant
+    out = tmp_path / "study.yaml"
+    assert main(["init", str(raw), "--out", str(out)]) == 0
+    config = validate_config(yaml.safe_load(out.read_text()))
+    assert config["participants"] == {
+        "T01": {"takes": ["w_map_1", "w_map_2"]},
+        "T02": {"takes": ["w_map_1"]},
+    }
+    assert config["takes"] == [] and config["fps"] == 30  # participant.yaml, then the video
+    assert "T02's videos are 25 fps: write fps: 25 in its participant.yaml" in out.read_text()
+
+
+def test_participants_and_takes_auto_resolve_from_the_raw_folder(raw, tmp_path):
+    shutil.copytree(raw / "T01/takes/w_map_1", raw / "T01/takes/w_map_2")
+    config = {"study": "lab", "data_dir": str(raw), "participants": "auto", "takes": "auto"}
+    path = tmp_path / "auto.yaml"
+    path.write_text(yaml.safe_dump(config))
+    loaded = load_config(path)
+    assert loaded["participants"] == {"T01": {"takes": ["w_map_1", "w_map_2"]}}
+    with pytest.raises(ConfigError, match="has no <participant>/takes/"):
+        resolve_auto({**config, "data_dir": str(tmp_path / "nowhere")})
