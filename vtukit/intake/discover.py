@@ -219,9 +219,8 @@ def _fps_comment(found: Discovered, fps: float) -> str:
         if found.fps_source[participant] == "participant.yaml":
             notes.append(f"{participant}'s participant.yaml gives {value:g}")
         else:
-            notes.append(
-                f"{participant}'s videos are {value:g} fps: write fps: {value:g} in its participant.yaml"
-            )
+            fix = f"write fps: {value:g} in its participant.yaml"
+            notes.append(f"{participant}'s videos are {value:g} fps: {fix}")
     return f"from {' and '.join(sources)}" + "".join(f"; {n}" for n in notes)
 
 
