@@ -100,3 +100,56 @@ def test_missing_take_folder_is_an_error_at_dag_construction(workdir, tmp_path):
     result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
     assert result.returncode != 0
     assert "no_such_take" in result.stdout + result.stderr
+
+
+# ----------------------------------------------------------------------------- a lab's own study
+
+
+@pytest.fixture(scope="module")
+def lab_study(tiny_study, tmp_path_factory) -> Path:
+    """The simulated tiny take used as a lab's own raw study: config from `vtu init`, simulate
+    off, run end to end."""
+    from vtukit.cli import main
+
+    _, root = tiny_study
+    workdir = tmp_path_factory.mktemp("lab")
+    shutil.copytree(root / "raw", workdir / "raw")
+    assert main(["init", str(workdir / "raw"), "--out", str(workdir / "config.yaml")]) == 0
+    snakemake(workdir, "--cores", "2")
+    return workdir
+
+
+def test_a_lab_study_configured_by_vtu_init_runs_end_to_end(lab_study, tiny_study):
+    from vtukit.vtu.bank import read_bank
+
+    config = yaml.safe_load((lab_study / "config.yaml").read_text())
+    assert config["simulate"] == {"enabled": False} and config["takes"] == ["w_map_1"]
+    bank = read_bank(lab_study / "results/T01/bank.xml")  # validates against bank.xsd
+    assert bank.units and bank.excluded == []
+    assert read_bank(lab_study / "results/bank/merged.xml").units.keys() == bank.units.keys()
+    summary = yaml.safe_load((lab_study / "results/T01/qc/w_map_1/summary.yaml").read_text())
+    assert summary["status"] == "ok" and summary["problems"] == []
+    _, root = tiny_study
+    truth = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
+    for camera, cam in truth.items():
+        calib = yaml.safe_load((lab_study / f"results/T01/calibration/{camera}.yaml").read_text())
+        assert abs(calib["K"][0][0] - cam["K"][0][0]) / cam["K"][0][0] < 0.01
+    result = snakemake(lab_study, "--cores", "1", "-n")
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_raw_study_problems_stop_the_run_before_any_job(lab_study, tmp_path):
+    """The workflow's start runs `vtu check`: every problem listed, nothing run."""
+    shutil.copytree(lab_study / "raw", tmp_path / "raw")
+    config = yaml.safe_load((lab_study / "config.yaml").read_text())
+    config["data_dir"] = str(tmp_path / "raw")
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    take = tmp_path / "raw/T01/takes/w_map_1"
+    (take / "left/000038.png").unlink()
+    (take / "right/000003.png").rename(take / "right/3.png")
+    result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0 and "2 problem(s) in the raw study" in output
+    assert f"{take}: cameras have different frame counts (front 39, left 38, right 39)" in output
+    assert f"{take}/right: mixed-width frame numbers ('000000' and '3')" in output
+    assert not (tmp_path / "results").exists()
