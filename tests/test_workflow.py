@@ -8,8 +8,10 @@ from pathlib import Path
 import pytest
 import yaml
 
+from vtukit.core.config import PROJECT_DIR, schema_default
+
 from .conftest import TINY
-from .workflow_runs import snakemake
+from .workflow_runs import jobs_in_log, snakemake
 
 pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("workflow")]
 
@@ -115,6 +117,11 @@ def lab_study(tiny_study, tmp_path_factory) -> Path:
     workdir = tmp_path_factory.mktemp("lab")
     shutil.copytree(root / "raw", workdir / "raw")
     assert main(["init", str(workdir / "raw"), "--out", str(workdir / "config.yaml")]) == 0
+    config = yaml.safe_load((workdir / "config.yaml").read_text())
+    for key, name in (("viseme_map", "visemes.yaml"), ("layout", "markers.yaml")):
+        shutil.copy(PROJECT_DIR / schema_default(key), workdir / name)  # the lab's own files
+        config[key] = str(workdir / name)
+    (workdir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
     snakemake(workdir, "--cores", "2")
     return workdir
 
@@ -124,6 +131,7 @@ def test_a_lab_study_configured_by_vtu_init_runs_end_to_end(lab_study, tiny_stud
 
     config = yaml.safe_load((lab_study / "config.yaml").read_text())
     assert config["simulate"] == {"enabled": False} and config["takes"] == ["w_map_1"]
+    assert config["cameras"] == ["front", "left", "right"] and config["fps"] == 30
     bank = read_bank(lab_study / "results/T01/bank.xml")  # validates against bank.xsd
     assert bank.units and bank.excluded == []
     assert read_bank(lab_study / "results/bank/merged.xml").units.keys() == bank.units.keys()
@@ -153,3 +161,51 @@ def test_raw_study_problems_stop_the_run_before_any_job(lab_study, tmp_path):
     assert f"{take}: cameras have different frame counts (front 39, left 38, right 39)" in output
     assert f"{take}/right: mixed-width frame numbers ('000000' and '3')" in output
     assert not (tmp_path / "results").exists()
+
+
+def planned_rules(workdir: Path, change=None, edit: Path | None = None) -> dict[str, int]:
+    """Rules (and job counts) a dry run plans after `change(config)` or an edit of the file
+    `edit` (a comment appended: Snakemake compares checksums, a touch alone reruns nothing);
+    the study is restored afterwards."""
+    import collections
+
+    path = workdir / "config.yaml"
+    saved = {f: f.read_text() for f in (path, edit) if f is not None}
+    config = yaml.safe_load(saved[path])
+    if change is not None:
+        change(config)
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
+    if edit is not None:
+        edit.write_text(saved[edit] + "# edited\n")
+    try:
+        result = snakemake(workdir, "--cores", "1", "-n")
+    finally:
+        for f, text in saved.items():
+            f.write_text(text)
+    return dict(collections.Counter(job.rule for job in jobs_in_log(result.stdout + result.stderr)))
+
+
+# one participant: its leave-one-out bank holds no speaker bank, so only a resource reruns it
+BANKS = {"speaker_bank": 1, "merged_bank": 1, "all": 1}
+AFTER_TRACK = {"qc_take": 1, "reconstruct": 1, "segment": 1, **BANKS}
+
+
+def test_a_changed_setting_or_resource_reruns_exactly_the_jobs_it_affects(lab_study):
+    """Before: the track rule had no params and resource files were no inputs."""
+
+    def hsv(config):
+        config["hsv"] = {"low": [90, 80, 40], "high": [150, 255, 255]}
+
+    def tolerance(config):
+        config["quality"] = {**config["quality"], "alignment_tolerance_s": 0.3}
+
+    assert planned_rules(lab_study, hsv) == {"track": 3, **AFTER_TRACK}
+    layout, visemes = lab_study / "markers.yaml", lab_study / "visemes.yaml"
+    assert planned_rules(lab_study, edit=layout) == {"track": 3, **AFTER_TRACK}
+    assert planned_rules(lab_study, edit=visemes) == {"segment": 1, **BANKS, "loso_bank": 1}
+    assert planned_rules(lab_study, tolerance) == {"segment": 1, **BANKS}
+    assert planned_rules(lab_study, lambda c: c.update(fps=25)) == {
+        "reconstruct": 1, "segment": 1, **BANKS,
+    }  # fmt: skip
+    result = snakemake(lab_study, "--cores", "1", "-n")
+    assert "Nothing to be done" in result.stdout + result.stderr

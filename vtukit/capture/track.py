@@ -183,6 +183,25 @@ def quality_settings(config: dict) -> dict:
     return {**section_defaults("quality"), **(config.get("quality") or {})}
 
 
+TRACK_QUALITY = ("on_bad_take", "max_missing_fraction", "max_stray_blob_fraction")
+
+
+def track_settings(config: dict, participant: str) -> dict:
+    """Every config value a track job's outputs depend on: the rule's params, so a change
+    reruns exactly the jobs it affects (participant.yaml, the calibration and the marker layout
+    file are the rule's inputs)."""
+    from vtukit.capture.threshold import hsv_range
+
+    hsv = hsv_range(config, participant)
+    quality = quality_settings(config)
+    return {
+        "hsv": {"low": list(hsv.low), "high": list(hsv.high)},
+        "blobs": dict(config.get("blobs") or {}),
+        "track": dict(config.get("track") or {}),
+        "quality": {key: quality[key] for key in TRACK_QUALITY},
+    }
+
+
 BAD_TAKE_ADVICE = (
     "What to do: look at the take's first frame (the neutral template: every marker visible and "
     "apart), check the HSV range (`vtu hsv TAKE_DIR --camera CAMERA`), or set "

@@ -27,7 +27,7 @@ import numpy as np
 import yaml
 
 from vtukit.core import paths
-from vtukit.core.config import section_defaults
+from vtukit.core.config import resolve, section_defaults
 from vtukit.core.fsutil import atomic_dir, write_yaml
 from vtukit.core.motionxml import Motion, read_motion, write_motion
 from vtukit.core.yamlio import StrictLoader, parse_yaml, read_yaml
@@ -343,7 +343,17 @@ def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
         "motion": [paths.MOTION.format(participant=participant, take=take) for take in takes],
         "takes": [f"{config['data_dir']}/{participant}/takes/{take}" for take in takes],
         "qc": [paths.QC_SUMMARY.format(participant=participant, take=take) for take in takes],
+        "viseme_map": [str(resolve(config["viseme_map"]))],  # its content: a change reruns
     }
+
+
+SEGMENT_QUALITY = ("on_bad_take", "max_reprojection_px", "alignment_tolerance_s")
+
+
+def segment_settings(config: dict) -> dict:
+    """The config values segmentation depends on besides its inputs (the rule's params)."""
+    quality = {**section_defaults("quality"), **(config.get("quality") or {})}
+    return {key: quality[key] for key in SEGMENT_QUALITY}
 
 
 def segment_participant(

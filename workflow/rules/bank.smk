@@ -8,6 +8,8 @@ from vtukit.vtu.bank import bank_settings, speaker_banks
 rule speaker_bank:
     input:
         vtu=paths.VTU_DIR,
+        viseme_map=resource(config["viseme_map"]),
+        capture_script=resource(config["capture_script"]),
     output:
         bank=paths.SPEAKER_BANK,
     log:
@@ -24,8 +26,6 @@ rule speaker_bank:
         kind="speaker",
         held_out="",
         settings=bank_settings(config),
-        viseme_map=config["viseme_map"],
-        capture_script=config["capture_script"],
     script:
         "../../scripts/bank.py"
 
@@ -33,6 +33,8 @@ rule speaker_bank:
 rule merged_bank:
     input:
         banks=speaker_banks(config),
+        viseme_map=resource(config["viseme_map"]),
+        capture_script=resource(config["capture_script"]),
     output:
         bank=paths.MERGED_BANK,
     log:
@@ -49,7 +51,6 @@ rule merged_bank:
         kind="merged",
         held_out="",
         settings=bank_settings(config),
-        capture_script=config["capture_script"],
     script:
         "../../scripts/bank.py"
 
@@ -57,6 +58,8 @@ rule merged_bank:
 rule loso_bank:
     input:
         banks=lambda w: speaker_banks(config, exclude=w.participant),
+        viseme_map=resource(config["viseme_map"]),
+        capture_script=resource(config["capture_script"]),
     output:
         bank=paths.LOSO_BANK,
     log:
@@ -73,6 +76,5 @@ rule loso_bank:
         kind="loso",
         held_out=lambda w: w.participant,
         settings=bank_settings(config),
-        capture_script=config["capture_script"],
     script:
         "../../scripts/bank.py"

@@ -6,9 +6,10 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 
 from vtukit.core import paths
 from vtukit.core.paths import path
-from vtukit.core.config import ID_PATTERN
+from vtukit.core.config import ID_PATTERN, resolve
 from vtukit.speech.study import participant_takes, take_spec
 from vtukit.intake.check import check_study, report
+from vtukit.capture.track import track_settings
 from vtukit.motion3d.reconstruct import motion_targets
 from vtukit.vtu.bank import bank_targets
 
@@ -26,6 +27,12 @@ wildcard_constraints:
 
 
 ENV = "../envs/vtu.yaml"
+
+
+def resource(key_path):
+    """A config resource file (layout, viseme map, capture script) as an input: editing it
+    reruns the jobs that read it."""
+    return str(resolve(key_path))
 
 
 def log_path(rule_name, *parts):

@@ -15,6 +15,7 @@ rule reconstruct:
         ),
         stereo=lambda w: stereo_inputs(config, w.participant),
         participant=participant_yaml,
+        layout=resource(config["layout"]),
     output:
         paths.MOTION,
     log:
@@ -29,5 +30,6 @@ rule reconstruct:
         runtime=10,
     params:
         mode=RECONSTRUCT["mode"],
+        fps=config["fps"],
     script:
         "../../scripts/reconstruct.py"

@@ -2,7 +2,7 @@
 # One job per participant: the set of VTU files is only known once the alignments are read.
 
 
-from vtukit.vtu.segment import segment_inputs
+from vtukit.vtu.segment import segment_inputs, segment_settings
 
 
 rule segment:
@@ -21,6 +21,6 @@ rule segment:
         mem_mb=500,
         runtime=10,
     params:
-        viseme_map=config["viseme_map"],
+        quality=segment_settings(config),
     script:
         "../../scripts/segment.py"

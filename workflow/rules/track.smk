@@ -7,6 +7,7 @@ rule track:
         take=f"{DATA}/{{participant}}/takes/{{take}}",
         calibration=paths.CALIBRATION,
         participant=participant_yaml,
+        layout=resource(config["layout"]),
     output:
         tracks=paths.TRACKS,
         masks=directory(paths.MASKS),
@@ -21,5 +22,8 @@ rule track:
     resources:
         mem_mb=600,
         runtime=30,
+    params:
+        # a changed HSV range, blob, track or quality setting reruns these jobs
+        settings=lambda w: track_settings(config, w.participant),
     script:
         "../../scripts/track.py"
