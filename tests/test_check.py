@@ -91,3 +91,16 @@ def test_missing_and_empty_folders_and_calibration_sizes(study):
         f"{take}: no alignment file (alignment.TextGrid or alignment.yaml)",
         f"{p}/takes/w_map_2: take folder does not exist",
     ]
+
+
+def test_an_unreadable_neutral_frame_and_missing_extrinsics_are_listed(study):
+    config, p = study
+    first = p / "takes/w_map_1/left/000000.png"
+    first.write_bytes(first.read_bytes()[:200])
+    shutil.rmtree(p / "calibration/extrinsics/left")
+    config = {**config, "reconstruct": {"mode": "triangulate"}}
+    assert problems(config) == [
+        f"{p}/calibration/extrinsics/left: extrinsics folder does not exist (triangulate mode)",
+        f"{first}: the neutral frame (frame 0) is unreadable: truncated PNG (no IEND chunk at "
+        "the end)",
+    ]

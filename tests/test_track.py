@@ -579,3 +579,21 @@ def test_a_frame_of_another_size_than_the_calibration_is_an_error(tiny_study, tm
         track_copy(config, take, calibrations, "front", tmp_path / "out")
     assert f"{take / 'front' / frames[first].stem}: frame {first} is 256x192" in str(info.value)
     assert "was made at 320x240" in str(info.value)
+
+
+def test_an_hsv_range_that_finds_nothing_says_so(tiny_study, tmp_path):
+    """Before: "the neutral frame cannot give the lip width..." without a word of the blobs."""
+    config, _, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    config = {**config, "hsv": {"low": [5, 40, 40], "high": [25, 255, 255]}}  # skin, no marker
+    with pytest.raises(TrackError, match=r"frame 0 \(000000\): no blob at all: the HSV range"):
+        track_copy(config, take, calibrations, "front", tmp_path / "out")
+
+
+def test_an_unreadable_neutral_frame_seeds_on_the_next_and_says_so(tiny_study, tmp_path):
+    config, _, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    first = take / "front/000000.png"
+    first.write_bytes(first.read_bytes()[:200])  # truncated
+    summary = track_copy(config, take, calibrations, "front", tmp_path / "out")
+    assert summary.seed["frame"] == 1 and summary.seed["problems"] == []
+    assert "frame 0 unreadable: seeded on frame 1 (000001)" in summary.seed["notes"]
+    assert summary.unreadable[0]["frame"] == 0

@@ -106,6 +106,10 @@ def track_stream(
         result = _track_frame(tracker, detect, index, name, bgr, error, params, summary)
         if tracker.seeded and not summary.seed:
             summary.seed = _seed_report(tracker, template, name)
+            if tracker.seed_frame:  # frames before it were unreadable
+                note = f"frame 0 unreadable: seeded on frame {tracker.seed_frame} ({name})"
+                log.warning("camera %s: %s", template.camera, note)
+                summary.seed["notes"].append(note)
             if on_seed is not None:
                 on_seed(summary.seed)
         if on_frame is not None:

@@ -472,6 +472,8 @@ def seed_problems(info: Seed, template: Template) -> list[str]:
     used = {int(j) for j in info.assignment[info.assignment >= 0]} | {j for j, _ in info.groups}
     stray = info.n_blobs - len(used)
     problems = []
+    if info.n_blobs == 0:
+        return ["no blob at all: the HSV range finds no marker (`vtu hsv` suggests one)"]
     if absent:
         problems.append(
             f"{info.n_blobs} blobs where the layout expects {template.k} markers: "

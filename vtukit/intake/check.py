@@ -22,6 +22,7 @@ from vtukit.capture.frames import (
     image_size,
     list_frames,
     numbering_problem,
+    read_frame,
     video_info,
 )
 from vtukit.capture.stereo import paired_views, stereo_pairs
@@ -194,7 +195,7 @@ def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[i
                 Problem(source, f"{order}; rename the frames to one zero-padded pattern")
             )
         size, found = one_size(frames, source, f"{camera} frames")
-        problems += found
+        problems += found + neutral_frame_problems(frames[0])
         count = len(frames)
     if size and calibration and size != calibration:
         problems.append(
@@ -205,6 +206,16 @@ def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[i
             )
         )
     return count, problems
+
+
+def neutral_frame_problems(first: Path) -> list[Problem]:
+    """Frame 0 is the tracker's template: decoded whole (the others' headers only)."""
+    try:
+        read_frame(first)
+    except FrameError as exc:
+        reason = str(exc).removeprefix(f"{first}: ")
+        return [Problem(first, f"the neutral frame (frame 0) is unreadable: {reason}")]
+    return []
 
 
 def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) -> list[Problem]:
