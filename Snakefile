@@ -37,6 +37,7 @@ include: "workflow/rules/qc.smk"
 include: "workflow/rules/reconstruct.smk"
 include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
+include: "workflow/rules/synth.smk"
 
 
 rule all:
@@ -47,3 +48,4 @@ rule all:
         track_outputs(),
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
+        synth_targets(config),
