@@ -209,3 +209,33 @@ def test_a_changed_setting_or_resource_reruns_exactly_the_jobs_it_affects(lab_st
     }  # fmt: skip
     result = snakemake(lab_study, "--cores", "1", "-n")
     assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_a_bad_take_fails_the_run_or_with_skip_is_left_out_and_listed(tiny_study, tmp_path):
+    """Before: a marker hidden in the neutral frame slid the identities for the whole take and
+    the run exited 0 with a bank built from them."""
+    from vtukit.cli import main
+    from vtukit.vtu.bank import read_bank
+
+    from .test_track import cover_markers
+
+    _, root = tiny_study
+    shutil.copytree(root / "raw", tmp_path / "raw")
+    take = tmp_path / "raw/T01/takes/w_map_1"
+    cover_markers(root, take, "front", [1, 2, 3])
+    assert main(["init", str(tmp_path / "raw"), "--out", str(tmp_path / "config.yaml")]) == 0
+    failed = snakemake(tmp_path, "--cores", "2", check=False)
+    log = (tmp_path / "results/logs/track/T01/w_map_1/front.log").read_text()
+    assert failed.returncode != 0 and not (tmp_path / "results/T01/bank.xml").exists()
+    assert f"take {take}, camera front: bad take" in log and "frame 0 (000000): 14 blobs" in log
+    config = yaml.safe_load((tmp_path / "config.yaml").read_text())
+    config["quality"] = {"on_bad_take": "skip"}
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    snakemake(tmp_path, "--cores", "2")
+    summary = yaml.safe_load((tmp_path / "results/T01/qc/w_map_1/summary.yaml").read_text())
+    assert summary["status"] == "bad" and summary["problems"][0].startswith("camera front: frame 0")
+    excluded = yaml.safe_load((tmp_path / "results/T01/vtu/excluded.yaml").read_text())
+    assert [item["take"] for item in excluded] == ["w_map_1"]
+    bank = read_bank(tmp_path / "results/T01/bank.xml")
+    assert not bank.units and [e["take"] for e in bank.excluded] == ["w_map_1"]
+    assert read_bank(tmp_path / "results/bank/merged.xml").excluded == bank.excluded

@@ -84,8 +84,8 @@ def check_raw_study():
     """A real study (simulate off) is checked whole before any job runs (`vtu check`): fail at
     DAG construction listing every problem with its path. With the simulator on, the DAG
     produces the raw study."""
-    if config["simulate"]["enabled"]:
-        return
+    if config["simulate"]["enabled"] or not workflow.is_main_process:
+        return  # a cluster job re-reads the Snakefile: the main process checked already
     problems = check_study(config, PARTICIPANTS)
     if problems:
         raise ValueError(report(problems))
