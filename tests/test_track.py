@@ -597,3 +597,17 @@ def test_an_unreadable_neutral_frame_seeds_on_the_next_and_says_so(tiny_study, t
     assert summary.seed["frame"] == 1 and summary.seed["problems"] == []
     assert "frame 0 unreadable: seeded on frame 1 (000001)" in summary.seed["notes"]
     assert summary.unreadable[0]["frame"] == 0
+
+
+def test_stray_blobs_in_too_many_frames_make_the_take_bad():
+    from vtukit.capture.track import TrackSummary, quality_settings, take_problems
+
+    summary = TrackSummary("front", tuple(range(1, 18)), frames=20, seed={"problems": []})
+    summary.wrong_blob_count = [{"frame": f, "blobs": 18, "expected": 17} for f in (3, 4, 5)]
+    summary.wrong_blob_count.append({"frame": 6, "blobs": 15, "expected": 17})  # not stray
+    quality = quality_settings({})
+    assert take_problems(summary, {**quality, "max_stray_blob_fraction": 0.15}) == []
+    assert take_problems(summary, {**quality, "max_stray_blob_fraction": 0.1}) == [
+        "3 of 20 frames have more blobs than markers, first frame 3 "
+        "(quality.max_stray_blob_fraction 0.1)"
+    ]

@@ -201,6 +201,11 @@ def main(argv: list[str] | None = None) -> int:
     except (ConfigError, FileNotFoundError, KeyError, ValueError) as exc:
         print(f"vtu {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except Exception as exc:
+        if not type(exc).__module__.startswith("vtukit."):  # TrackError, FrameError ...: short
+            raise
+        print(f"vtu {args.command}: error: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":
