@@ -207,3 +207,17 @@ def test_a_16_bit_tiff_reads_as_the_same_grey_as_the_png(tmp_path):
     tif = read_gray(write_frame(tmp_path / "f", image, "tiff16"))
     assert tif.dtype == np.uint8 and tif.shape == png.shape
     assert np.abs(tif.astype(int) - png.astype(int)).max() <= 1
+
+
+def test_hidden_files_in_a_calibration_folder_are_not_views(tiny_study, results, tmp_path):
+    """macOS `._*` resource forks and `.DS_Store` were read as views (and rejected as such)."""
+    import shutil
+
+    _, root = tiny_study
+    folder = tmp_path / "right"
+    shutil.copytree(root / "raw/T01/calibration/right", folder)
+    (folder / "._view_00.png").write_bytes(b"\x00\x05\x16\x07 resource fork")
+    (folder / ".DS_Store").write_bytes(b"Bud1")
+    again = calibrate_folder(folder, min_views=5)
+    assert again["views_used"] == results["right"]["views_used"]
+    assert again["views_rejected"] == results["right"]["views_rejected"]

@@ -121,7 +121,7 @@ def extrinsic_problems(config: dict, root: Path) -> list[Problem]:
             problems.append(
                 Problem(folder, f"no view name shared by {a}/ and {b}/ (synchronized board views)")
             )
-    return [p for k, p in enumerate(problems) if p not in problems[:k]]
+    return list(dict.fromkeys(problems))  # a camera missing from two pairs: once
 
 
 def one_size(frames: list[Path], folder: Path, what: str) -> tuple[Size | None, list[Problem]]:
