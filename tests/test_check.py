@@ -104,3 +104,11 @@ def test_an_unreadable_neutral_frame_and_missing_extrinsics_are_listed(study):
         f"{first}: the neutral frame (frame 0) is unreadable: truncated PNG (no IEND chunk at "
         "the end)",
     ]
+
+
+def test_an_unreadable_alignment_is_listed_with_its_line(study):
+    config, p = study
+    grid = p / "takes/w_map_1/alignment.TextGrid"
+    grid.write_text(grid.read_text().replace('text = "map"', 'text = "map'))  # unclosed string
+    [problem] = problems(config)
+    assert problem.startswith(f"{grid}:") and not problem.startswith(f"{grid}: :")

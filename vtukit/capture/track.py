@@ -24,7 +24,7 @@ from vtukit.capture.tracker import (
 )
 from vtukit.capture.tracks import COLUMNS, FILLED, MISSING, SEEN, FrameResult, csv_rows
 from vtukit.core import csvio
-from vtukit.core.config import section_defaults
+from vtukit.core.config import section_defaults, section_settings
 from vtukit.core.fsutil import atomic_file
 
 log = logging.getLogger("vtukit.capture.track")
@@ -106,8 +106,11 @@ def track_stream(
         result = _track_frame(tracker, detect, index, name, bgr, error, params, summary)
         if tracker.seeded and not summary.seed:
             summary.seed = _seed_report(tracker, template, name)
-            if tracker.seed_frame:  # frames before it were unreadable
-                note = f"frame 0 unreadable: seeded on frame {tracker.seed_frame} ({name})"
+            if tracker.seed_frame:  # the frames before it were unreadable
+                before = (
+                    "frame 0" if tracker.seed_frame == 1 else f"frames 0-{tracker.seed_frame - 1}"
+                )
+                note = f"{before} unreadable: seeded on frame {tracker.seed_frame} ({name})"
                 log.warning("camera %s: %s", template.camera, note)
                 summary.seed["notes"].append(note)
             if on_seed is not None:
@@ -184,7 +187,7 @@ def take_problems(summary: TrackSummary, quality: dict) -> list[str]:
 
 def quality_settings(config: dict) -> dict:
     """config `quality` with the schema's defaults."""
-    return {**section_defaults("quality"), **(config.get("quality") or {})}
+    return section_settings(config, "quality")
 
 
 TRACK_QUALITY = ("on_bad_take", "max_missing_fraction", "max_stray_blob_fraction")

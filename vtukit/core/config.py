@@ -118,3 +118,8 @@ def section_defaults(section: str) -> dict[str, Any]:
     """{key: default} of a config section's keys, as schemas/config.schema.yaml gives them."""
     keys = _schema()["properties"][section]["properties"]
     return {k: copy.deepcopy(v["default"]) for k, v in keys.items() if "default" in v}
+
+
+def section_settings(config: dict, section: str) -> dict[str, Any]:
+    """A config section with the schema's defaults under what the config gives."""
+    return {**section_defaults(section), **(config.get(section) or {})}

@@ -26,7 +26,7 @@ from vtukit.capture.frames import (
     video_info,
 )
 from vtukit.capture.stereo import paired_views, stereo_pairs
-from vtukit.core.config import ConfigError, load_participant, section_defaults
+from vtukit.core.config import ConfigError, load_participant, section_settings
 from vtukit.speech.study import participant_takes
 from vtukit.speech.textgrid import TextGridError
 from vtukit.vtu.segment import SegmentError, alignment_span_problem, find_alignment
@@ -83,7 +83,7 @@ def calibration_sizes(config: dict, root: Path) -> tuple[dict[str, Size], list[P
     """Each camera's calibration view size, and the calibration folders' problems."""
     sizes: dict[str, Size] = {}
     problems: list[Problem] = []
-    min_views = {**section_defaults("calibration"), **config.get("calibration", {})}["min_views"]
+    min_views = section_settings(config, "calibration")["min_views"]
     for camera in config["cameras"]:
         folder = root / "calibration" / camera
         if not folder.is_dir():
@@ -225,9 +225,7 @@ def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) ->
         return [Problem(take_dir, str(exc).split(": ", 1)[-1])]
     if not frames:
         return []
-    tolerance = {**section_defaults("quality"), **config.get("quality", {})}[
-        "alignment_tolerance_s"
-    ]
+    tolerance = section_settings(config, "quality")["alignment_tolerance_s"]
     try:
         problem = alignment_span_problem(alignment, frames, fps, tolerance)
     except (SegmentError, TextGridError) as exc:

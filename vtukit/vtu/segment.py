@@ -27,7 +27,7 @@ import numpy as np
 import yaml
 
 from vtukit.core import paths
-from vtukit.core.config import resolve, section_defaults
+from vtukit.core.config import resolve, section_settings
 from vtukit.core.fsutil import atomic_dir, write_yaml
 from vtukit.core.motionxml import Motion, read_motion, write_motion
 from vtukit.core.yamlio import StrictLoader, parse_yaml, read_yaml
@@ -340,7 +340,7 @@ SEGMENT_QUALITY = ("on_bad_take", "max_reprojection_px", "alignment_tolerance_s"
 
 def segment_settings(config: dict) -> dict:
     """The config values segmentation depends on besides its inputs (the rule's params)."""
-    quality = {**section_defaults("quality"), **(config.get("quality") or {})}
+    quality = section_settings(config, "quality")
     return {key: quality[key] for key in SEGMENT_QUALITY}
 
 
@@ -354,7 +354,7 @@ def segment_participant(
 ) -> list[Path]:
     """Segment every take of a participant into `out_dir` (written whole or not at all). A bad
     take raises SegmentError, or with quality on_bad_take: skip is listed in excluded.yaml."""
-    quality = {**section_defaults("quality"), **(quality or {})}
+    quality = section_settings({"quality": quality}, "quality")
     summaries = list(qc_summaries) if qc_summaries is not None else [None] * len(motion_paths)
     final = Path(out_dir)
     written, excluded = [], []
