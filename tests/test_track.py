@@ -545,6 +545,19 @@ def test_a_stray_blob_at_neutral_fails_the_take(tiny_study, tmp_path):
         track_copy(config, take, calibrations, "front", tmp_path / "out")
 
 
+def test_a_hidden_marker_and_a_stray_blob_at_neutral_fail_the_take(tiny_study, tmp_path):
+    """The blob count matches (17), the arrangement does not: the sorting rule would take the
+    stray blob for a marker."""
+    config, root, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    cover_markers(root, take, "front", [8])
+    frame = take / "front/000000.png"
+    image = cv2.imread(str(frame))
+    cv2.circle(image, (40, 200), 4, (200, 90, 20), -1)
+    cv2.imwrite(str(frame), image)
+    with pytest.raises(TrackError, match="do not match the layout's arrangement"):
+        track_copy(config, take, calibrations, "front", tmp_path / "out")
+
+
 def test_on_bad_take_skip_tracks_the_take_and_lists_it_in_qc(tiny_study, tmp_path):
     from vtukit.capture.qc import summarise_take
 

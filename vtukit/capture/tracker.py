@@ -485,6 +485,14 @@ def seed_problems(info: Seed, template: Template) -> list[str]:
             f"{info.n_blobs} blobs where the layout expects {template.k} markers: {stray} "
             "blob(s) no marker explains (a stray blue object or reflection?)"
         )
+    if info.method == "sort_rule" and info.sort_rule_agrees is False:
+        # the count matches, the arrangement does not (e.g. a marker hidden and a stray blob)
+        problems.append(
+            f"the blobs do not match the layout's arrangement (template fit RMS "
+            f"{info.rms_px:.1f} px, over half the marker spacing) and the sorting rule "
+            "disagrees with the fit: a marker hidden and a stray blob, or a layout that does "
+            "not fit this face (config layout)?"
+        )
     return problems
 
 
