@@ -107,9 +107,10 @@ def _init(args: argparse.Namespace) -> int:
 
 def _hsv(args: argparse.Namespace) -> int:
     from vtukit.capture.threshold import hsv_range
+    from vtukit.core.config import resolve
     from vtukit.intake.hsv import report, suggest_hsv, write_mask_picture
 
-    config = load_config(args.config)
+    config = load_config(resolve(args.config))  # the default: the project's config/config.yaml
     participant_yaml = args.take_dir.resolve().parent.parent / "participant.yaml"
     current = hsv_range(config, args.participant, participant_yaml)
     suggestion, frames = suggest_hsv(args.take_dir, args.camera, config, current, args.frames)
@@ -137,7 +138,9 @@ def _add_study_cli(sub: argparse._SubParsersAction) -> None:
     hsv = sub.add_parser("hsv", help="suggest the marker HSV range from a take's frames")
     hsv.add_argument("take_dir", type=Path, help="a take folder: <camera>/ frames or video")
     hsv.add_argument("--camera", required=True)
-    hsv.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    hsv.add_argument(
+        "--config", type=Path, default=Path("config/config.yaml"), help="the study's config"
+    )
     hsv.add_argument("--participant", default="", help="for its HSV override in config")
     hsv.add_argument("--frames", type=int, default=5, help="frames sampled (the first included)")
     hsv.add_argument("--out", type=Path, help="the mask picture (default hsv_<camera>.png)")
