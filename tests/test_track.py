@@ -624,3 +624,13 @@ def test_stray_blobs_in_too_many_frames_make_the_take_bad():
         "3 of 20 frames have more blobs than markers, first frame 3 "
         "(quality.max_stray_blob_fraction 0.1)"
     ]
+
+
+def test_an_empty_camera_folder_is_named(tiny_study, tmp_path):
+    """Before: "no readable frame to seed the markers on", naming no folder."""
+    config, _, take, calibrations = damaged_copy(tiny_study, tmp_path)
+    for frame in (take / "front").iterdir():
+        frame.unlink()
+    (take / "front/.DS_Store").write_bytes(b"Bud1")
+    with pytest.raises(TrackError, match=f"{take / 'front'}: no frames"):
+        track_copy(config, take, calibrations, "front", tmp_path / "out")

@@ -279,6 +279,8 @@ def track_camera(
     template = camera_template(layout, camera)
     params, qc = TrackParams.from_config(config), QcParams.from_config(config)
     source = frames_mod.camera_source(Path(take_dir), camera)
+    if source.is_dir() and not frames_mod.take_frames(source):
+        raise TrackError(f"{source}: no frames ({', '.join(frames_mod.IMAGE_SUFFIXES)})")
     masks_dir, qc_dir = Path(masks_dir), Path(qc_dir)
     masks_dir.mkdir(parents=True, exist_ok=True)
     (qc_dir / "overlays").mkdir(parents=True, exist_ok=True)
