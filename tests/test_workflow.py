@@ -239,3 +239,10 @@ def test_a_bad_take_fails_the_run_or_with_skip_is_left_out_and_listed(tiny_study
     bank = read_bank(tmp_path / "results/T01/bank.xml")
     assert not bank.units and [e["take"] for e in bank.excluded] == ["w_map_1"]
     assert read_bank(tmp_path / "results/bank/merged.xml").excluded == bank.excluded
+
+
+def test_participants_and_takes_auto_plan_the_same_study(lab_study):
+    def auto(config):
+        config.update(participants="auto", takes="auto")
+
+    assert planned_rules(lab_study, auto) == {}  # nothing to be done: the same study
