@@ -35,9 +35,15 @@ include: "workflow/rules/stereo.smk"
 include: "workflow/rules/track.smk"
 include: "workflow/rules/qc.smk"
 include: "workflow/rules/reconstruct.smk"
+include: "workflow/rules/align.smk"
 include: "workflow/rules/segment.smk"
 include: "workflow/rules/bank.smk"
 include: "workflow/rules/synth.smk"
+include: "workflow/rules/evaluate.smk"
+
+
+# The report's front page: the evaluation's overview (intro + summary table) once it exists.
+report: overview_page()
 
 
 rule all:
@@ -49,3 +55,4 @@ rule all:
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
         synth_targets(config),
+        evaluation_targets(config),

@@ -11,8 +11,9 @@ with job_log(sm.log[0]) as log:
         list(sm.input.takes),
         viseme_map(sm.config),
         sm.output.vtu,
-        list(sm.input.qc),
-        sm.config.get("quality"),
+        list(sm.input.alignments),
+        qc_summaries=list(sm.input.qc),
+        quality=sm.config.get("quality"),
     )
     log.info("%d VTU files in %s", len(written), sm.output.vtu)
     for item in excluded_takes(sm.output.vtu):

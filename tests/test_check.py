@@ -66,7 +66,7 @@ def test_every_problem_is_listed_at_once_with_its_path(study, tmp_path, capsys):
     for line, start in zip(found, expected, strict=True):
         assert line.startswith(start), (line, start)
     assert "fps: 'fast' is not of type 'number'" in found[0]
-    assert "unknown key(s) 'hvs'; allowed: fps, hsv, participant" in found[0]
+    assert "unknown key(s) 'hvs'; allowed: audio_offset, fps, hsv, participant" in found[0]
     path = tmp_path / "study.yaml"
     path.write_text(yaml.safe_dump(config))
     assert main(["check", str(path)]) == 1
@@ -88,7 +88,8 @@ def test_missing_and_empty_folders_and_calibration_sizes(study):
         "(calibrate from views of the frames' size)",
         f"{take}/left: no frame folder for camera 'left' (nor left.mp4, left.avi, left.mkv)",
         f"{take}/right: no frames (.png, .jpg, .tif, .exr, .dpx; hidden files ignored)",
-        f"{take}: no alignment file (alignment.TextGrid or alignment.yaml)",
+        f"{take}: no alignment file (alignment.TextGrid or alignment.yaml) and no audio "
+        "(audio.wav, audio.flac, audio.ogg, audio.mp3) to align",
         f"{p}/takes/w_map_2: take folder does not exist",
     ]
 
@@ -112,3 +113,14 @@ def test_an_unreadable_alignment_is_listed_with_its_line(study):
     grid.write_text(grid.read_text().replace('text = "map"', 'text = "map'))  # unclosed string
     [problem] = problems(config)
     assert problem.startswith(f"{grid}:") and not problem.startswith(f"{grid}: :")
+
+
+def test_a_take_with_audio_and_no_alignment_is_fine(study):
+    """Rule align makes its alignment from the audio (issue 16)."""
+    config, p = study
+    take = p / "takes/w_map_1"
+    (take / "alignment.TextGrid").unlink()
+    (take / "audio.wav").write_bytes(b"RIFF")
+    assert problems(config) == []
+    (take / "audio.flac").write_bytes(b"fLaC")
+    assert problems(config) == [f"{take}: more than one audio file (audio.wav, audio.flac)"]

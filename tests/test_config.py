@@ -92,7 +92,7 @@ def test_participant_yaml_is_validated_against_its_schema(tmp_path):
         load_participant(path)
     assert str(info.value).splitlines() == [
         f"{path}: invalid participant.yaml",
-        "  unknown key(s) 'hvs'; allowed: fps, hsv, participant",
+        "  unknown key(s) 'hvs'; allowed: audio_offset, fps, hsv, participant",
         "  fps: 'fast' is not of type 'number' - the participant's frame rate (replaces the "
         "study's fps)",
     ]

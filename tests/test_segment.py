@@ -285,7 +285,9 @@ def test_tracking_problems_and_reprojection_error_make_a_take_bad(tmp_path, vmap
     write_yaml(qc[0], {"status": "ok", "problems": []})
     write_yaml(qc[1], {"status": "bad", "problems": ["camera front: frame 0: 14 blobs"]})
     out = tmp_path / "vtu"
-    written = segment_participant(motions, dirs, vmap, out, qc, {"on_bad_take": "skip"})
+    written = segment_participant(
+        motions, dirs, vmap, out, qc_summaries=qc, quality={"on_bad_take": "skip"}
+    )
     assert written == []
     problems = {item["take"]: item["problems"] for item in excluded_takes(out)}
     assert problems["t2"] == ["camera front: frame 0: 14 blobs"]

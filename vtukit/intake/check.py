@@ -27,6 +27,7 @@ from vtukit.capture.frames import (
 )
 from vtukit.capture.stereo import paired_views, stereo_pairs
 from vtukit.core.config import ConfigError, load_participant, section_settings
+from vtukit.speech.align import AudioError, find_audio
 from vtukit.speech.study import participant_takes
 from vtukit.speech.textgrid import TextGridError
 from vtukit.vtu.segment import SegmentError, alignment_span_problem, find_alignment
@@ -222,6 +223,11 @@ def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) ->
     try:
         alignment = find_alignment(take_dir)
     except SegmentError as exc:
+        try:
+            if find_audio(take_dir) is not None:
+                return []  # rule align makes the alignment; segmentation checks its span
+        except AudioError as audio:
+            return [Problem(take_dir, str(audio).split(": ", 1)[-1])]
         return [Problem(take_dir, str(exc).split(": ", 1)[-1])]
     if not frames:
         return []

@@ -13,6 +13,9 @@ A bad take (config `quality`: its QC summary lists problems from tracking, its m
 reprojection error is too large, or its alignment ends too far from its last frame) fails the
 job, or with `quality.on_bad_take: skip` gives no VTU and is listed in <vtu_dir>/excluded.yaml
 (which the speaker bank copies into its provenance).
+
+A take folder with neither file but with audio gets its alignment from rule align
+(vtukit.speech.align): results/<p>/alignment/<take>.TextGrid; the take's own file wins.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ from vtukit.core.fsutil import atomic_dir, write_yaml
 from vtukit.core.motionxml import Motion, read_motion, write_motion
 from vtukit.core.yamlio import StrictLoader, parse_yaml, read_yaml
 from vtukit.speech import textgrid
+from vtukit.speech.align import AUDIO_NAMES, find_audio
 from vtukit.speech.study import participant_takes
 from vtukit.speech.visemes import UnknownPhoneError, VisemeMap, normalise_phone
 
@@ -85,13 +89,19 @@ class Cut:
 # ---------------------------------------------------------------- reading alignments
 
 
-def find_alignment(take_dir: str | Path) -> Path:
-    """The take's alignment file: alignment.TextGrid, else alignment.yaml."""
+def find_alignment(take_dir: str | Path, aligned: dict[str, Path] | None = None) -> Path:
+    """The take's alignment file: alignment.TextGrid, else alignment.yaml, else the one rule
+    align made from its audio (`aligned`: take id -> results/<p>/alignment/<take>.TextGrid)."""
     for name in ALIGNMENT_NAMES:
         path = Path(take_dir) / name
         if path.is_file():
             return path
-    raise SegmentError(f"{take_dir}: no alignment file ({' or '.join(ALIGNMENT_NAMES)})")
+    if aligned and Path(take_dir).name in aligned:
+        return aligned[Path(take_dir).name]
+    raise SegmentError(
+        f"{take_dir}: no alignment file ({' or '.join(ALIGNMENT_NAMES)}) and no audio "
+        f"({', '.join(AUDIO_NAMES)}) to align"
+    )
 
 
 def read_phones(path: str | Path, fps: float) -> list[Phone]:
@@ -325,14 +335,33 @@ def take_problems(
 
 def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
     """Inputs of rule segment: every take's motion XML, raw take folder (its alignment) and
-    QC summary (a take tracking found bad)."""
+    QC summary (a take tracking found bad), and the alignments rule align makes for the takes
+    that bring audio and no alignment file."""
     takes = participant_takes(config, participant)
     return {
         "motion": [paths.MOTION.format(participant=participant, take=take) for take in takes],
         "takes": [f"{config['data_dir']}/{participant}/takes/{take}" for take in takes],
         "qc": [paths.QC_SUMMARY.format(participant=participant, take=take) for take in takes],
         "viseme_map": [str(resolve(config["viseme_map"]))],  # its content: a change reruns
+        "alignments": [
+            paths.ALIGNMENT.format(participant=participant, take=take)
+            for take in audio_aligned_takes(config, participant)
+        ],
     }
+
+
+def audio_aligned_takes(config: dict, participant: str) -> list[str]:
+    """Takes whose folder has audio and no alignment file (a real study: the simulator writes
+    every take's alignment file itself)."""
+    if config["simulate"]["enabled"]:
+        return []
+    out = []
+    for take in participant_takes(config, participant):
+        take_dir = Path(config["data_dir"]) / participant / "takes" / take
+        own = any((take_dir / name).is_file() for name in ALIGNMENT_NAMES)
+        if not own and find_audio(take_dir) is not None:
+            out.append(take)
+    return out
 
 
 SEGMENT_QUALITY = ("on_bad_take", "max_reprojection_px", "alignment_tolerance_s")
@@ -349,18 +378,21 @@ def segment_participant(
     take_dirs: Sequence[str | Path],
     vmap: VisemeMap,
     out_dir: str | Path,
+    alignments: Sequence[str | Path] = (),
     qc_summaries: Sequence[str | Path] | None = None,
     quality: dict | None = None,
 ) -> list[Path]:
-    """Segment every take of a participant into `out_dir` (written whole or not at all). A bad
-    take raises SegmentError, or with quality on_bad_take: skip is listed in excluded.yaml."""
+    """Segment every take of a participant into `out_dir` (written whole or not at all).
+    `alignments`: results/<p>/alignment/<take>.TextGrid files, used for takes without their own.
+    A bad take raises SegmentError, or with quality on_bad_take: skip is listed in excluded.yaml."""
     quality = section_settings({"quality": quality}, "quality")
     summaries = list(qc_summaries) if qc_summaries is not None else [None] * len(motion_paths)
+    aligned = {Path(path).stem: Path(path) for path in alignments}
     final = Path(out_dir)
     written, excluded = [], []
     with atomic_dir(final) as tmp:
         for motion_path, take_dir, summary in zip(motion_paths, take_dirs, summaries, strict=True):
-            motion, alignment = read_motion(motion_path), find_alignment(take_dir)
+            motion, alignment = read_motion(motion_path), find_alignment(take_dir, aligned)
             problems = take_problems(motion, alignment, summary, quality)
             if problems and quality["on_bad_take"] == "fail":
                 listed = "\n  ".join(problems)

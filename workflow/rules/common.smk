@@ -8,10 +8,11 @@ from vtukit.core import paths
 from vtukit.core.paths import path
 from vtukit.core.config import ID_PATTERN, resolve
 from vtukit.speech.study import participant_takes, take_spec
-from vtukit.intake.check import check_study, report
+from vtukit.intake import check as raw_check  # not `report`: Snakemake's report()
 from vtukit.capture.track import track_settings
 from vtukit.motion3d.reconstruct import motion_targets
 from vtukit.vtu.bank import bank_targets
+from vtukit.evaluate.evaluate import evaluation_targets
 
 DATA = config["data_dir"]
 TRUTH = config["truth_dir"]
@@ -33,6 +34,13 @@ def resource(key_path):
     """A config resource file (layout, viseme map, capture script) as an input: editing it
     reruns the jobs that read it."""
     return str(resolve(key_path))
+
+
+def overview_page():
+    """Front page of `snakemake --report`: the evaluation's overview once written, else the
+    static introduction."""
+    overview = Path(paths.OVERVIEW_RST).resolve()
+    return str(overview) if overview.is_file() else "workflow/report/workflow.rst"
 
 
 def log_path(rule_name, *parts):
@@ -86,9 +94,9 @@ def check_raw_study():
     produces the raw study."""
     if config["simulate"]["enabled"] or not workflow.is_main_process:
         return  # a cluster job re-reads the Snakefile: the main process checked already
-    problems = check_study(config, PARTICIPANTS)
+    problems = raw_check.check_study(config, PARTICIPANTS)
     if problems:
-        raise ValueError(report(problems))
+        raise ValueError(raw_check.report(problems))
 
 
 def participant_yaml(wildcards):
