@@ -8,8 +8,10 @@ from pathlib import Path
 import pytest
 import yaml
 
+from vtukit.core.config import PROJECT_DIR, schema_default
+
 from .conftest import TINY
-from .workflow_runs import snakemake
+from .workflow_runs import jobs_in_log, snakemake
 
 pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("workflow")]
 
@@ -215,3 +217,147 @@ def test_html_report_builds_and_shows_the_summary(workdir):
     # the front page renders the overview table (cells exist only once the page has run)
     assert dom.count("<td") >= html.count("<td") + 2 * 7  # 2 rows (own, merged) x 7 cells
     assert "VTU acc. %" in dom and "<td>map</td>" in dom
+
+
+# ----------------------------------------------------------------------------- a lab's own study
+
+
+@pytest.fixture(scope="module")
+def lab_study(tiny_study, tmp_path_factory) -> Path:
+    """The simulated tiny take used as a lab's own raw study: config from `vtu init`, simulate
+    off, run end to end."""
+    from vtukit.cli import main
+
+    _, root = tiny_study
+    workdir = tmp_path_factory.mktemp("lab")
+    shutil.copytree(root / "raw", workdir / "raw")
+    assert main(["init", str(workdir / "raw"), "--out", str(workdir / "config.yaml")]) == 0
+    config = yaml.safe_load((workdir / "config.yaml").read_text())
+    for key, name in (("viseme_map", "visemes.yaml"), ("layout", "markers.yaml")):
+        shutil.copy(PROJECT_DIR / schema_default(key), workdir / name)  # the lab's own files
+        config[key] = str(workdir / name)
+    (workdir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    snakemake(workdir, "--cores", "2")
+    return workdir
+
+
+def test_a_lab_study_configured_by_vtu_init_runs_end_to_end(lab_study, tiny_study):
+    from vtukit.vtu.bank import read_bank
+
+    config = yaml.safe_load((lab_study / "config.yaml").read_text())
+    assert config["simulate"] == {"enabled": False} and config["takes"] == ["w_map_1"]
+    assert config["cameras"] == ["front", "left", "right"] and config["fps"] == 30
+    bank = read_bank(lab_study / "results/T01/bank.xml")  # validates against bank.xsd
+    assert bank.units and bank.excluded == []
+    assert read_bank(lab_study / "results/bank/merged.xml").units.keys() == bank.units.keys()
+    summary = yaml.safe_load((lab_study / "results/T01/qc/w_map_1/summary.yaml").read_text())
+    assert summary["status"] == "ok" and summary["problems"] == []
+    _, root = tiny_study
+    truth = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
+    for camera, cam in truth.items():
+        calib = yaml.safe_load((lab_study / f"results/T01/calibration/{camera}.yaml").read_text())
+        assert abs(calib["K"][0][0] - cam["K"][0][0]) / cam["K"][0][0] < 0.01
+    result = snakemake(lab_study, "--cores", "1", "-n")
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_raw_study_problems_stop_the_run_before_any_job(lab_study, tmp_path):
+    """The workflow's start runs `vtu check`: every problem listed, nothing run."""
+    shutil.copytree(lab_study / "raw", tmp_path / "raw")
+    config = yaml.safe_load((lab_study / "config.yaml").read_text())
+    config["data_dir"] = str(tmp_path / "raw")
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    take = tmp_path / "raw/T01/takes/w_map_1"
+    (take / "left/000038.png").unlink()
+    (take / "right/000003.png").rename(take / "right/3.png")
+    result = snakemake(tmp_path, "--cores", "1", "-n", check=False)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0 and "2 problem(s) in the raw study" in output
+    assert f"{take}: cameras have different frame counts (front 39, left 38, right 39)" in output
+    assert f"{take}/right: mixed-width frame numbers ('000000' and '3')" in output
+    assert not (tmp_path / "results").exists()
+
+
+def planned_rules(workdir: Path, change=None, edit: Path | None = None) -> dict[str, int]:
+    """Rules (and job counts) a dry run plans after `change(config)` or an edit of the file
+    `edit` (a comment appended: Snakemake compares checksums, a touch alone reruns nothing);
+    the study is restored afterwards."""
+    import collections
+
+    path = workdir / "config.yaml"
+    saved = {f: f.read_text() for f in (path, edit) if f is not None}
+    config = yaml.safe_load(saved[path])
+    if change is not None:
+        change(config)
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
+    if edit is not None:
+        edit.write_text(saved[edit] + "# edited\n")
+    try:
+        result = snakemake(workdir, "--cores", "1", "-n")
+    finally:
+        for f, text in saved.items():
+            f.write_text(text)
+    return dict(collections.Counter(job.rule for job in jobs_in_log(result.stdout + result.stderr)))
+
+
+# one participant: its leave-one-out bank holds no speaker bank, so only a resource reruns it
+BANKS = {"speaker_bank": 1, "merged_bank": 1, "all": 1}
+AFTER_TRACK = {"qc_take": 1, "reconstruct": 1, "segment": 1, **BANKS}
+
+
+def test_a_changed_setting_or_resource_reruns_exactly_the_jobs_it_affects(lab_study):
+    """Before: the track rule had no params and resource files were no inputs."""
+
+    def hsv(config):
+        config["hsv"] = {"low": [90, 80, 40], "high": [150, 255, 255]}
+
+    def tolerance(config):
+        config["quality"] = {**config["quality"], "alignment_tolerance_s": 0.3}
+
+    assert planned_rules(lab_study, hsv) == {"track": 3, **AFTER_TRACK}
+    layout, visemes = lab_study / "markers.yaml", lab_study / "visemes.yaml"
+    assert planned_rules(lab_study, edit=layout) == {"track": 3, **AFTER_TRACK}
+    assert planned_rules(lab_study, edit=visemes) == {"segment": 1, **BANKS, "loso_bank": 1}
+    assert planned_rules(lab_study, tolerance) == {"segment": 1, **BANKS}
+    assert planned_rules(lab_study, lambda c: c.update(fps=25)) == {
+        "reconstruct": 1, "segment": 1, **BANKS,
+    }  # fmt: skip
+    result = snakemake(lab_study, "--cores", "1", "-n")
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_a_bad_take_fails_the_run_or_with_skip_is_left_out_and_listed(tiny_study, tmp_path):
+    """Before: a marker hidden in the neutral frame slid the identities for the whole take and
+    the run exited 0 with a bank built from them."""
+    from vtukit.cli import main
+    from vtukit.vtu.bank import read_bank
+
+    from .test_track import cover_markers
+
+    _, root = tiny_study
+    shutil.copytree(root / "raw", tmp_path / "raw")
+    take = tmp_path / "raw/T01/takes/w_map_1"
+    cover_markers(root, take, "front", [1, 2, 3])
+    assert main(["init", str(tmp_path / "raw"), "--out", str(tmp_path / "config.yaml")]) == 0
+    failed = snakemake(tmp_path, "--cores", "2", check=False)
+    log = (tmp_path / "results/logs/track/T01/w_map_1/front.log").read_text()
+    assert failed.returncode != 0 and not (tmp_path / "results/T01/bank.xml").exists()
+    assert f"take {take}, camera front: bad take" in log and "frame 0 (000000): 14 blobs" in log
+    config = yaml.safe_load((tmp_path / "config.yaml").read_text())
+    config["quality"] = {"on_bad_take": "skip"}
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    snakemake(tmp_path, "--cores", "2")
+    summary = yaml.safe_load((tmp_path / "results/T01/qc/w_map_1/summary.yaml").read_text())
+    assert summary["status"] == "bad" and summary["problems"][0].startswith("camera front: frame 0")
+    excluded = yaml.safe_load((tmp_path / "results/T01/vtu/excluded.yaml").read_text())
+    assert [item["take"] for item in excluded] == ["w_map_1"]
+    bank = read_bank(tmp_path / "results/T01/bank.xml")
+    assert not bank.units and [e["take"] for e in bank.excluded] == ["w_map_1"]
+    assert read_bank(tmp_path / "results/bank/merged.xml").excluded == bank.excluded
+
+
+def test_participants_and_takes_auto_plan_the_same_study(lab_study):
+    def auto(config):
+        config.update(participants="auto", takes="auto")
+
+    assert planned_rules(lab_study, auto) == {}  # nothing to be done: the same study

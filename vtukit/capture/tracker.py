@@ -183,6 +183,7 @@ class Seed:
     n_blobs: int
     notes: list[str] = field(default_factory=list)
     groups: list[tuple[int, list[int]]] = field(default_factory=list)  # merged at neutral
+    hidden: list[int] = field(default_factory=list)  # behind another marker's blob at neutral
 
 
 def sort_rule(template: Template, uv: np.ndarray) -> np.ndarray | None:
@@ -436,7 +437,7 @@ def _seed_merged(template: Template, uv: np.ndarray, areas, extent) -> Seed:
         notes.append(f"markers {[ids[m] for m in hidden]} lie on a blob too small to hold them")
     if not groups:
         return _seed_one_to_one(template, uv, notes)
-    return Seed(assignment, aligned, "template_merged", rms, None, len(uv), notes, groups)
+    return Seed(assignment, aligned, "template_merged", rms, None, len(uv), notes, groups, hidden)
 
 
 def _seed_one_to_one(template: Template, uv: np.ndarray, notes: list[str] | None = None) -> Seed:
@@ -469,6 +470,40 @@ def _seed_one_to_one(template: Template, uv: np.ndarray, notes: list[str] | None
     return Seed(assignment, aligned, method, rms, agrees, len(uv), notes)
 
 
+def seed_problems(info: Seed, template: Template) -> list[str]:
+    """Why a neutral frame does not match the layout: markers without a blob that neither a
+    merged group nor a hidden-behind-a-blob placement explains, or blobs no marker explains.
+    Either means the fit may have shifted identities (a hidden marker slides a whole column)."""
+    grouped = {m for _, members in info.groups for m in members}
+    explained = grouped | set(info.hidden)
+    absent = [m for m in np.flatnonzero(info.assignment < 0) if m not in explained]
+    used = {int(j) for j in info.assignment[info.assignment >= 0]} | {j for j, _ in info.groups}
+    stray = info.n_blobs - len(used)
+    problems = []
+    if info.n_blobs == 0:
+        return ["no blob at all: the HSV range finds no marker (`vtu hsv` suggests one)"]
+    if absent:
+        problems.append(
+            f"{info.n_blobs} blobs where the layout expects {template.k} markers: "
+            f"{len(absent)} marker(s) have no blob that merging or one marker hiding another "
+            "explains (a marker covered, out of frame or outside the HSV range?)"
+        )
+    if stray > 0:
+        problems.append(
+            f"{info.n_blobs} blobs where the layout expects {template.k} markers: {stray} "
+            "blob(s) no marker explains (a stray blue object or reflection?)"
+        )
+    if info.method == "sort_rule" and info.sort_rule_agrees is False:
+        # the count matches, the arrangement does not (e.g. a marker hidden and a stray blob)
+        problems.append(
+            f"the blobs do not match the layout's arrangement (template fit RMS "
+            f"{info.rms_px:.1f} px, over half the marker spacing) and the sorting rule "
+            "disagrees with the fit: a marker hidden and a stray blob, or a layout that does "
+            "not fit this face (config layout)?"
+        )
+    return problems
+
+
 # ----------------------------------------------------------------------------- tracking
 
 
@@ -486,6 +521,7 @@ class Tracker:
         # offsets from the group blob's centroid, per member set (sorted tuple) ever merged
         self.offsets: dict[tuple[int, ...], np.ndarray] = {}
         self.seed_info: Seed | None = None
+        self.seed_frame: int | None = None
 
     @property
     def seeded(self) -> bool:
@@ -504,7 +540,7 @@ class Tracker:
 
     def _seed(self, frame, uv, areas, extent) -> FrameResult:
         info = seed(self.template, uv, areas, extent)
-        self.seed_info = info
+        self.seed_info, self.seed_frame = info, int(frame)
         for note in info.notes:
             log.warning("%s frame %d: %s", self.template.camera, frame, note)
         assignment = info.assignment.copy()

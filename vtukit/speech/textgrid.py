@@ -25,6 +25,8 @@ from decimal import Decimal
 from pathlib import Path
 from typing import NamedTuple
 
+from vtukit.core.fsutil import current_umask
+
 TOLERANCE = 1e-9  # seconds; intervals this close meet (no gap, no overlap)
 _END = r"(?![^\s\"\[])"  # a value ends at white space, a quote or a bracket
 _WORDS = r"[A-Za-z]++[?:]?+(?:[^\S\n]++[A-Za-z]++[?:]?+)*"  # "xmin", "intervals: size", "tiers?"
@@ -120,6 +122,7 @@ def write_textgrid(
     except TextGridError as exc:
         raise TextGridError(f"{path}: {exc}") from None
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.fchmod(fd, 0o666 & ~current_umask())  # mkstemp's 0600 would ignore the umask
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
             handle.write(text)

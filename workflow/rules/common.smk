@@ -6,9 +6,10 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 
 from vtukit.core import paths
 from vtukit.core.paths import path
-from vtukit.core.config import ID_PATTERN, camera_folders
+from vtukit.core.config import ID_PATTERN, camera_folders, resolve
 from vtukit.speech.study import participant_takes, take_spec
-from vtukit.capture.track import missing_inputs
+from vtukit.intake import check as raw_check  # not `report`: Snakemake's report()
+from vtukit.capture.track import track_settings
 from vtukit.motion3d.reconstruct import motion_targets
 from vtukit.vtu.bank import bank_targets
 from vtukit.evaluate.evaluate import evaluation_targets
@@ -27,6 +28,12 @@ wildcard_constraints:
 
 
 ENV = "../envs/vtu.yaml"
+
+
+def resource(key_path):
+    """A config resource file (layout, viseme map, capture script) as an input: editing it
+    reruns the jobs that read it."""
+    return str(resolve(key_path))
 
 
 def overview_page():
@@ -72,23 +79,24 @@ def calibration_input(wildcards):
 
 def track_outputs():
     """Every tracks CSV and every take's QC summary (for rule all)."""
+    check_raw_study()
     outputs = []
     for p in PARTICIPANTS:
-        check_track_inputs(p)
         for t in TAKES[p]:
             outputs += expand(paths.TRACKS, participant=p, take=t, camera=CAMERAS)
             outputs.append(paths.QC_SUMMARY.format(participant=p, take=t))
     return outputs
 
 
-def check_track_inputs(participant):
-    """A real study (simulate off) must bring every take and camera folder: fail at DAG
-    construction naming the paths. With the simulator on, the DAG produces them."""
-    if config["simulate"]["enabled"]:
-        return
-    missing = missing_inputs(DATA, participant, TAKES[participant], CAMERAS)
-    if missing:
-        raise ValueError("missing raw input:\n  " + "\n  ".join(missing))
+def check_raw_study():
+    """A real study (simulate off) is checked whole before any job runs (`vtu check`): fail at
+    DAG construction listing every problem with its path. With the simulator on, the DAG
+    produces the raw study."""
+    if config["simulate"]["enabled"] or not workflow.is_main_process:
+        return  # a cluster job re-reads the Snakefile: the main process checked already
+    problems = raw_check.check_study(config, PARTICIPANTS)
+    if problems:
+        raise ValueError(raw_check.report(problems))
 
 
 def participant_yaml(wildcards):
