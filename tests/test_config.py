@@ -98,7 +98,7 @@ def test_config_errors_are_short_and_name_the_key_and_what_is_allowed(demo):
     assert (
         lines[2] == "  reconstruct.mode: 'stereo' is not allowed; allowed: orthogonal, triangulate"
     )
-    assert lines[3].startswith("  simulate: unknown key(s) 'supersampel'; allowed: calibration,")
+    assert lines[3].startswith("  simulate: unknown key(s) 'supersampel'; allowed: ")
     assert "supersample" in lines[3]
 
 

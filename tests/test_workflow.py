@@ -161,6 +161,7 @@ def test_cameras_named_otherwise_give_the_same_motion(workdir, tmp_path):
             source / "calibration/extrinsics" / role, target_is_directory=True
         )
     shutil.copy(source / "participant.yaml", raw / "participant.yaml")
+    shutil.copy(take / "alignment.TextGrid", raw / "takes/w_map_1/alignment.TextGrid")
     config = yaml.safe_load(TINY.read_text())
     config.update({"cameras": names, "data_dir": str(tmp_path / "raw"), "takes": ["w_map_1"]})
     config["simulate"]["enabled"] = False

@@ -26,7 +26,7 @@ from vtukit.capture.frames import (
     video_info,
 )
 from vtukit.capture.stereo import paired_views, stereo_pairs
-from vtukit.core.config import ConfigError, load_participant, section_settings
+from vtukit.core.config import ConfigError, camera_folders, load_participant, section_settings
 from vtukit.speech.align import AudioError, find_audio
 from vtukit.speech.study import participant_takes
 from vtukit.speech.textgrid import TextGridError
@@ -85,7 +85,7 @@ def calibration_sizes(config: dict, root: Path) -> tuple[dict[str, Size], list[P
     sizes: dict[str, Size] = {}
     problems: list[Problem] = []
     min_views = section_settings(config, "calibration")["min_views"]
-    for camera in config["cameras"]:
+    for camera in camera_folders(config).values():
         folder = root / "calibration" / camera
         if not folder.is_dir():
             problems.append(Problem(folder, "calibration folder does not exist"))
@@ -110,7 +110,9 @@ def extrinsic_problems(config: dict, root: Path) -> list[Problem]:
     """Triangulate mode: calibration/extrinsics/<camera>/ with views shared by each pair."""
     folder = root / "calibration" / "extrinsics"
     problems = []
-    for a, b in stereo_pairs(list(config["cameras"])):
+    folders = camera_folders(config)
+    for role_a, role_b in stereo_pairs(list(folders)):
+        a, b = folders[role_a], folders[role_b]
         missing = [folder / c for c in (a, b) if not (folder / c).is_dir()]
         if missing:
             problems += [
@@ -158,7 +160,7 @@ def check_take(
         return [Problem(take_dir, "take folder does not exist")]
     problems: list[Problem] = []
     counts: dict[str, int] = {}
-    for camera in config["cameras"]:
+    for camera in camera_folders(config).values():
         try:
             source = camera_source(take_dir, camera)
         except FileNotFoundError as exc:
