@@ -398,13 +398,22 @@ def _correction(centres: tuple[int, ...], window: int, weight: float):
     free = np.flatnonzero(~fixed)
     if not free.size:
         return free, None
-    second = np.zeros((n_frames - 2, n_frames))
-    rows = np.arange(n_frames - 2)
-    second[rows, rows], second[rows, rows + 1], second[rows, rows + 2] = 1.0, -2.0, 1.0
-    at_joints = second[joints - 1]
-    a, j = second[:, free], at_joints[:, free]
+    a = _second_difference(n_frames, free)  # rows: frames 1..n-2; columns: the free frames
+    at_joints = _second_difference(n_frames, np.arange(n_frames))[joints - 1]
+    j = a[joints - 1]
     operator = -weight * np.linalg.solve(a.T @ a + weight * j.T @ j, j.T @ at_joints)
     return free, operator
+
+
+def _second_difference(n_frames: int, columns: np.ndarray) -> np.ndarray:
+    """The second-difference operator of an n-frame track (row r: x[r] - 2 x[r+1] + x[r+2]),
+    only its `columns`, built without the full matrix."""
+    out = np.zeros((n_frames - 2, len(columns)))
+    for shift, value in ((0, 1.0), (1, -2.0), (2, 1.0)):
+        rows = columns - shift
+        ok = (rows >= 0) & (rows < n_frames - 2)
+        out[rows[ok], np.flatnonzero(ok)] = value
+    return out
 
 
 def _largest(values: np.ndarray) -> np.ndarray:
@@ -424,21 +433,26 @@ def _measure(raw, track, sides: _JointSides, segments, window: int, fps: float) 
     velocity_before = _largest(v_before) * fps
     velocity_after = _largest(track[c + 1] - 2 * track[c] + track[c - 1]) * fps
     peaks = [_largest(x[2:] - 2 * x[1:-1] + x[:-2]) * fps * fps for x in (raw, track)]
-    span = max(window, 1)
-    joints = []
-    for k, frame in enumerate(c.tolist()):
-        lo, hi = max(frame - span, 1) - 1, min(frame + span, len(track) - 2)  # rows of peaks
-        joints.append(
-            Joint(
-                frame=frame,
-                viseme=segments[k + 1].a,
-                position_before=float(position_before[k]),
-                position_after=float(position_after[k]),
-                velocity_before=float(velocity_before[k]),
-                velocity_after=float(velocity_after[k]),
-                acceleration_before=float(peaks[0][lo:hi].max()),
-                acceleration_after=float(peaks[1][lo:hi].max()),
-                window=window,
-            )
+    accel_before, accel_after = (_window_peaks(x, c, max(window, 1)) for x in peaks)
+    return [
+        Joint(
+            frame=frame,
+            viseme=segments[k + 1].a,
+            position_before=float(position_before[k]),
+            position_after=float(position_after[k]),
+            velocity_before=float(velocity_before[k]),
+            velocity_after=float(velocity_after[k]),
+            acceleration_before=float(accel_before[k]),
+            acceleration_after=float(accel_after[k]),
+            window=window,
         )
-    return joints
+        for k, frame in enumerate(c.tolist())
+    ]
+
+
+def _window_peaks(peaks: np.ndarray, frames: np.ndarray, span: int) -> np.ndarray:
+    """Per joint frame f the largest of `peaks` (row r = frame r + 1) over frames f - span ..
+    f + span - 1 that exist: a sliding window over the peaks padded with -inf."""
+    padded = np.concatenate([np.full(span + 1, -np.inf), peaks, np.full(span, -np.inf)])
+    windows = np.lib.stride_tricks.sliding_window_view(padded, 2 * span + 1)
+    return windows[frames].max(axis=1)
