@@ -28,6 +28,7 @@ demo: $(STAMP)
 report: $(STAMP)
 	$(BIN)/snakemake --cores 1 --configfile config/config.yaml --report results/report.html
 	@echo "report: $(CURDIR)/results/report.html (summary table: results/reports/summary.md)"
+	@$(BIN)/vtu summary
 
 dryrun: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile config/config.yaml -n

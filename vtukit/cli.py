@@ -293,6 +293,13 @@ def _add_track_cli(sub: argparse._SubParsersAction) -> None:
     qc.set_defaults(func=_qc)
 
 
+def _summary(args: argparse.Namespace) -> int:
+    from vtukit.core.run_summary import summary
+
+    print(summary(args.root))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="vtu", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -306,6 +313,10 @@ def build_parser() -> argparse.ArgumentParser:
     plan = sub.add_parser("plan", help="list every participant's takes with text and phones")
     plan.add_argument("--config", type=Path, default=Path("config/config.yaml"))
     plan.set_defaults(func=_plan)
+
+    summ = sub.add_parser("summary", help="what a run produced and each stage's time")
+    summ.add_argument("root", type=Path, nargs="?", default=Path("."), help="the run's folder")
+    summ.set_defaults(func=_summary)
 
     _add_study_cli(sub)
 

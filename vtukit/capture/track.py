@@ -293,7 +293,13 @@ def track_camera(
         writer.add(frame_index[0], blobs.mask)
         return blobs
 
+    total = len(frames_mod.take_frames(source)) if source.is_dir() else 0
+    progress_every = max(total // 4, 1) if total else 100  # a video: every 100 frames
+
     def on_frame(result: FrameResult, bgr: np.ndarray | None) -> None:
+        if (result.frame + 1) % progress_every == 0:
+            done = f"{result.frame + 1} of {total}" if total else f"{result.frame + 1}"
+            log.info("%s %s: %s frames tracked", take_dir, camera, done)
         if bgr is None:
             chain.lost()
         if bgr is None or qc.every <= 0 or result.frame % qc.every:
