@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
-from vtukit.capture.track import missing_inputs, track_stream
+from vtukit.capture.track import track_stream
 from vtukit.capture.tracker import (
     GapFiller,
     Tracker,
@@ -183,16 +183,6 @@ def test_unreadable_frame_is_reported_or_fails_by_config():
     assert summary.unreadable[0]["frame"] == 1 and "truncated" in summary.unreadable[0]["error"]
     with pytest.raises(TrackError, match="truncated"):
         track_stream(frames, blobs, tpl, TrackParams(on_bad_frame="fail"), rows.append)
-
-
-def test_missing_inputs_name_the_paths(tmp_path):
-    (tmp_path / "P1" / "takes" / "t1" / "front").mkdir(parents=True)
-    (tmp_path / "P1" / "takes" / "t1" / "left.mp4").write_bytes(b"")
-    missing = missing_inputs(tmp_path, "P1", ["t1", "t2"], ["front", "left", "right"])
-    assert missing == [
-        f"{tmp_path}/P1/takes/t1/right (camera folder, or right.mp4|avi|mkv)",
-        f"{tmp_path}/P1/takes/t2 (take folder)",
-    ]
 
 
 # ----------------------------------------------------------------------------- accuracy

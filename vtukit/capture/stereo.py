@@ -28,6 +28,7 @@ import cv2
 import numpy as np
 
 from vtukit.capture.calibrate import (
+    DEFAULTS,
     Board,
     CharucoBoard,
     board_description,
@@ -40,12 +41,10 @@ from vtukit.capture.calibrate import (
     read_gray,
 )
 from vtukit.capture.frames import FrameError, list_frames
-from vtukit.core.config import section_defaults
 from vtukit.core.fsutil import write_yaml
 from vtukit.core.yamlio import read_yaml
 
 STEREO_CRITERIA = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-9)
-DEFAULTS = section_defaults("calibration")  # schemas/config.schema.yaml
 
 
 class StereoError(ValueError):

@@ -281,7 +281,8 @@ def track_camera(
     params = TrackParams.from_config(config).scaled(pixel_factor(config, width))
     qc = QcParams.from_config(config)
     source = frames_mod.camera_source(Path(take_dir), camera)
-    if source.is_dir() and not frames_mod.take_frames(source):
+    listed = frames_mod.take_frames(source) if source.is_dir() else None
+    if listed == []:
         raise TrackError(f"{source}: no frames ({', '.join(frames_mod.IMAGE_SUFFIXES)})")
     masks_dir, qc_dir = Path(masks_dir), Path(qc_dir)
     masks_dir.mkdir(parents=True, exist_ok=True)
@@ -293,7 +294,7 @@ def track_camera(
         writer.add(frame_index[0], blobs.mask)
         return blobs
 
-    total = len(frames_mod.take_frames(source)) if source.is_dir() else 0
+    total = len(listed or [])
     progress_every = max(total // 4, 1) if total else 100  # a video: every 100 frames
 
     def on_frame(result: FrameResult, bgr: np.ndarray | None) -> None:
@@ -374,23 +375,3 @@ def check_frame_size(frame: Frame, size: tuple[int, int], source: Path, calibrat
         "of a camera must have its calibration views' size (re-export the frames, or "
         "calibrate from views of this size)"
     )
-
-
-def missing_inputs(
-    data_dir: str | Path, participant: str, takes: Iterable[str], cameras: Iterable[str]
-) -> list[str]:
-    """Paths a real study lacks: each take folder, and each camera's frame folder or video."""
-    from vtukit.capture.frames import VIDEO_SUFFIXES
-
-    missing = []
-    cameras = list(cameras)
-    for take in takes:
-        take_dir = Path(data_dir) / participant / "takes" / take
-        if not take_dir.is_dir():
-            missing.append(f"{take_dir} (take folder)")
-            continue
-        for camera in cameras:
-            videos = [take_dir / f"{camera}{s}" for s in VIDEO_SUFFIXES]
-            if not (take_dir / camera).is_dir() and not any(v.is_file() for v in videos):
-                missing.append(f"{take_dir / camera} (camera folder, or {camera}.mp4|avi|mkv)")
-    return missing

@@ -28,7 +28,13 @@ from vtukit.core.layout import MarkerLayout
 from vtukit.core.motionxml import Motion, read_motion, safe_parse
 from vtukit.evaluate.metrics import Scores, compare, stretch
 from vtukit.speech.study import direct_take_id, participant_takes
-from vtukit.synth.synthesize import LOSO_PREFIX, WITH_MERGED, synth_words, word_slug
+from vtukit.synth.synthesize import (
+    LOSO_PREFIX,
+    WITH_MERGED,
+    synth_track,
+    synth_words,
+    word_slug,
+)
 
 ROLES = ("own", "merged", "loso")
 NOISE_BANK, NOISE_METHOD = "recording", "direct"
@@ -82,7 +88,7 @@ def roles(config: dict) -> tuple[str, ...]:
 
 
 def synth_path(bank: str, method: str, word: str) -> str:
-    return f"{paths.SYNTH_DIR.format(bank=bank)}/{method}/{word_slug(word)}.xml"
+    return synth_track(paths.SYNTH_DIR.format(bank=bank), method, word)
 
 
 def evaluation_inputs(config: dict) -> dict[str, list[str]]:

@@ -26,6 +26,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from vtukit.vtu.bank import accumulated_cost
+
 
 @dataclass(frozen=True)
 class Scores:
@@ -88,13 +90,8 @@ def frame_distance_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def dtw_path(cost: np.ndarray) -> list[tuple[int, int]]:
     """The optimal warping path through a cost matrix (steps 1-0, 0-1, 1-1), start to end."""
-    rows, cols = cost.shape
-    acc = np.full((rows + 1, cols + 1), np.inf)
-    acc[0, 0] = 0.0
-    for i in range(1, rows + 1):
-        for j in range(1, cols + 1):
-            acc[i, j] = cost[i - 1, j - 1] + min(acc[i - 1, j], acc[i, j - 1], acc[i - 1, j - 1])
-    path, i, j = [], rows, cols
+    acc = accumulated_cost(cost)
+    path, (i, j) = [], cost.shape
     while i > 0 and j > 0:
         path.append((i - 1, j - 1))
         steps = {

@@ -107,7 +107,12 @@ def synth_targets(config: dict) -> list[str]:
 
 def synth_outputs(config: dict, folder: str) -> list[str]:
     words, methods = synth_words(config), config["synth"]["methods"]
-    return [f"{folder}/{m}/{word_slug(w)}.xml" for m in methods for w in words]
+    return [synth_track(folder, m, w) for m in methods for w in words]
+
+
+def synth_track(folder: str, method: str, word: str) -> str:
+    """Where rule synth writes a word's track: <folder>/<method>/<word>.xml."""
+    return f"{folder}/{method}/{word_slug(word)}.xml"
 
 
 # ---------------------------------------------------------------- synthesis

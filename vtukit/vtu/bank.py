@@ -166,13 +166,20 @@ def frame_distances(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def dtw_distance(a: np.ndarray, b: np.ndarray) -> float:
     """DTW cost of aligning two tracks (steps 1-0, 0-1, 1-1), divided by La + Lb so that
     long and short units compare fairly."""
-    cost = frame_distances(a, b)
-    acc = np.full((len(a) + 1, len(b) + 1), np.inf)
-    acc[0, 0] = 0.0
-    for i in range(1, len(a) + 1):
-        for j in range(1, len(b) + 1):
-            acc[i, j] = cost[i - 1, j - 1] + min(acc[i - 1, j], acc[i, j - 1], acc[i - 1, j - 1])
+    acc = accumulated_cost(frame_distances(a, b))
     return float(acc[-1, -1] / (len(a) + len(b)))
+
+
+def accumulated_cost(cost: np.ndarray) -> np.ndarray:
+    """DTW's (rows + 1, cols + 1) accumulated cost (steps 1-0, 0-1, 1-1; row and column 0 are
+    the start: 0 at [0, 0], inf elsewhere)."""
+    rows, cols = cost.shape
+    acc = np.full((rows + 1, cols + 1), np.inf)
+    acc[0, 0] = 0.0
+    for i in range(1, rows + 1):
+        for j in range(1, cols + 1):
+            acc[i, j] = cost[i - 1, j - 1] + min(acc[i - 1, j], acc[i, j - 1], acc[i - 1, j - 1])
+    return acc
 
 
 def medoid(tracks: Sequence[np.ndarray], seen: Sequence[float]) -> tuple[int, list[float]]:
