@@ -291,3 +291,55 @@ def test_a_take_with_every_realistic_option_keeps_its_truth_exact(tmp_path):
     seen = [r for r in rows if r["frame"] == "0" and r["visible"] == "1"]
     hues = [int(hsv[round(float(r["v"])), round(float(r["u"])), 0]) for r in seen]
     assert len(hues) == ses.layout.n and abs(np.median(hues) - ses.marker_hue) <= 3
+
+
+def test_a_mapped_study_simulates_into_its_folders_and_tracks(tiny_study, tmp_path):
+    """config `cameras: {front: cam0, left: cam1, right: cam2}`: the raw layout uses the mapped
+    folders (calibration views, extrinsics, takes), the images are the role-named study's, and
+    the folder cam1 tracks as the left camera; the truth keeps the roles' names."""
+    from vtukit.capture.track import track_camera
+    from vtukit.sim.simulate import simulate_calibration
+
+    config, root = tiny_study
+    folders = {"front": "cam0", "left": "cam1", "right": "cam2"}
+    mapped = {**tiny_config(calibration={"good_views": 3, "cut_off_views": 0,
+                                         "blurred_views": 0, "extrinsic_views": 1}),
+              "cameras": folders}  # fmt: skip
+    raw, truth = tmp_path / "raw/T01", tmp_path / "truth/T01"
+    simulate_calibration(mapped, "T01", raw / "calibration", truth)
+    assert sorted(p.name for p in (raw / "calibration").iterdir()) == [
+        "cam0", "cam1", "cam2", "extrinsics"
+    ]  # fmt: skip
+    extrinsics = sorted(p.name for p in (raw / "calibration/extrinsics").iterdir())
+    assert extrinsics == ["cam0", "cam1", "cam2"]
+    assert sorted(_cameras(tmp_path)) == ["front", "left", "right"]
+    take = raw / "takes/w_map_1"
+    simulate_take(mapped, "T01", take_spec(mapped, "w_map_1"), take, truth / "takes/w_map_1")
+    assert sorted(p.name for p in take.iterdir()) == ["alignment.TextGrid", "cam0", "cam1", "cam2"]
+    role_take = root / "raw/T01/takes/w_map_1"
+    for role, folder in folders.items():
+        names = sorted(p.name for p in (take / folder).iterdir())
+        assert names == sorted(p.name for p in (role_take / role).iterdir())
+        assert filecmp.cmpfiles(take / folder, role_take / role, names, shallow=False)[0] == names
+    assert (truth / "takes/w_map_1/pixels_left.csv").is_file()
+
+    calibration = tmp_path / "left.yaml"
+    cam = _cameras(root)["left"]
+    calibration.write_text(
+        yaml.safe_dump({"K": cam["K"], "dist": cam["dist"], "image_size": cam["size"]})
+    )
+    out = {}
+    for label, study, where, folder in (
+        ("mapped", mapped, take, "cam1"),
+        ("role", config, role_take, "left"),
+    ):
+        out[label] = tmp_path / f"{label}.csv"
+        track_camera(
+            study, "T01", where, folder, calibration, out[label],
+            tmp_path / label / "masks", tmp_path / label / "qc",
+        )  # fmt: skip
+    assert out["mapped"].read_bytes() == out["role"].read_bytes()
+    rows = _rows(out["mapped"])
+    assert {r["marker"] for r in rows} == {str(m) for m in (1, 2, 3, 4, 5, 6, 7, 8, 9, 17)}
+    alone = [r for r in rows if r["marker"] in ("1", "2", "3", "17")]  # never merged at -90 deg
+    assert all(r["status"] == "seen" for r in alone)

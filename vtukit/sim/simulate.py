@@ -8,7 +8,9 @@ Raw output (what the pipeline reads), per participant p:
     <data_dir>/p/calibration/<camera>/<view>.<ext>
     <data_dir>/p/calibration/extrinsics/<camera>/<view>.<ext>
     <data_dir>/p/takes/<take>/<camera>/<frame>.<ext>, alignment.TextGrid
-Ground truth (never inside data_dir), per participant p:
+<camera> is the camera's folder (config `cameras`: its role, or the folder a {role: folder}
+mapping gives it). Ground truth (never inside data_dir), per participant p, names cameras by
+their role (front, left, right):
     <truth_dir>/p/cameras.yaml                  true K, dist, pose of every camera
     <truth_dir>/p/speaker.yaml                  the speaker's neutral marker positions (mm)
     <truth_dir>/p/calibration.yaml              every view: kind (good/cut_off/blurred), board pose
@@ -35,7 +37,7 @@ import numpy as np
 
 from vtukit.capture.calibrate import CharucoBoard, board_description, charuco_board
 from vtukit.capture.frames import write_frame
-from vtukit.core.config import resolve
+from vtukit.core.config import camera_folders, resolve
 from vtukit.core.csvio import write_csv
 from vtukit.core.fsutil import atomic_dir, write_yaml
 from vtukit.core.layout import MarkerLayout, load_layout
@@ -77,7 +79,8 @@ class Session:
     """One participant's recording session: the rig as it stood and the speaker in it."""
 
     layout: MarkerLayout
-    cameras: dict[str, Camera]
+    cameras: dict[str, Camera]  # by role
+    folders: dict[str, str]  # role -> the camera's folder in the raw layout
     speaker: Speaker
     marker_hue: float | None = None  # OpenCV H of the markers; None = the layout's colour
     appearance: dict | None = None  # FaceScene appearance; None = render.DEFAULT_APPEARANCE
@@ -88,7 +91,8 @@ def session(config: dict, participant: str) -> Session:
     seed = sim["seed"]
     layout = load_layout(resolve(config["layout"]))
     rig = build_rig(sim["rig"], rng_for(seed, participant, "rig"))
-    cameras = {name: rig[name] for name in config["cameras"]}
+    folders = camera_folders(config)
+    cameras = {role: rig[role] for role in folders}
     speaker = make_speaker(layout, rng_for(seed, participant, "speaker"))
     shape = LipShape(**sim["speaker"])
     speaker = reshape_lips(speaker, layout, shape, rng_for(seed, participant, "lip shape"))
@@ -96,7 +100,7 @@ def session(config: dict, participant: str) -> Session:
     appearance = session_appearance(
         layout.colour_bgr, hue, sim["lighting"]["unevenness"], rng_for(seed, participant, "light")
     )
-    return Session(layout, cameras, speaker, hue, appearance)
+    return Session(layout, cameras, folders, speaker, hue, appearance)
 
 
 def _light_ramp(sim: dict, participant: str, camera: Camera) -> np.ndarray | None:
@@ -134,7 +138,7 @@ def simulate_calibration(config: dict, participant: str, raw_dir: Path, truth_di
                 blur = rng.uniform(2.5, 4.0) if kind == "blurred" else 0.0
                 image = draw(camera, (rvec, tvec), rng, blur, sim["noise_sigma"] / 255.0)
                 view = f"view{k:02d}"
-                _write(out / name / view, image, sim)
+                _write(out / ses.folders[name] / view, image, sim)
                 views[name].append(_view_truth(view, kind, rvec, tvec))
         views["extrinsics"] = _simulate_extrinsics(
             config, participant, ses, out, (cols, rows, square), draw
@@ -183,7 +187,7 @@ def _simulate_extrinsics(config, participant, ses, out, geometry, draw) -> list[
             view = f"{a}_{b}_{k:02d}"
             for name in (a, b):
                 image = draw(ses.cameras[name], (rvec, tvec), rng, 0.0, sim["noise_sigma"] / 255.0)
-                _write(out / "extrinsics" / name / view, image, sim)
+                _write(out / "extrinsics" / ses.folders[name] / view, image, sim)
             records.append(_view_truth(view, kind, rvec, tvec))
     return records
 
@@ -307,7 +311,7 @@ def simulate_take(
                     supersample=sim["supersample"],
                     gain=gain,
                 )
-                _write(raw / name / f"{frame:06d}", rendered.image, sim)
+                _write(raw / ses.folders[name] / f"{frame:06d}", rendered.image, sim)
                 rows.extend(_pixel_rows(frame, ses.layout, rendered))
             header = ("frame", "marker", "u", "v", "u_proj", "v_proj", "visible", "area")
             write_csv(truth / f"pixels_{name}.csv", header, rows)
