@@ -218,6 +218,29 @@ def similarity(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray, np.
     return scale, rot, mu_d - scale * rot @ mu_s
 
 
+# An affine fit needs more correspondences than its 6 unknowns to be checked by them at all.
+AFFINE_MIN_POINTS = 5
+# Largest ratio of the affine fit's two scales: lips whose height / width ratio departs from the
+# layout's by a third, seen by a tilted camera, stay well inside; a fit beyond it has folded
+# the template onto wrong blobs and the similarity is kept.
+AFFINE_MAX_ANISOTROPY = 2.0
+
+
+def fit_transform(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
+    """The template's alignment onto the blobs: an affine map (a speaker's lips are taller or
+    wider than the layout's, a camera tilted or off its nominal axis shears the view), or the
+    similarity when there are too few points for an affine fit or it would mirror the template
+    or stretch it beyond AFFINE_MAX_ANISOTROPY."""
+    if len(src) >= AFFINE_MIN_POINTS:
+        design = np.column_stack([src, np.ones(len(src))])
+        solution, *_ = np.linalg.lstsq(design, dst, rcond=None)
+        matrix = solution[:2].T
+        scales = np.linalg.svd(matrix, compute_uv=False)
+        if np.linalg.det(matrix) > 0 and scales[0] <= AFFINE_MAX_ANISOTROPY * scales[1]:
+            return 1.0, matrix, solution[2]
+    return similarity(src, dst)
+
+
 def _apply(points: np.ndarray, transform: tuple[float, np.ndarray, np.ndarray]) -> np.ndarray:
     scale, rot, shift = transform
     return scale * points @ rot.T + shift
@@ -300,7 +323,7 @@ def fit_template(
         new = assign(aligned, uv, gate=np.inf)
         matched = new >= 0
         if matched.sum() >= 3:
-            transform = similarity(template.points[matched], uv[new[matched]])
+            transform = fit_transform(template.points[matched], uv[new[matched]])
         if np.array_equal(new, assignment):
             break
         assignment = new
@@ -383,7 +406,7 @@ def fit_merged(
         used = sorted(set(new[new >= 0].tolist()))
         if len(used) >= 3:
             means = np.array([template.points[new == j].mean(0) for j in used])
-            transform = similarity(means, uv[used])
+            transform = fit_transform(means, uv[used])
         if np.array_equal(new, member):
             break
         member = new
@@ -463,7 +486,7 @@ def _seed_one_to_one(template: Template, uv: np.ndarray, notes: list[str] | None
         assignment, method = by_rule, "sort_rule"
         matched = assignment >= 0
         aligned = _apply(
-            template.points, similarity(template.points[matched], uv[assignment[matched]])
+            template.points, fit_transform(template.points[matched], uv[assignment[matched]])
         )
     elif agrees is False:
         notes.append("the sorting rule disagrees with the template fit; kept the template fit")
