@@ -20,6 +20,7 @@ from vtukit.capture.tracker import (
     blob_extent,
     camera_template,
     seed,
+    seed_problems,
     sort_rule,
 )
 from vtukit.capture.tracks import FILLED, MISSING, SEEN, csv_rows
@@ -705,3 +706,54 @@ def test_an_empty_camera_folder_is_named(tiny_study, tmp_path):
     (take / "front/.DS_Store").write_bytes(b"Bud1")
     with pytest.raises(TrackError, match=f"{take / 'front'}: no frames"):
         track_copy(config, take, calibrations, "front", tmp_path / "out")
+
+
+# ----------------------------------------------------------------------------- off-axis views
+
+
+def realistic_neutral(camera: str, participant: str):
+    """The realistic preset's neutral frame of one camera (82-84 deg off the front axis, tilted
+    and rolled; lips taller and wider than the layout's, asymmetric, a big cupid's bow), at
+    640x480 to stay fast: its blobs and the simulator's visible-region centroids (raw px)."""
+    from vtukit.capture.blobs import BlobParams, process_frame
+    from vtukit.capture.threshold import hsv_range
+    from vtukit.core.config import load_config
+    from vtukit.sim.render import FaceScene
+    from vtukit.sim.simulate import session
+
+    config = load_config(PROJECT_DIR / "config" / "presets" / "realistic.yaml")
+    rig = config["simulate"]["rig"]
+    factor = 640 / rig["resolution"][0]
+    rig["resolution"] = [640, 480]
+    for spec in rig["cameras"].values():
+        spec["focal_px"] *= factor
+    ses = session(config, participant)
+    scene = FaceScene(ses.layout, ses.speaker.neutral_mm, ses.appearance)
+    cam = ses.cameras[camera]
+    rendered = scene.render(cam, ses.speaker.neutral_mm, np.random.default_rng(0), supersample=1)
+    image = np.clip(rendered.image * 255 + 0.5, 0, 255).astype(np.uint8)
+    found = process_frame(image, hsv_range(config, participant), None, BlobParams())
+    return found, rendered.centroid_uv
+
+
+@pytest.mark.parametrize("participant", ["P01", "P02"])
+@pytest.mark.parametrize("camera", ["left", "right"])
+def test_an_off_axis_tilted_side_view_seeds_every_marker_on_its_own_blob(camera, participant):
+    """Each marker the seed places on a blob (alone or in a merged group) is on the blob nearest
+    its true centroid, the markers it places on none are hidden behind a neighbour's blob, and
+    the neutral frame is clean (no problem)."""
+    found, truth = realistic_neutral(camera, participant)
+    tpl = camera_template(LAYOUT, camera)
+    info = seed(tpl, found.undistorted, found.areas, blob_extent(found))
+    assert seed_problems(info, tpl) == []
+    ids = np.array(tpl.ids)
+    own = truth[ids - 1]
+    nearest_blob = np.argmin(np.linalg.norm(own[:, None] - found.centroids[None], axis=-1), axis=1)
+    visible = np.isfinite(own[:, 0])
+    placed = info.assignment.copy()
+    for j, members in info.groups:
+        placed[members] = j
+    on_blob = visible & (placed >= 0)
+    assert (placed[on_blob] == nearest_blob[on_blob]).all(), (placed, nearest_blob)
+    assert set(np.flatnonzero(placed < 0)) == set(info.hidden)
+    assert len(info.hidden) <= 2

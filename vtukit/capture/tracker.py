@@ -184,6 +184,7 @@ class Seed:
     notes: list[str] = field(default_factory=list)
     groups: list[tuple[int, list[int]]] = field(default_factory=list)  # merged at neutral
     hidden: list[int] = field(default_factory=list)  # behind another marker's blob at neutral
+    fragments: list[int] = field(default_factory=list)  # small blobs the fit left out (indices)
 
 
 def sort_rule(template: Template, uv: np.ndarray) -> np.ndarray | None:
@@ -439,12 +440,64 @@ def _merged_groups(
     return assignment, groups, hidden
 
 
+# A neutral blob below this share of the median blob's area is a fragment: the sliver of a
+# marker glimpsed past the lips' edge (a side camera well short of 90 deg sees the other
+# half's centre markers peek out) or of one mostly hidden. The chin's dome, the smallest whole
+# marker in a view, stays above half the median.
+FRAGMENT_AREA = 1 / 3
+
+
 def seed(template: Template, uv: np.ndarray, areas=None, extent=None) -> Seed:
     """Identify the neutral frame's blobs. With fewer blobs than markers and the blobs' areas
-    and half box sizes given, merged groups are identified against the template."""
-    if areas is not None and extent is not None and 3 <= len(uv) < template.k:
-        return _seed_merged(template, uv, np.asarray(areas, float), np.asarray(extent, float))
+    and half box sizes given, merged groups are identified against the template. Fragments
+    (FRAGMENT_AREA) are left out of the fit, so a sliver never takes a marker whose blob it is
+    not; one is then given to a template marker left without a blob whose fitted place it
+    lies on, and the others are noted (Seed.fragments), not counted as stray blobs."""
+    if areas is None or extent is None:
+        return _seed_one_to_one(template, uv)
+    areas, extent = np.asarray(areas, float), np.asarray(extent, float)
+    fragments = areas < FRAGMENT_AREA * np.median(areas) if len(areas) else np.zeros(0, bool)
+    if not fragments.any() or (~fragments).sum() < 3:
+        return _seed_whole(template, uv, areas, extent)
+    whole = np.flatnonzero(~fragments)
+    info = _seed_whole(template, uv[whole], areas[whole], extent[whole])
+    info.assignment = np.where(info.assignment >= 0, whole[info.assignment], -1)
+    info.groups = [(int(whole[j]), members) for j, members in info.groups]
+    info.n_blobs = len(uv)
+    _place_fragments(info, template, uv, extent, np.flatnonzero(fragments))
+    return info
+
+
+def _seed_whole(template: Template, uv: np.ndarray, areas, extent) -> Seed:
+    if 3 <= len(uv) < template.k:
+        return _seed_merged(template, uv, areas, extent)
     return _seed_one_to_one(template, uv)
+
+
+def _place_fragments(info: Seed, template: Template, uv, extent, fragments) -> None:
+    """Each fragment goes to the template marker without a blob nearest it, if the marker's
+    fitted place lies on the fragment's box (within a quarter of the marker spacing)."""
+    grouped = {m for _, members in info.groups for m in members}
+    free = [m for m in np.flatnonzero(info.assignment < 0) if m not in grouped]
+    margin = 0.25 * _spacing(info.aligned[np.isfinite(info.aligned[:, 0])])
+    left_out = []
+    for j in fragments:
+        gap = np.array(
+            [_box_gap(uv[j : j + 1], extent[j : j + 1], info.aligned[m])[0] for m in free]
+        )
+        if len(free) and gap.min() <= margin:
+            marker = free.pop(int(np.argmin(gap)))
+            info.assignment[marker] = j
+            if marker in info.hidden:
+                info.hidden.remove(marker)
+        else:
+            left_out.append(int(j))
+    info.fragments = left_out
+    if left_out:
+        info.notes.append(
+            f"{len(left_out)} small blob(s) at neutral left out (a marker the layout does not "
+            "expect this camera to see, glimpsed at the lips' edge, or part of a hidden one)"
+        )
 
 
 def _seed_merged(template: Template, uv: np.ndarray, areas, extent) -> Seed:
@@ -501,7 +554,7 @@ def seed_problems(info: Seed, template: Template) -> list[str]:
     explained = grouped | set(info.hidden)
     absent = [m for m in np.flatnonzero(info.assignment < 0) if m not in explained]
     used = {int(j) for j in info.assignment[info.assignment >= 0]} | {j for j, _ in info.groups}
-    stray = info.n_blobs - len(used)
+    stray = info.n_blobs - len(used) - len(info.fragments)
     problems = []
     if info.n_blobs == 0:
         return ["no blob at all: the HSV range finds no marker (`vtu hsv` suggests one)"]
