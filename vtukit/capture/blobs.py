@@ -103,12 +103,11 @@ def detect_blobs(
 ) -> Blobs:
     """Blobs of a 0/255 mask, ordered by centroid row then column; `origin` (x, y) is added to
     the coordinates (a cropped mask). `undistorted` is left equal to `centroids`."""
-    # connectedComponents without stats, then stats from the foreground pixels only: in this
-    # OpenCV build that is several times faster than connectedComponentsWithStats.
     ltype = cv2.CV_16U if mask.size < 9 * 65535 else cv2.CV_32S
     count, labels = cv2.connectedComponents(mask, connectivity=8, ltype=ltype)
     if count <= 1:
         return Blobs.empty()
+    # stats from the foreground pixels only (connectedComponentsWithStats scans every pixel)
     xy, owner = _foreground(mask, labels)
     areas = np.bincount(owner, minlength=count).astype(np.float64)
     centres = _centroids(xy, owner, None, count)
@@ -118,12 +117,71 @@ def detect_blobs(
         values = gray_or_weights[wxy[:, 1], wxy[:, 0]].astype(np.float64)
         weighted = _centroids(wxy, wowner, values, count)
         centres = np.where(np.isfinite(weighted), weighted, centres)
-    keep = np.flatnonzero((areas >= min_area) & (areas <= max_area))
+    return _kept_blobs(centres, areas, _bboxes(xy, owner, count), (min_area, max_area),
+                       min_distance, origin)  # fmt: skip
+
+
+def detect_opened_blobs(
+    opened: np.ndarray,
+    raw: np.ndarray,
+    min_area: float,
+    max_area: float,
+    min_distance: float,
+    origin: tuple[int, int] = (0, 0),
+) -> Blobs:
+    """detect_blobs(opened, ..., gray_or_weights=raw) for `opened` the morphological open of
+    the 0/255 mask `raw`, with the same result bit for bit, faster: the open never adds a
+    pixel and a grown label equals the label on its own blob's pixels, so the weighted pixels
+    are the blob's own plus the few raw pixels the open removed around it, and equal weights
+    give the same quotient as the plain mean."""
+    ltype = cv2.CV_16U if opened.size < 9 * 65535 else cv2.CV_32S
+    count, labels = cv2.connectedComponents(opened, connectivity=8, ltype=ltype)
+    if count <= 1:
+        return Blobs.empty()
+    xy, owner = _foreground(opened, labels)
+    sums = _sums(xy, owner, count)
+    ring = _sums(*_ring(raw, opened, labels), count)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        centres = (sums[:, 1:] + ring[:, 1:]) / (sums[:, :1] + ring[:, :1])
+    return _kept_blobs(centres, sums[:, 0], _bboxes(xy, owner, count), (min_area, max_area),
+                       min_distance, origin)  # fmt: skip
+
+
+_NEIGHBOURS = np.array([(dx, dy) for dy in (-1, 0, 1) for dx in (-1, 0, 1)], np.int64)
+
+
+def _ring(raw: np.ndarray, opened: np.ndarray, labels: np.ndarray):
+    """x, y and grown label (_grow_labels: the largest label of the 3x3 neighbourhood) of the
+    raw mask's pixels the open removed that touch a blob, without growing the whole image."""
+    found = cv2.findNonZero(cv2.subtract(raw, opened))
+    if found is None:
+        return np.empty((0, 2), np.int64), np.empty(0, np.int64)
+    xy = found.reshape(-1, 2).astype(np.int64)
+    height, width = labels.shape[:2]
+    around = xy[:, None, :] + _NEIGHBOURS[None]
+    x = np.clip(around[..., 0], 0, width - 1)  # outside the image: the pixel's own neighbours
+    y = np.clip(around[..., 1], 0, height - 1)
+    owner = labels[y, x].max(axis=1).astype(np.int64)
+    inside = owner > 0
+    return xy[inside], owner[inside]
+
+
+def _sums(xy: np.ndarray, owner: np.ndarray, count: int) -> np.ndarray:
+    """(count, 3) pixels, sum of x, sum of y per label (exact: integers below 2**53)."""
+    return np.column_stack(
+        [np.bincount(owner, minlength=count), np.bincount(owner, xy[:, 0], minlength=count),
+         np.bincount(owner, xy[:, 1], minlength=count)]
+    ).astype(np.float64)  # fmt: skip
+
+
+def _kept_blobs(centres, areas, bboxes, area_range, min_distance, origin) -> Blobs:
+    """The blobs within the area range that the double-detection rule keeps, by position."""
+    keep = np.flatnonzero((areas >= area_range[0]) & (areas <= area_range[1]))
     keep = keep[keep > 0]
     keep = _drop_doubles(centres[keep], areas[keep], min_distance, keep)
     # label numbers depend on the crop (block-based labelling), so order the blobs by position
     keep = keep[np.lexsort((centres[keep, 0], centres[keep, 1]))]
-    bboxes = _bboxes(xy, owner, count)[keep]
+    bboxes = bboxes[keep]
     bboxes[:, :2] += np.array(origin, dtype=np.int64)
     points = centres[keep] + np.array(origin, dtype=np.float64)
     return Blobs(points, areas[keep], bboxes, points.copy())
@@ -149,14 +207,17 @@ def _grow_labels(labels: np.ndarray) -> np.ndarray:
 
 
 def _foreground(image: np.ndarray, labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(N, 2) x, y of the non-zero pixels of `image` that carry a label, and their labels."""
+    """(N, 2) x, y (int32) of the non-zero pixels of `image` that carry a label, and their
+    labels."""
     nonzero = image if image.dtype == np.uint8 else cv2.compare(image, 0.0, cv2.CMP_GT)
     found = cv2.findNonZero(nonzero)
     if found is None:
-        return np.empty((0, 2), np.int64), np.empty(0, np.int64)
-    xy = found.reshape(-1, 2).astype(np.int64)
-    owner = labels[xy[:, 1], xy[:, 0]].astype(np.int64)
+        return np.empty((0, 2), np.int32), np.empty(0, np.int64)
+    xy = found.reshape(-1, 2)
+    owner = labels[xy[:, 1], xy[:, 0]]
     inside = owner > 0
+    if inside.all():  # a mask and its own labels
+        return xy, owner
     return xy[inside], owner[inside]
 
 
@@ -171,9 +232,13 @@ def _centroids(xy: np.ndarray, owner: np.ndarray, weights: np.ndarray | None, co
 def _bboxes(xy: np.ndarray, owner: np.ndarray, count: int) -> np.ndarray:
     """(count, 4) x, y, width, height per label (zeros for labels without pixels)."""
     boxes = np.zeros((count, 4), np.int64)
-    order = np.argsort(owner, kind="stable")
-    labels, starts = np.unique(owner[order], return_index=True)
-    x, y = xy[order, 0], xy[order, 1]
+    # a stable sort of 16-bit keys is a radix sort
+    keys = owner.astype(np.uint16) if count <= 65536 else owner
+    order = np.argsort(keys, kind="stable")
+    pixels = np.bincount(owner, minlength=count)
+    labels = np.flatnonzero(pixels)
+    starts = (np.cumsum(pixels) - pixels)[labels]
+    x, y = xy[order, 0].astype(np.int64), xy[order, 1].astype(np.int64)
     x0, x1 = np.minimum.reduceat(x, starts), np.maximum.reduceat(x, starts)
     y0, y1 = np.minimum.reduceat(y, starts), np.maximum.reduceat(y, starts)
     boxes[labels] = np.column_stack([x0, y0, x1 - x0 + 1, y1 - y0 + 1])
@@ -213,9 +278,14 @@ def process_frame(
     if params.open_px > 0:
         opened = cv2.morphologyEx(raw, cv2.MORPH_OPEN, OPEN_KERNEL, iterations=params.open_px)
         weights = raw
-    blobs = detect_blobs(
-        opened, params.min_area, params.max_area, params.min_distance, weights, origin=(x0, y0)
-    )
+    if weights is None:
+        blobs = detect_blobs(
+            opened, params.min_area, params.max_area, params.min_distance, origin=(x0, y0)
+        )
+    else:
+        blobs = detect_opened_blobs(
+            opened, raw, params.min_area, params.max_area, params.min_distance, origin=(x0, y0)
+        )
     if undistorter is not None:
         blobs.undistorted = undistorter.points(blobs.centroids)
     mask = np.zeros((h, w), np.uint8)
