@@ -13,6 +13,7 @@ from vtukit.capture.blobs import (
     BlobParams,
     FrameChain,
     detect_blobs,
+    detect_opened_blobs,
     pixel_factor,
     process_frame,
 )
@@ -54,6 +55,24 @@ def test_weighted_centroid_counts_the_weights():
 def test_empty_mask_has_no_blobs():
     blobs = detect_blobs(np.zeros((10, 10), np.uint8), 1, 100, 2)
     assert len(blobs) == 0 and blobs.centroids.shape == (0, 2)
+
+
+@pytest.mark.parametrize("shape", [(120, 160), (800, 800)])
+def test_opened_blobs_equal_the_weighted_detection_bit_for_bit(shape):
+    """process_frame's detect_opened_blobs gives detect_blobs(opened, weights=raw) exactly:
+    noisy discs, touching pairs, speckle, blobs on the image border, 16- and 32-bit labels."""
+    rng = np.random.default_rng(5)
+    h, w = shape
+    for _ in range(20):
+        n = int(rng.integers(1, 25))
+        centres = [(int(x), int(y)) for x, y in rng.uniform((0, 0), (w, h), (n, 2))]
+        raw = _disc_mask(centres, rng.integers(2, 9, n).tolist(), shape=shape)
+        raw[rng.random(shape) < 0.02] = 255  # speckle and ragged edges
+        opened = cv2.morphologyEx(raw, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+        a = detect_blobs(opened, 6, 5000, 4, raw, origin=(7, 3))
+        b = detect_opened_blobs(opened, raw, 6, 5000, 4, origin=(7, 3))
+        for key in ("centroids", "areas", "bboxes", "undistorted"):
+            assert getattr(a, key).tobytes() == getattr(b, key).tobytes(), key
 
 
 def _truth(path: Path) -> dict[int, np.ndarray]:

@@ -1,13 +1,14 @@
 """Blobs (thesis 4.2.4): connected components of the threshold mask, filtered and centred.
 
-`detect_blobs` labels 8-connected components (cv2.connectedComponentsWithStats, the algorithm the
-thesis wrote by hand), drops those outside [min_area, max_area], applies the thesis's
+`detect_blobs` labels 8-connected components (cv2.connectedComponents, the algorithm the thesis
+wrote by hand), drops those outside [min_area, max_area], applies the thesis's
 double-detection rule (of two blobs closer than min_distance only the larger is kept) and gives
 sub-pixel centroids. With `gray_or_weights` the centroid is weighted by it over the component
 grown by one pixel, so edge pixels the morphological open removed still count. `process_frame`
 weights with the HSV mask before the open: measured on the demo study that is closer to the
 simulator's visible-region centroids than the opened mask's own centroid (front 0.11 vs 0.13 px,
 side views 0.17 vs 0.20 px RMSE) and closer than a soft saturation membership (0.15 / 0.21 px).
+`detect_opened_blobs` computes that case without growing the whole label image.
 
 `FrameChain` runs the whole per-frame chain over a take and keeps the region of interest: the
 box around the previous frame's blobs plus a margin; the full frame on the first frame, whenever

@@ -1,13 +1,17 @@
 """Marker identification and tracking (thesis 4.2.3, done with assignment instead of sorting).
 
 The first frame of a take is the neutral template. Seeding fits the layout's expected
-arrangement for the camera (config/markers.yaml, `cameras.<camera>.sees`) to the blobs: a
-similarity alignment, then a Hungarian assignment, iterated; the thesis's sorting rule (chin =
-lowest blob, then left to right, upper before lower in each column) verifies it and is the
-fallback when the fit is poor. With fewer blobs than markers (the side cameras: 4+6+8 and 5+7+9
-in the left view, 8+10+12 and 9+11+13 in the right, lie along the viewing direction and merge
-already at rest) the fit matches each blob's centroid with the mean of the template markers
-inside its box, and a blob big enough for them holds them as a merged group.
+arrangement for the camera (config/markers.yaml, `cameras.<camera>.sees`) to the blobs: an
+alignment (affine when enough blobs pin it down: a speaker's lips taller or wider than the
+layout's, a side camera tilted or short of 90 deg; else a similarity), then a Hungarian
+assignment, iterated; the thesis's sorting rule (chin = lowest blob, then left to right, upper
+before lower in each column) verifies it and is the fallback when the fit is poor. Fragments
+(neutral blobs under a third of the median area: the other half's centre markers glimpsed
+past the lips by a side camera short of 90 deg) are left out of the fit. With fewer blobs
+than markers (the side cameras: 4+6+8 and 5+7+9 in the left view, 8+10+12 and 9+11+13 in the
+right, lie along the viewing direction and merge already at rest) the fit matches each blob's
+centroid with the mean of the template markers inside its box, and a blob big enough for them
+holds them as a merged group.
 
 Later frames: each marker is predicted (previous position + damped velocity), blobs are
 assigned to markers by a Hungarian assignment on squared distance with a gate, then the
