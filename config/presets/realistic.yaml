@@ -41,3 +41,7 @@ calibration:
   board: 9x6
   square_mm: 10.0
   min_views: 8
+# Side cameras 82-84 deg off the front axis and tilted: the orthogonal method (thesis: the side
+# image's u is the depth) mixes x and y into z at this angle; calibrated stereo does not.
+reconstruct:
+  mode: triangulate
