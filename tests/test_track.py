@@ -338,6 +338,44 @@ def test_seed_identifies_merged_groups_against_the_template():
     np.testing.assert_allclose(info.aligned, uv, atol=0.5)
 
 
+def with_blob(b, point, area, half=2.0):
+    """b plus one blob at `point` (area, half box size)."""
+    box = np.array([[point[0] - half, point[1] - half, 2 * half, 2 * half]])
+    return SimpleNamespace(
+        undistorted=np.vstack([b.undistorted, point]),
+        areas=np.append(b.areas, area),
+        bboxes=np.vstack([b.bboxes, box]),
+    )
+
+
+def test_a_glimpsed_sliver_at_neutral_takes_no_marker_and_is_no_stray_blob():
+    """A small blob past the merged centre column (the other half's marker glimpsed by a side
+    camera short of 90 deg) is left out: the groups stay, the neutral frame is clean."""
+    tpl, uv, groups = side_neutral()
+    b = side_blobs(tpl, uv, groups)
+    beyond = uv[tpl.ids.index(8)] + np.array([12.0, 2.0])  # past the centre, image right
+    glimpsed = with_blob(b, beyond, 10.0)
+    info = seed(tpl, glimpsed.undistorted, glimpsed.areas, blob_extent(glimpsed))
+    assert sorted(sorted(tpl.ids[m] for m in g) for _, g in info.groups) == [[4, 6, 8], [5, 7, 9]]
+    assert info.fragments == [len(b.areas)] and seed_problems(info, tpl) == []
+    assert (info.assignment != len(b.areas)).all()
+
+
+def test_a_sliver_where_a_marker_should_be_is_that_marker():
+    """A marker mostly hidden at neutral shows as a small blob on its fitted place: it is that
+    marker's, not a stray blob, and the others are identified as without it."""
+    tpl, uv, _ = side_neutral()
+    one = tpl.ids.index(2)
+    points = np.delete(uv, one, axis=0)
+    b = blobs(points)
+    b = with_blob(b, uv[one] + 0.5, 12.0)
+    info = seed(tpl, b.undistorted, b.areas, blob_extent(b))
+    assert info.assignment[one] == len(points) and info.fragments == []
+    others = [m for m in range(tpl.k) if m != one]
+    np.testing.assert_array_equal(b.undistorted[info.assignment[others]], uv[others])
+    assert seed_problems(info, tpl) == []
+
+
 def test_a_small_blob_does_not_swallow_a_hidden_marker():
     tpl, uv, groups = side_neutral()
     b = side_blobs(tpl, uv, groups)
