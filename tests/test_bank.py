@@ -83,7 +83,7 @@ def test_speaker_bank_representative_is_the_dtw_medoid_at_median_length(tmp_path
     bank = build_speaker_bank(vtu_dir, config, "T01")
     unit = bank.units[0, 19]
     assert unit.method == "dtw-medoid" and unit.representative == "b_1"
-    expected, _ = resample(curve(16), np.full((16, N_MARKERS), "seen"), 12)  # median of 10/16/12
+    expected, _, _ = resample(curve(16), np.full((16, N_MARKERS), "seen"), 12)  # median of 10/16/12
     assert unit.frames.shape == (12, N_MARKERS, 3)
     assert np.allclose(unit.frames, expected)
     assert [i.take for i in unit.instances] == ["a", "b", "c"] and all(
@@ -150,6 +150,53 @@ def test_bank_xml_round_trips_and_validates(tmp_path, config):
     assert unit.status[4, 7] == "missing" and np.isnan(unit.frames[4, 7]).all()
     assert np.allclose(unit.frames, bank.units[0, 19].frames, atol=1e-6, equal_nan=True)
     assert unit.instances[0].source_start == 10 and unit.instances[0].source_end == 20
+
+
+def z_hidden_vtu(frames: np.ndarray, hidden: slice, marker: int) -> Motion:
+    """A VTU whose marker keeps x, y (front camera) while its z is unknown over `hidden`."""
+    motion = vtu(frames, "a", 0, 19)
+    motion.frames[hidden, marker, 2] = np.nan
+    motion.z_status = motion.status.copy()
+    motion.z_status[hidden, marker] = "missing"
+    return motion
+
+
+def test_a_marker_without_z_keeps_its_x_y_in_the_bank(tmp_path, config):
+    frames = curve(12)
+    write_motion(tmp_path / "vtu/0-19/a_1.xml", z_hidden_vtu(frames.copy(), slice(3, 6), 7))
+    bank = build_speaker_bank(tmp_path / "vtu", config, "T01")
+    write_bank(tmp_path / "bank.xml", bank)
+    unit = read_bank(tmp_path / "bank.xml").units[0, 19]
+    assert set(unit.status[:, 7]) == {"seen"}  # x, y survive wherever the front camera saw them
+    assert np.allclose(unit.frames[:, 7, :2], frames[:, 7, :2], atol=1e-6)
+    assert list(unit.z_status[:, 7]) == ["seen"] * 3 + ["missing"] * 3 + ["seen"] * 6
+    assert np.isnan(unit.frames[3:6, 7, 2]).all() and np.isfinite(unit.frames[6:, 7, 2]).all()
+    assert (unit.z_status[:, :7] == "seen").all()
+
+
+def test_resampling_gives_z_its_own_status():
+    frames = curve(5)
+    frames[2, 0, 2] = np.nan
+    status = np.full((5, N_MARKERS), "seen", dtype="<U7")
+    z_status = status.copy()
+    z_status[1, 0], z_status[2, 0] = "filled", "missing"
+    out, xy, z = resample(frames, status, 9, z_status)  # frames at 0, 0.5, 1, ... 4
+    assert (xy[:, 0] == "seen").all() and np.isfinite(out[:, 0, :2]).all()
+    assert (
+        list(z[:, 0])
+        == ["seen", "filled", "filled", "missing", "missing", "missing"] + ["seen"] * 3
+    )
+    assert np.isnan(out[3:6, 0, 2]).all()
+    _, xy_only, z_same = resample(curve(5), status, 9)  # no z_status: z shares x/y's status
+    assert np.array_equal(xy_only, z_same)
+
+
+def test_a_bank_without_z_status_reads_with_z_sharing_the_status(tmp_path, config):
+    vtu_dir = write_vtus(tmp_path / "vtu", {(0, 19): [("a", curve(9))]})
+    write_bank(tmp_path / "bank.xml", build_speaker_bank(vtu_dir, config, "T01"))
+    assert ' z_status="' not in (tmp_path / "bank.xml").read_text()  # as in files before it
+    unit = read_bank(tmp_path / "bank.xml").units[0, 19]
+    assert np.array_equal(unit.z_statuses(), unit.status)
 
 
 def test_a_bank_that_fails_its_schema_is_not_left_behind(tmp_path, config):

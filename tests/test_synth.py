@@ -222,6 +222,19 @@ def test_joints_on_the_demo_bank_are_continuous(vmap):
         assert all(s["source"] == UNIT for s in synth.provenance["segments"])
 
 
+def test_a_unit_marker_without_z_keeps_its_recorded_x_y(vmap):
+    source = bank(MAP)
+    recorded = source.units[19, 1].frames.copy()
+    source.units[19, 1].frames[4:9, 5, 2] = np.nan  # z unknown mid-unit, x and y seen
+    source.units[19, 1].z_status = source.units[19, 1].status.copy()
+    source.units[19, 1].z_status[4:9, 5] = "missing"
+    prepared = chain_of(source).primary.units[19, 1]
+    assert np.array_equal(prepared.frames[:, 5, :2], recorded[:, 5, :2])
+    z = prepared.frames[:, 5, 2]
+    assert np.allclose(z[4:9], np.interp(np.arange(4, 9), [3, 9], z[[3, 9]]))
+    assert list(prepared.status[3:10, 5]) == ["seen"] + ["filled"] * 5 + ["seen"]
+
+
 def test_missing_units_fall_back_and_say_so(tmp_path, vmap):
     speaker = bank([(0, 19), (1, 19), (19, 0)], {(19, 1): LOST_TO_QC})
     merged = bank(MAP + [(0, 5), (1, 0)], participant="", kind="merged", seed=1)

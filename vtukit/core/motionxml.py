@@ -8,6 +8,7 @@ into place, so a file that fails its schema never exists on disk.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
@@ -204,19 +205,23 @@ def frame_element(
     """One <frame> of <marker> rows (shared with bank units). `extra` maps name -> (n,) values.
     `z_status` (n,), where it differs from `status`, is written as the marker's z_status."""
     frame = etree.SubElement(parent, "frame", {"id": str(frame_id), "source": str(source)})
-    z_status = status if z_status is None else z_status
+    # plain Python values: formatting numpy scalars one by one dominates writing a track
+    status = [str(s) for s in status.tolist()]
+    z_status = status if z_status is None else [str(s) for s in z_status.tolist()]
+    xyz = xyz.tolist()
+    columns = [(name, extra[name].tolist()) for name in EXTRA_ATTRS if name in extra]
     for j, marker_id in enumerate(ids):
         attrs = {"id": str(marker_id)}
         if status[j] != "missing":
-            attrs.update(x=fmt(xyz[j, 0]), y=fmt(xyz[j, 1]))
+            attrs["x"], attrs["y"] = f"{xyz[j][0]:.6f}", f"{xyz[j][1]:.6f}"
         if z_status[j] != "missing":
-            attrs["z"] = fmt(xyz[j, 2])
-        attrs["status"] = str(status[j])
+            attrs["z"] = f"{xyz[j][2]:.6f}"
+        attrs["status"] = status[j]
         if z_status[j] != status[j]:
-            attrs["z_status"] = str(z_status[j])
-        for name in EXTRA_ATTRS:
-            if name in extra and np.isfinite(extra[name][j]):
-                attrs[name] = fmt(extra[name][j])
+            attrs["z_status"] = z_status[j]
+        for name, values in columns:
+            if math.isfinite(values[j]):
+                attrs[name] = f"{values[j]:.6f}"
         etree.SubElement(frame, "marker", attrs)
     return frame
 

@@ -9,7 +9,8 @@ coverage reason.
 
 Units are prepared once per bank: a marker missing in some frames of a unit is interpolated
 in time (status "filled"); a marker missing in the whole unit takes the line between the static
-poses of a and b (filled) or stays missing when no unit of the bank has that marker.
+poses of a and b (filled) or stays missing when no unit of the bank has that marker. x/y and z
+are filled each on its own (a unit may carry a marker's x, y with its z missing).
 
 Timing: unit a->b spans viseme a's centre to b's centre. Without a TextGrid each unit keeps its
 bank duration divided by `rate`; the centres are accumulated in seconds and rounded to output
@@ -88,15 +89,19 @@ def _prepare_unit(unit: Unit, poses: dict[int, np.ndarray]) -> PreparedUnit:
     line = interpolate(poses[a], poses[b], len(frames), "linear")
     index = np.arange(len(frames))
     for j in range(frames.shape[1]):
-        present = np.isfinite(frames[:, j]).all(axis=1)
-        if present.all():
+        complete = np.isfinite(frames[:, j]).all(axis=1)
+        if complete.all():
             continue
-        if present.any():
-            for axis in range(3):
-                frames[:, j, axis] = np.interp(index, index[present], frames[present, j, axis])
-        else:
-            frames[:, j] = line[:, j]
-        gap = ~present & np.isfinite(frames[:, j]).all(axis=1)
+        for axes in ([0, 1], [2]):  # x, y (front camera) and z (side cameras) on their own
+            present = np.isfinite(frames[:, j, axes]).all(axis=1)
+            if present.all():
+                continue
+            if present.any():
+                for axis in axes:
+                    frames[:, j, axis] = np.interp(index, index[present], frames[present, j, axis])
+            else:
+                frames[:, j, axes] = line[:, j, axes]
+        gap = ~complete & np.isfinite(frames[:, j]).all(axis=1)
         status[gap, j] = "filled"
     return PreparedUnit(unit, frames, status)
 

@@ -8,7 +8,8 @@ distance to the others. A medoid is a real recorded movement (no averaging blur 
 gestures) and is robust to one odd instance; ties go to the instance with fewer missing
 markers, then to the first by file name. The representative is then time-normalised (linear
 resampling) to the median length of the used instances. `bank.representative: mean` instead
-resamples every used instance to that length and averages them.
+resamples every used instance to that length and averages them. x/y and z keep their own
+status (`z_status`, as in the motion files): a marker whose z is unknown keeps its x, y.
 
 Coverage: every transition of the map between two different visemes (neutral included) that
 has no unit gets a reason, checked in this order: "lost to QC" (recorded, but every instance
@@ -84,6 +85,10 @@ class Unit:
     instances: list[Instance]
     spread: np.ndarray | None = None  # (L, n, 3) std across speakers (merged banks)
     representative: str = ""  # "<take>_<k>" of the medoid; "" for averages
+    z_status: np.ndarray | None = None  # (L, n) of z on its own; None: z shares `status`
+
+    def z_statuses(self) -> np.ndarray:
+        return self.status if self.z_status is None else self.z_status
 
 
 @dataclass
@@ -194,12 +199,16 @@ def medoid(tracks: Sequence[np.ndarray], seen: Sequence[float]) -> tuple[int, li
     return best, [float(c) for c in costs]
 
 
-def resample(frames: np.ndarray, status: np.ndarray, length: int) -> tuple[np.ndarray, np.ndarray]:
-    """Linear time-normalisation to `length` frames. A value between a missing and a present
-    frame is missing; one between two seen frames is seen, otherwise filled."""
+def resample(
+    frames: np.ndarray, status: np.ndarray, length: int, z_status: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Linear time-normalisation to `length` frames, x/y and z each with its own status
+    (`z_status` None: z shares `status`). A value between a missing and a present frame is
+    missing; one between two seen frames is seen, otherwise filled. Without x/y, z is missing."""
+    z_status = status if z_status is None else z_status
     n_frames = len(frames)
     if n_frames == 1:
-        return np.repeat(frames, length, axis=0), np.repeat(status, length, axis=0)
+        return tuple(np.repeat(a, length, axis=0) for a in (frames, status, z_status))
     t = np.linspace(0.0, n_frames - 1, length)
     lo = np.minimum(np.floor(t).astype(int), n_frames - 2)
     hi = lo + 1
@@ -208,33 +217,50 @@ def resample(frames: np.ndarray, status: np.ndarray, length: int) -> tuple[np.nd
     with np.errstate(invalid="ignore"):
         out = frames[lo] * (1 - w)[:, None, None] + frames[hi] * w[:, None, None]
     out[at_lo], out[at_hi] = frames[lo[at_lo]], frames[hi[at_hi]]
-    seen_lo = (status[lo] == "seen") | at_hi[:, None]
-    seen_hi = (status[hi] == "seen") | at_lo[:, None]
-    out_status = np.where(seen_lo & seen_hi, "seen", "filled").astype("<U7")
-    missing = ~np.isfinite(out).all(axis=2)
-    out[missing] = np.nan
-    out_status[missing] = "missing"
-    return out, out_status
+
+    def between(values: np.ndarray) -> np.ndarray:
+        seen_lo = (values[lo] == "seen") | at_hi[:, None]
+        seen_hi = (values[hi] == "seen") | at_lo[:, None]
+        return np.where(seen_lo & seen_hi, "seen", "filled").astype("<U7")
+
+    return (out, *_mark_missing(out, between(status), between(z_status)))
+
+
+def _mark_missing(
+    frames: np.ndarray, status: np.ndarray, z_status: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Set (in place) the statuses and coordinates of what has no value: x/y per marker (and
+    then its z), z on its own."""
+    xy_missing = ~np.isfinite(frames[..., :2]).all(axis=2)
+    z_missing = xy_missing | ~np.isfinite(frames[..., 2])
+    frames[xy_missing] = np.nan
+    frames[..., 2][z_missing] = np.nan
+    status[xy_missing] = "missing"
+    z_status[z_missing] = "missing"
+    return status, z_status
 
 
 def average(
-    tracks: Sequence[tuple[np.ndarray, np.ndarray]],
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """NaN-aware mean and std (ddof 0) of equal-length tracks, and the status of the mean:
-    missing where no track has the marker, seen where every track saw it, else filled."""
-    stack = np.stack([f for f, _ in tracks])  # (S, L, n, 3)
-    statuses = np.stack([s for _, s in tracks])  # (S, L, n)
+    tracks: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """NaN-aware mean and std (ddof 0) of equal-length (frames, status, z_status) tracks, and
+    the statuses of the mean, x/y and z each: missing where no track has the value, seen where
+    every track saw it, else filled."""
+    stack = np.stack([f for f, _, _ in tracks])  # (S, L, n, 3)
     present = np.isfinite(stack)
     count = present.sum(axis=0)
     safe = np.where(present, stack, 0.0)
     with np.errstate(invalid="ignore", divide="ignore"):
         mean = safe.sum(axis=0) / count
         var = np.where(present, (safe - mean) ** 2, 0.0).sum(axis=0) / count
-    missing = (count == 0).any(axis=2)
-    mean[missing], var[missing] = np.nan, np.nan
-    status = np.where((statuses == "seen").all(axis=0), "seen", "filled").astype("<U7")
-    status[missing] = "missing"
-    return mean, np.sqrt(var), status
+
+    def all_seen(k: int) -> np.ndarray:
+        seen = np.stack([t[k] == "seen" for t in tracks]).all(axis=0)
+        return np.where(seen, "seen", "filled").astype("<U7")
+
+    status, z_status = _mark_missing(mean, all_seen(1), all_seen(2))
+    var[~np.isfinite(mean)] = np.nan
+    return mean, np.sqrt(var), status, z_status
 
 
 def target_length(lengths: Iterable[int], setting: str | int) -> int:
@@ -272,15 +298,16 @@ def speaker_unit(
     length = target_length((len(m.source) for _, m in used), settings["length"])
     ids = used[0][1].ids
     if settings["representative"] == "mean":
-        mean, _, status = average([resample(m.frames, m.status, length) for _, m in used])
-        return Unit(transition, "mean", ids, mean, status, instances)
+        resampled = [resample(m.frames, m.status, length, m.z_status) for _, m in used]
+        mean, _, status, z_status = average(resampled)
+        return Unit(transition, "mean", ids, mean, status, instances, z_status=z_status)
     best, costs = medoid([m.frames for _, m in used], [i.seen_fraction for i, _ in used])
     for (inst, _), cost in zip(used, costs, strict=True):
         inst.cost = cost
     chosen_inst, chosen = used[best]
-    frames, status = resample(chosen.frames, chosen.status, length)
+    frames, status, z_status = resample(chosen.frames, chosen.status, length, chosen.z_status)
     name = f"{chosen_inst.take}_{chosen_inst.k}"
-    return Unit(transition, "dtw-medoid", ids, frames, status, instances, representative=name)
+    return Unit(transition, "dtw-medoid", ids, frames, status, instances, None, name, z_status)
 
 
 def read_vtus(vtu_dir: str | Path) -> dict[Transition, list[tuple[Path, Motion]]]:
@@ -384,13 +411,16 @@ def merge_banks(
 
 def _merged_unit(transition: Transition, pairs: list[tuple[Bank, Unit]], settings: dict) -> Unit:
     length = target_length((len(u.frames) for _, u in pairs), settings["length"])
-    mean, std, status = average([resample(u.frames, u.status, length) for _, u in pairs])
+    resampled = [resample(u.frames, u.status, length, u.z_status) for _, u in pairs]
+    mean, std, status, z_status = average(resampled)
     instances = [_speaker_instance(bank, unit) for bank, unit in pairs]
     ids = pairs[0][1].ids
     if any(unit.ids != ids for _, unit in pairs):
         speakers = [bank.attrs["participant"] for bank, _ in pairs]
         raise BankError(f"transition {transition}: speakers {speakers} have different markers")
-    return Unit(transition, "mean-of-speakers", ids, mean, status, instances, spread=std)
+    return Unit(
+        transition, "mean-of-speakers", ids, mean, status, instances, std, z_status=z_status
+    )
 
 
 def _speaker_instance(bank: Bank, unit: Unit) -> Instance:
@@ -452,11 +482,14 @@ def _unit_element(root: etree._Element, unit: Unit) -> None:
     )
     for inst in unit.instances:
         etree.SubElement(element, "instance", _instance_attrs(inst))
+    z_status = unit.z_statuses()
     for f in range(len(unit.frames)):
         extra = {}
         if unit.spread is not None:
             extra = {name: unit.spread[f, :, axis] for axis, name in enumerate(("sx", "sy", "sz"))}
-        frame = frame_element(element, f, f, unit.ids, unit.frames[f], unit.status[f], extra)
+        frame = frame_element(
+            element, f, f, unit.ids, unit.frames[f], unit.status[f], extra, z_status[f]
+        )
         del frame.attrib["source"]  # a bank frame is time-normalised: no take frame behind it
 
 
@@ -533,4 +566,5 @@ def _read_unit(element: etree._Element, name: str) -> Unit:
         instances=instances,
         spread=spread,
         representative=element.get("representative", ""),
+        z_status=parsed.z_status,
     )
