@@ -1,12 +1,13 @@
 """Synthesis speed: words per second per method from a loaded bank, and `vtu synth` cold start.
 
-Printed: for each method, words per CPU second of `synthesize` (front end, timing, track,
-provenance; the bank already read and prepared) and of synthesize + the XML document (built and
-validated, not written), each against the issue's target of 1000 words/s; then the wall and CPU
-time of `python -m vtukit.cli synth WORD --bank BANK --out F` in a fresh interpreter (median of
---repeats), against the 1.5 s target. "vtu, no cache" clears the cache of joint solves (one per
-timing layout) before every word, as for text never synthesized before. The bank is
-results/bank/merged.xml when the demo has run, else the committed test bank (map, wash).
+Printed: for each method, the median over interleaved rounds of words per CPU second of
+`synthesize` (front end, timing, track, provenance; the bank already read and prepared) and of
+synthesize + the XML document (built and validated, not written), each against the issue's
+target of 1000 words/s; then the wall and CPU time of `python -m vtukit.cli synth WORD --bank
+BANK --out F` in a fresh interpreter (median of --repeats), against the 1.5 s target. "vtu, no
+cache" clears the cache of joint solves (one per timing layout) before every word, as for text
+never synthesized before. The bank is results/bank/merged.xml when the demo has run, else the
+committed test bank (map, wash).
 """
 
 from __future__ import annotations
@@ -45,6 +46,16 @@ def words_per_second(run, words: list[str], seconds: float) -> float:
     return count / (time.process_time() - start)
 
 
+def interleaved_rates(runs: dict, words: list[str], seconds: float, rounds: int) -> dict:
+    """Median words/s of each run over `rounds` rounds that take turns, so that a burst of load
+    from elsewhere on the machine hits every run alike instead of one."""
+    rates: dict = {name: [] for name in runs}
+    for _ in range(rounds):
+        for name, run in runs.items():
+            rates[name].append(words_per_second(run, words, seconds / rounds))
+    return {name: statistics.median(values) for name, values in rates.items()}
+
+
 def cold_start(bank: Path, word: str, repeats: int) -> tuple[float, float]:
     """Median wall and CPU (user + system) seconds of one `vtu synth` process."""
     walls, cpus = [], []
@@ -65,6 +76,7 @@ def main() -> None:
     parser.add_argument("--bank", type=Path, default=DEMO_BANK if DEMO_BANK.exists() else TEST_BANK)
     parser.add_argument("--words", nargs="+")
     parser.add_argument("--seconds", type=float, default=1.0, help="per method and measure")
+    parser.add_argument("--rounds", type=int, default=5, help="interleaved rounds (median)")
     parser.add_argument("--repeats", type=int, default=5, help="cold starts")
     args = parser.parse_args()
     words = args.words or (DEMO_WORDS if args.bank == DEMO_BANK else ["map", "wash"])
@@ -72,6 +84,7 @@ def main() -> None:
     vmap = map_for_bank(chain.primary.map_name, None, str(args.bank))
     print(f"bank {args.bank}, words {' '.join(words)}")
     print(f"  {'method':14s} {'words/s':>9s} {'/ 1000':>7s} {'+ XML':>9s} {'/ 1000':>7s}")
+    runs = {}
     for method in (*METHODS, "vtu, no cache"):
         name = method.split(",")[0]
 
@@ -84,9 +97,11 @@ def main() -> None:
             document = etree.ElementTree(synthesis_element(run(word)))
             validate(document, "vtu")
 
-        bare = words_per_second(run, words, args.seconds)
-        xml = words_per_second(run_xml, words, args.seconds)
-        target = TARGET_WORDS_PER_S
+        runs[method], runs[method, "xml"] = run, run_xml
+    rates = interleaved_rates(runs, words, args.seconds * len(runs), args.rounds)
+    target = TARGET_WORDS_PER_S
+    for method in (*METHODS, "vtu, no cache"):
+        bare, xml = rates[method], rates[method, "xml"]
         print(f"  {method:14s} {bare:9.0f} {bare / target:7.2f} {xml:9.0f} {xml / target:7.2f}")
     wall, cpu = cold_start(args.bank, words[0], args.repeats)
     print(f"vtu synth {words[0]!r} cold start, median of {args.repeats}:")

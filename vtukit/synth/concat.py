@@ -431,13 +431,14 @@ def _measure(raw, track, sides: _JointSides, segments, window: int, fps: float) 
     """Jumps at every joint: the raw units (their own joint poses and one-sided velocities)
     against the blended track; acceleration: largest second difference within the window."""
     c = np.array([s.start for s in segments[1:]])
-    position_before = _largest(sides.end - sides.start)
     moved_end, moved_start = sides.end + sides.end_offset, sides.start + sides.start_offset
-    position_after = _largest(moved_end - moved_start)
     v_before = (sides.after_start - sides.start) - (sides.end - sides.before_end)
-    velocity_before = _largest(v_before) * fps
-    velocity_after = _largest(track[c + 1] - 2 * track[c] + track[c - 1]) * fps
-    peaks = [_largest(x[2:] - 2 * x[1:-1] + x[:-2]) * fps * fps for x in (raw, track)]
+    v_after = track[c + 1] - 2 * track[c] + track[c - 1]
+    jumps = np.stack([sides.end - sides.start, moved_end - moved_start, v_before, v_after])
+    position_before, position_after, velocity_before, velocity_after = _largest(jumps)
+    velocity_before, velocity_after = velocity_before * fps, velocity_after * fps
+    both = np.stack([raw, track])
+    peaks = _largest(both[:, 2:] - 2 * both[:, 1:-1] + both[:, :-2]) * fps * fps
     accel_before, accel_after = (_window_peaks(x, c, max(window, 1)) for x in peaks)
     return [
         Joint(

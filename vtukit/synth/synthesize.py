@@ -46,6 +46,7 @@ from vtukit.vtu.bank import MERGED_BANK, loso_bank_path, read_bank, speaker_bank
 FORMATS = ("xml", "csv", "json")
 LOSO_PREFIX = "loso_"
 WITH_MERGED = "+merged"  # a speaker bank asked first, the merged bank for what it lacks
+_DEFAULTS = section_defaults("synth")  # read only: synth_settings() hands out copies
 
 
 @dataclass
@@ -128,7 +129,7 @@ def synthesize(
     velocity_weight: float | None = None,
 ) -> Synthesis:
     """`method` from `chain`; options left None take the synth.* defaults of the schema."""
-    defaults = synth_settings()
+    defaults = _DEFAULTS
     rate = defaults["rate"] if rate is None else rate
     blend_ms = defaults["blend_ms"] if blend_ms is None else blend_ms
     if velocity_weight is None:
