@@ -1,8 +1,13 @@
-"""Forced alignment (vtukit.speech.align) on espeak-ng speech: boundary error and speed.
+"""Forced alignment (vtukit.speech.align) and phone recognition without text
+(vtukit.speech.recognize) on espeak-ng speech: boundary error, recognition accuracy, speed.
 
 Boundary error: each word is spoken alone by espeak-ng and the words are joined by pauses of
 known length (vtukit.sim.speech.words_with_pauses), so every word's true start and end is known
 to the sample; the error is aligned minus true, over every word start and end.
+Recognition accuracy: phone error rate (edit distance to the CMUdict phones of the text, stress
+removed, over their count) and viseme error rate (the same after the demo bank's viseme map,
+config/visemes/thesis20.yaml, repeats merged), pooled over the held-out RECOGNITION_SET (the
+recognizer's language weight was tuned on RECOGNITION_TUNING only).
 Speed: a 10 s clip of four connected sentences, aligned by a model loaded beforehand, on one core.
 
     PYTHONPATH=$PWD .venv/bin/python bench/bench_align.py [--repeats 3]
@@ -16,8 +21,17 @@ import time
 
 import numpy as np
 
+from vtukit.core.config import PROJECT_DIR
 from vtukit.sim.speech import espeak_available, speak, words_with_pauses
 from vtukit.speech.align import Aligner
+from vtukit.speech.capture_script import cmudict_phones
+from vtukit.speech.recognize import (
+    PhoneRecognizer,
+    phone_errors,
+    spoken_phones,
+    viseme_errors,
+)
+from vtukit.speech.visemes import load_map
 
 WORD_SETS = [
     ("school five mouth", [0.25, 0.4]),
@@ -36,6 +50,51 @@ SENTENCES = [
     "how much wood would a woodchuck chuck",
     "we were away a year ago",
 ]
+
+RECOGNITION_TUNING = [
+    "school five mouth",
+    "map wash back cab rat",
+    "please bring the red book",
+    "she sells sea shells",
+    "vision thought judge yes",
+    "the quick brown fox jumps over the lazy dog",
+    "how much wood would a woodchuck chuck",
+]
+RECOGNITION_SET = [
+    "map",
+    "wash",
+    "beef",
+    "shoot",
+    "father",
+    "measure",
+    "open the window",
+    "good morning everyone",
+    "we were away a year ago",
+    "peter piper picked a peck of pickled peppers",
+    "the boy ate five big apples",
+    "my mother moved to maine",
+    "fish and chips for lunch",
+    "ring the bell twice",
+    "do you hear the thunder",
+    "a cup of hot coffee",
+]
+VISEME_MAP = PROJECT_DIR / "config/visemes/thesis20.yaml"
+
+
+def recognition_errors(recognizer: PhoneRecognizer, texts) -> tuple[float, float, float]:
+    """(phone error rate, viseme error rate, median per-utterance viseme error rate); the
+    rates pooled: total edits over total reference length."""
+    vmap = load_map(VISEME_MAP)
+    phones, visemes = np.zeros(2), np.zeros(2)
+    per_utterance = []
+    for text in texts:
+        reference = [p for word in text.split() for p in cmudict_phones(word)]
+        found = spoken_phones(recognizer.recognize(*speak(text), source=text))
+        phones += phone_errors(found, reference)
+        found_visemes = viseme_errors(vmap, found, reference)
+        visemes += found_visemes
+        per_utterance.append(found_visemes[0] / found_visemes[1])
+    return phones[0] / phones[1], visemes[0] / visemes[1], float(np.median(per_utterance))
 
 
 def boundary_errors(aligner: Aligner, noise: float) -> tuple[np.ndarray, np.ndarray]:
@@ -89,6 +148,16 @@ def main() -> None:
             f"{1000 * starts.mean():+.0f} ms, ends {1000 * ends.mean():+.0f} ms"
         )
 
+    started = time.perf_counter()
+    recognizer = PhoneRecognizer()
+    recognizer_load = time.perf_counter() - started
+    for name, texts in (("held out", RECOGNITION_SET), ("tuning", RECOGNITION_TUNING)):
+        per, ver, median_ver = recognition_errors(recognizer, texts)
+        print(
+            f"phone recognition without text, {name} ({len(texts)} utterances): phone error "
+            f"rate {per:.0%}, viseme error rate {ver:.0%} (median per utterance {median_ver:.0%})"
+        )
+
     samples, rate, text = ten_second_clip()
     duration = len(samples) / rate
     times = []
@@ -98,11 +167,21 @@ def main() -> None:
         times.append(time.perf_counter() - started)
     assert alignment.spoken_words() == text.split()
     best = min(times)
-    print(f"model load: {load:.2f} s (once per process)")
+    recognized = []
+    for _ in range(args.repeats):
+        started = time.perf_counter()
+        recognizer.recognize(samples, rate)
+        recognized.append(time.perf_counter() - started)
+    print(f"model load: {load:.2f} s, recognizer {recognizer_load:.2f} s (once per process)")
     print(
         f"{duration:.1f} s clip, {len(text.split())} words: aligned in {best:.2f} s "
         f"(best of {args.repeats}; median {np.median(times):.2f} s) on one core; "
         f"target 2 s: ratio {best / 2.0:.2f}; real-time factor {best / duration:.3f}"
+    )
+    print(
+        f"{duration:.1f} s clip: phones recognized (no text) in {min(recognized):.2f} s (best of "
+        f"{args.repeats}; median {np.median(recognized):.2f} s); ratio to alignment "
+        f"{min(recognized) / best:.2f}"
     )
 
 

@@ -481,6 +481,27 @@ properties:
           - {type: "null"}
           - {$ref: "#/$defs/path"}
         default: null
+      audio:
+        description: >-
+          speech audio synthesized from every bank, timed by the audio (vtukit.synth.frontend.from_audio):
+          the words said (text, forced alignment) or, with text null, the phones recognized in it
+          (much less reliable); written as <method>/<file stem>.xml next to the words
+        type: array
+        default: []
+        items:
+          type: object
+          additionalProperties: false
+          required: [file]
+          properties:
+            file:
+              description: WAV, FLAC, OGG or MP3 (relative paths also looked up in the project directory)
+              $ref: "#/$defs/path"
+            text:
+              description: what the audio says; null = recognize its phones
+              oneOf:
+                - {type: "null"}
+                - {type: string, pattern: "^[a-z']+( [a-z']+)*$"}
+              default: null
   export:
     description: >-
       rig exports of the merged bank's synthesized words (vtukit/exports, rules export_*):

@@ -88,7 +88,9 @@ class Alignment:
     score: float  # mean acoustic log-likelihood per speech frame (PocketSphinx units)
 
     def tiers(self) -> dict[str, list[Interval]]:
-        return {"words": list(self.words), "phones": list(self.phones)}
+        """Tiers "words" (none for recognized phones: vtukit.speech.recognize) and "phones"."""
+        words = {"words": list(self.words)} if self.words else {}
+        return {**words, "phones": list(self.phones)}
 
     def spoken_words(self) -> list[str]:
         return [label for _, _, label in self.words if label != SILENCE_WORD]
@@ -482,7 +484,7 @@ def delayed(alignment: Alignment, seconds: float) -> Alignment:
 
     return Alignment(
         duration=alignment.duration + seconds,
-        words=shift(alignment.words, SILENCE_WORD),
+        words=shift(alignment.words, SILENCE_WORD) if alignment.words else (),
         phones=shift(alignment.phones, SILENCE_PHONE),
         score=alignment.score,
     )
@@ -568,12 +570,16 @@ def align_take(
 
 
 def add_cli(subparsers: argparse._SubParsersAction) -> None:
-    """Register `align AUDIO --text TEXT --out FILE [--lexicon FILE] [--offset S]`."""
+    """Register `align AUDIO [--text TEXT] --out FILE [--lexicon FILE] [--offset S]`."""
     cmd = subparsers.add_parser(
-        "align", help="forced alignment of known text to speech audio -> TextGrid"
+        "align",
+        help="forced alignment of known text to speech audio -> TextGrid (without --text: "
+        "phone recognition, less reliable)",
     )
     cmd.add_argument("audio", type=Path, help=f"speech audio ({', '.join(AUDIO_SUFFIXES)})")
-    cmd.add_argument("--text", required=True, help="what the audio says")
+    cmd.add_argument(
+        "--text", help="what the audio says (without it: phones recognized, no words tier)"
+    )
     cmd.add_argument("--out", type=Path, required=True, help="TextGrid to write (words, phones)")
     cmd.add_argument("--lexicon", type=Path, help="CMUdict-format words, asked first")
     cmd.add_argument("--config", type=Path, help="a study config for its align settings")
@@ -587,6 +593,8 @@ def _run_cli(args: argparse.Namespace) -> int:
     from vtukit.core.config import load_config
     from vtukit.speech.lexicon import load_lexicon
 
+    if not args.text:
+        return _recognize_cli(args)
     settings = load_config(args.config)["align"] if args.config else section_defaults("align")
     lexicon_path = args.lexicon or settings["lexicon"]
     lexicon = load_lexicon(lexicon_path) if lexicon_path else {}
@@ -597,5 +605,20 @@ def _run_cli(args: argparse.Namespace) -> int:
     print(
         f"{args.audio}: {len(alignment.spoken_words())} words, {len(phones)} phones in "
         f"{alignment.duration:.2f} s (score {alignment.score:.1f}) -> {args.out}"
+    )
+    return 0
+
+
+def _recognize_cli(args: argparse.Namespace) -> int:
+    import sys
+
+    from vtukit.speech.recognize import RELIABILITY_NOTE, recognize_file, spoken_phones
+
+    print(f"warning: {args.audio}: no --text: {RELIABILITY_NOTE}", file=sys.stderr)
+    recognized = recognize_file(args.audio, offset=args.offset)
+    write_alignment(args.out, recognized)
+    print(
+        f"{args.audio}: {len(spoken_phones(recognized))} phones recognized in "
+        f"{recognized.duration:.2f} s (no text: phones tier only) -> {args.out}"
     )
     return 0

@@ -145,22 +145,22 @@ def from_textgrid(path: str | Path, vmap: VisemeMap) -> Utterance:
 
 
 def from_audio(
-    audio: str | Path, text: str, vmap: VisemeMap, lexicon: dict[str, list[str]] | None
+    audio: str | Path, text: str | None, vmap: VisemeMap, lexicon: dict[str, list[str]] | None
 ) -> Utterance:
-    """Visemes timed by the forced alignment of `text` to the audio (vtukit.speech.align): the
-    track spans the audio exactly (silence before and after the speech included)."""
+    """Visemes timed by the forced alignment of `text` to the audio (vtukit.speech.align), or,
+    without text, by the phones recognized in it (vtukit.speech.recognize: much less reliable;
+    the provenance then has input "audio" and an empty text). The track spans the audio exactly
+    (silence before and after the speech included)."""
     from vtukit.speech.align import AlignmentError, AudioError, align_file
+    from vtukit.speech.recognize import recognize_file
     from vtukit.vtu.segment import Phone
 
-    if not text:
-        raise FrontEndError(f"{audio}: --audio needs the words said (TEXT); recognition without "
-                            "text is not supported")  # fmt: skip
     try:
-        alignment = align_file(audio, text, lexicon)
+        alignment = align_file(audio, text, lexicon) if text else recognize_file(audio)
     except (AudioError, AlignmentError) as exc:
         raise FrontEndError(str(exc)) from None
     phones = [Phone(label, start, end, 0) for start, end, label in alignment.phones]
-    return _timed(phones, vmap, str(audio), "audio", text)
+    return _timed(phones, vmap, str(audio), "audio", " ".join(words_of(text or "")))
 
 
 def _timed(phones, vmap: VisemeMap, source: str, kind: str, text: str) -> Utterance:

@@ -6,16 +6,19 @@ the same output frames) and writes the same schema: `vtu` concatenates bank unit
 (vtukit.synth.baselines). Outputs: motion XML valid against schemas/vtu.xsd with a <synthesis>
 provenance element, CSV (frame, marker, x, y, z, status) or JSON (the same content as the XML).
 
-Workflow bank chains (rule synth): <p>+merged = results/<p>/bank.xml, falling back to
-results/bank/merged.xml; merged; loso_<p> = results/bank/loso/<p>.xml (no fallback bank: the
-merged bank contains the held-out speaker).
+Workflow tracks: every word of synth.words and every audio file of synth.audio (timed by the
+audio, named by the file's stem), for every bank chain (rule synth): <p>+merged =
+results/<p>/bank.xml, falling back to results/bank/merged.xml; merged; loso_<p> =
+results/bank/loso/<p>.xml (no fallback bank: the merged bank contains the held-out speaker).
 """
 
 from __future__ import annotations
 
 import io
 import json
+import logging
 import re
+import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,9 +27,10 @@ import numpy as np
 from lxml import etree
 
 from vtukit.core import csvio, paths
-from vtukit.core.config import section_defaults
+from vtukit.core.config import ConfigError, resolve, section_defaults
 from vtukit.core.fsutil import atomic_file
 from vtukit.core.motionxml import Motion, fmt, motion_element, write_validated
+from vtukit.speech.recognize import RELIABILITY_NOTE
 from vtukit.synth.baselines import METHODS, Dominance, cohen_massaro, piecewise
 from vtukit.synth.concat import BankChain, Joint, Segment, SynthError, plan, prepare_bank, vtu_track
 from vtukit.synth.frontend import (
@@ -107,8 +111,34 @@ def synth_targets(config: dict) -> list[str]:
 
 
 def synth_outputs(config: dict, folder: str) -> list[str]:
-    words, methods = synth_words(config), config["synth"]["methods"]
-    return [synth_track(folder, m, w) for m in methods for w in words]
+    names, methods = synth_names(config), config["synth"]["methods"]
+    return [synth_track(folder, m, name) for m in methods for name in names]
+
+
+def synth_names(config: dict) -> list[str]:
+    """Names of every synthesized track of a bank: the words', then the audio files'."""
+    return [*(word_slug(w) for w in synth_words(config)), *synth_audio(config)]
+
+
+def synth_audio(config: dict) -> dict[str, dict]:
+    """synth.audio entries ({file, text}) by the name of their track: the file's stem."""
+    taken = {word_slug(w) for w in synth_words(config)}
+    named: dict[str, dict] = {}
+    for entry in config["synth"]["audio"]:
+        name = word_slug(Path(entry["file"]).stem)
+        if name in taken or name in named:
+            raise ConfigError(
+                f"synth.audio: {entry['file']} would be written as {name}.xml, the name of "
+                "another synthesized word or audio file: rename the file"
+            )
+        named[name] = entry
+    return named
+
+
+def synth_audio_file(config: dict, name: str) -> list[str]:
+    """[the audio file] a synthesized track was timed by, or [] (a word's track)."""
+    entry = synth_audio(config).get(name)
+    return [str(resolve(entry["file"]))] if entry else []
 
 
 def synth_track(folder: str, method: str, word: str) -> str:
@@ -328,6 +358,10 @@ def synth_settings(config: dict | None = None) -> dict:
 
 def utterance_for(args, vmap, lexicon) -> Utterance:
     if args.audio:
+        if any((args.phones, args.visemes, args.textgrid)):
+            raise FrontEndError("--audio takes TEXT or nothing, not --phones/--visemes/--textgrid")
+        if not args.text:
+            print(f"warning: {args.audio}: no TEXT: {RELIABILITY_NOTE}", file=sys.stderr)
         return from_audio(args.audio, args.text, vmap, lexicon)
     given = [x for x in (args.text, args.phones, args.visemes, args.textgrid) if x]
     if len(given) != 1:
@@ -382,7 +416,10 @@ def add_cli(subparsers) -> None:
     cmd.add_argument("--visemes", help='viseme ids instead of text, e.g. "0 13 18 6 12 0"')
     cmd.add_argument("--textgrid", type=Path, help="a TextGrid whose phones tier sets the timing")
     cmd.add_argument(
-        "--audio", type=Path, help="speech saying TEXT: its forced alignment sets the timing"
+        "--audio",
+        type=Path,
+        help="speech saying TEXT: its forced alignment sets the timing (without TEXT: phones "
+        "recognized in it, much less reliable)",
     )
     cmd.add_argument("--lexicon", type=Path, help="CMUdict-format words, before CMUdict")
     cmd.add_argument("--map", type=Path, help="viseme map YAML (must be the bank's own)")
@@ -402,18 +439,25 @@ def synthesis_options(settings: dict) -> dict:
 def run_stage(
     config: dict, bank_paths: Sequence[str], name: str, out_dir: str | Path
 ) -> list[Synthesis]:
-    """Rule synth: every configured word x method from one bank chain, written under
-    <out_dir>/<method>/<word>.xml."""
+    """Rule synth: every configured word and audio file x method from one bank chain, written
+    under <out_dir>/<method>/<name>.xml (the audio's tracks span the audio)."""
     settings = config["synth"]
     labels = [name.removesuffix(WITH_MERGED), *("merged" for _ in bank_paths[1:])]
     chain = load_chain(bank_paths, labels)
     vmap = map_for_bank(chain.primary.map_name, None, str(bank_paths[0]))
     lexicon = load_lexicon(settings["lexicon"]) if settings["lexicon"] else None
+    utterances = {word_slug(word): from_text(word, vmap, lexicon) for word in synth_words(config)}
+    for name, entry in synth_audio(config).items():
+        if entry["text"] is None:
+            logging.getLogger("vtukit").warning("%s: no text: %s", entry["file"], RELIABILITY_NOTE)
+        utterances[name] = from_audio(resolve(entry["file"]), entry["text"], vmap, lexicon)
     done = []
-    for word in synth_words(config):
-        utterance = from_text(word, vmap, lexicon)
+    for name, utterance in utterances.items():
+        options = synthesis_options(settings)
+        if utterance.centres is not None:
+            options["rate"] = 1.0  # the audio sets the timing
         for method in settings["methods"]:
-            synth = synthesize(utterance, chain, method, **synthesis_options(settings))
-            write_synthesis(Path(out_dir) / method / f"{word_slug(word)}.xml", synth)
+            synth = synthesize(utterance, chain, method, **options)
+            write_synthesis(synth_track(str(out_dir), method, name), synth)
             done.append(synth)
     return done
