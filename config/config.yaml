@@ -27,3 +27,8 @@ calibration:
   board: 9x6
   square_mm: 10.0
   min_views: 8
+synth:
+  # one word driven from speech audio (espeak-ng, made by scripts/make_demo_audio.py; committed):
+  # aligned to its text, synthesized from every bank as results/synth/<bank>/<method>/map_wash.xml
+  audio:
+    - {file: config/audio/map_wash.flac, text: map wash}

@@ -5,7 +5,9 @@ one controller per marker - a bone of one armature (default) or an empty - or, g
 an existing .blend, uses its controllers by name (the name map). Every frame where a marker is
 present gets a linear key of the position from vtukit.exports.keys; missing frames get none.
 Scene frame rate and range come from the file. The keyed scene is also written as glTF (binary
-.glb, Blender's own exporter) for web viewers and game engines.
+.glb, Blender's own exporter) for web viewers and game engines. Given `audio` (the speech the
+track was timed by: file frame 0 = audio time 0), the scene gets a sound strip "speech" from
+the first frame, the sound packed into the .blend (the file stands alone); glTF has no audio.
 
 Axes: rig files are Y up (x to the image right, y up, z towards the camera, like Maya); Blender
 is Z up, so positions are keyed as (x, -z, y) (`up="y"`); glTF is Y up again, so the glTF's
@@ -32,11 +34,13 @@ EMPTY_SIZE = 0.15
 Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 CONTROLLERS = ("armature", "empties")
 NUMPY_1_MODULE = "A module that was compiled using NumPy 1.x"
+SOUND_STRIP = "speech"
 
 
 def _bpy():
     """Import bpy. Its audio module (aud, built for numpy 1) fails to load under numpy 2 and
-    numpy prints a page about it: expected, audio is not used, so that page is dropped."""
+    numpy prints a page about it: expected, aud is not used (sound strips need no aud), so
+    that page is dropped."""
     captured = io.StringIO()
     try:
         with contextlib.redirect_stderr(captured):
@@ -167,6 +171,23 @@ def _channelbag(owner):
     return action_get_channelbag_for_slot(anim.action, anim.action_slot)
 
 
+def add_sound(bpy, scene, audio: str | Path, frame: int) -> None:
+    """The audio as sound strip SOUND_STRIP starting on `frame`, packed into the .blend.
+    Blender reads its length itself (no audio device needed)."""
+    audio = Path(audio)
+    if not audio.is_file():
+        raise ExportError(f"{audio}: no such audio file")
+    editor = scene.sequence_editor or scene.sequence_editor_create()
+    old = editor.strips.get(SOUND_STRIP)
+    if old is not None:  # a base rig's strip from an earlier take
+        editor.strips.remove(old)
+    try:
+        strip = editor.strips.new_sound(SOUND_STRIP, str(audio.resolve()), 1, frame)
+    except RuntimeError as exc:
+        raise ExportError(f"{audio}: Blender cannot read the audio ({exc})") from None
+    strip.sound.pack()
+
+
 def write_blender(
     path: str | Path,
     keys: Keys,
@@ -175,14 +196,18 @@ def write_blender(
     armature: str = ARMATURE,
     base: str | Path | None = None,
     up: str = "y",
+    audio: str | Path | None = None,
 ) -> None:
-    """Save the keyed scene as `path` (.blend) and, unless None, `gltf` (.glb), atomically."""
+    """Save the keyed scene as `path` (.blend) and, unless None, `gltf` (.glb), atomically;
+    with `audio`, a sound strip of it (add_sound)."""
     if Path(path).suffix != ".blend":
         raise ExportError(f"{path}: a Blender file ends in .blend")
     if gltf is not None and Path(gltf).suffix != ".glb":
         raise ExportError(f"{gltf}: the glTF export is binary glTF (.glb)")
     bpy = _bpy()
-    build_scene(keys, controllers, armature, base, up)
+    scene = build_scene(keys, controllers, armature, base, up)
+    if audio is not None:
+        add_sound(bpy, scene, audio, keys.first)
     if gltf is not None:
         with atomic_path(gltf) as tmp:
             bpy.ops.export_scene.gltf(

@@ -2,11 +2,13 @@
 
 Workflow (opt-in: config `export: [blender, usd, maya]`, default none): every synthesized word of
 the merged bank (results/synth/merged/<method>/<word>.xml) keyed onto the rig `export_rig`, under
-results/exports/merged/<method>/<word>.{blend,glb,usda,py}.
+results/exports/merged/<method>/<word>.{blend,glb,usda,py}. A track timed by audio (synth.audio)
+gets its audio as a sound strip in the .blend (packed into it); USD and Maya get no audio.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 from vtukit.core import paths
@@ -57,10 +59,15 @@ def write_export(fmt: str, keys: Keys, out: str | Path, **options) -> list[str]:
     return [str(out)]
 
 
-def run_stage(config: dict, fmt: str, xml: str | Path, out: str | Path) -> Keys:
-    """Rule export_<fmt>: one synthesized XML keyed on the config's rig."""
+def run_stage(
+    config: dict, fmt: str, xml: str | Path, out: str | Path, audio: Sequence[str] = ()
+) -> Keys:
+    """Rule export_<fmt>: one synthesized XML keyed on the config's rig; Blender also gets
+    `audio` (at most one file: the audio the track was timed by) as a sound strip."""
     keys = load_keys(xml, config["export_rig"])
-    write_export(fmt, keys, out)
+    if len(audio) > 1:
+        raise ExportError(f"{xml}: one audio file expected, got {list(audio)}")
+    write_export(fmt, keys, out, **({"audio": audio[0]} if audio and fmt == "blender" else {}))
     return keys
 
 
@@ -85,6 +92,7 @@ def _run(fmt: str):
                 "gltf": None if args.no_gltf else (args.gltf or args.out.with_suffix(".glb")),
                 "controllers": "empties" if args.empties else "armature",
                 "armature": args.armature, "base": args.base, "up": args.up,
+                "audio": args.audio,
             }  # fmt: skip
         print(_summary(keys, write_export(fmt, keys, args.out, **options)))
         return 0
@@ -119,4 +127,7 @@ def _blender_options(cmd) -> None:
     cmd.add_argument("--no-gltf", action="store_true", help="write no glTF")
     cmd.add_argument(
         "--up", choices=("y", "z"), default="y", help="the rig file's up axis (default y)"
+    )
+    cmd.add_argument(
+        "--audio", type=Path, help="speech audio: a sound strip from frame FIRST, packed in"
     )

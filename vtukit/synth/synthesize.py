@@ -135,10 +135,12 @@ def synth_audio(config: dict) -> dict[str, dict]:
     return named
 
 
-def synth_audio_file(config: dict, name: str) -> list[str]:
-    """[the audio file] a synthesized track was timed by, or [] (a word's track)."""
-    entry = synth_audio(config).get(name)
-    return [str(resolve(entry["file"]))] if entry else []
+def synth_audio_files(config: dict, name: str | None = None) -> list[str]:
+    """The audio files of synth.audio (rule synth's inputs), or only track `name`'s ([] for a
+    word's track)."""
+    named = synth_audio(config)
+    entries = named.values() if name is None else [named[name]] if name in named else []
+    return [str(resolve(entry["file"])) for entry in entries]
 
 
 def synth_track(folder: str, method: str, word: str) -> str:

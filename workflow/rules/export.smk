@@ -1,24 +1,26 @@
 # Rig exports of the merged bank's synthesized words (logic in vtukit.exports), opt-in with
 # config `export: [blender, usd, maya]`: results/exports/merged/<method>/<word>.blend + .glb
-# (Blender, headless bpy), .usda (usd-core), .py (a maya.cmds script). One job per word.
+# (Blender, headless bpy; a word timed by audio gets the audio as a sound strip), .usda
+# (usd-core), .py (a maya.cmds script). One job per word.
 # bpy and usd-core are not in ENV's requirements.txt: `make test` installs them into .venv
 # (requirements-extras.txt, --no-deps: bpy declares numpy<2); a conda env needs them added.
 
 import re
 
 from vtukit.exports.export import EXPORT_BANK, export_targets
-from vtukit.synth.synthesize import synth_words, word_slug
+from vtukit.synth.synthesize import synth_audio_files, synth_names
 
 EXPORT_IN = f"{paths.SYNTH_DIR.format(bank=EXPORT_BANK)}/{{method}}/{{word}}.xml"
 EXPORT_OUT = f"{paths.EXPORTS_DIR.format(bank=EXPORT_BANK)}/{{method}}/{{word}}"
 EXPORT_METHODS = "|".join(re.escape(m) for m in config["synth"]["methods"])
-EXPORT_WORDS = "|".join(re.escape(word_slug(w)) for w in synth_words(config))
+EXPORT_WORDS = "|".join(re.escape(name) for name in synth_names(config))
 
 
 rule export_blender:
     input:
         xml=EXPORT_IN,
         rig=config["export_rig"],
+        audio=lambda w: synth_audio_files(config, w.word),  # a sound strip in the .blend
     output:
         f"{EXPORT_OUT}.blend",
         f"{EXPORT_OUT}.glb",

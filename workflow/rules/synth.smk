@@ -1,17 +1,25 @@
 # Synthesis from every bank chain (logic in vtukit.synth). One job per chain writes
-# every configured word x method: results/synth/<bank>/<method>/<word>.xml, bank = <p>+merged
+# every configured word and audio file (synth.audio, timed by the audio; named by the file's stem)
+# x method: results/synth/<bank>/<method>/<word>.xml, bank = <p>+merged
 # (the speaker's bank, then the merged bank for what it lacks), merged or loso_<p>. All are
 # study-wide: <p>+merged depends on every speaker through the merged bank.
 
 
 import re
 
-from vtukit.synth.synthesize import bank_files, bank_names, synth_outputs, synth_targets
+from vtukit.synth.synthesize import (
+    bank_files,
+    bank_names,
+    synth_audio_files,
+    synth_outputs,
+    synth_targets,
+)
 
 
 rule synth:
     input:
         banks=lambda w: bank_files(w.bank),
+        audio=synth_audio_files(config),
     output:
         synth_outputs(config, paths.SYNTH_DIR),
     log:
