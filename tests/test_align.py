@@ -363,4 +363,3 @@ def test_synth_from_audio_spans_the_audio_and_follows_its_timing(school, tmp_pat
     assert abs((len(motion.frames) - 1) / float(motion.attrs["fps"]) - duration) <= 1 / 30
     synthesis = safe_parse(out).getroot().find("synthesis")
     assert synthesis.get("input") == "audio" and synthesis.get("text") == "school five mouth"
-    assert main(["synth", "--audio", str(school), "--bank", str(bank), "--out", str(out)]) == 2

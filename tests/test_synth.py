@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import csv
 import json
+import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
+import soundfile
+import yaml
 
 from vtukit.cli import main
-from vtukit.core.config import PROJECT_DIR
+from vtukit.core.config import PROJECT_DIR, ConfigError, load_config
 from vtukit.core.motionxml import read_motion, safe_parse
 from vtukit.speech.textgrid import write_textgrid
 from vtukit.synth.baselines import METHODS, Dominance, cohen_massaro
@@ -37,11 +41,17 @@ from vtukit.synth.synthesize import (
     bank_files,
     bank_names,
     load_chain,
+    run_stage,
+    synth_audio_files,
+    synth_names,
     synth_settings,
+    synth_targets,
     synthesize,
     write_synthesis,
 )
 from vtukit.vtu.bank import LOST_TO_QC, VOWEL_TO_VOWEL, Bank, Instance, Unit, write_bank
+
+from .workflow_runs import snakemake
 
 N = 17
 IDS = tuple(range(1, N + 1))
@@ -395,3 +405,72 @@ def test_workflow_bank_names_and_files():
     with pytest.raises(SynthError, match="P01"):
         bank_files("P01")
     assert SETTINGS["methods"] == list(METHODS) and SETTINGS["blend_ms"] == 100
+
+
+# ---------------------------------------------------------------- audio-driven tracks
+
+DEMO_AUDIO = PROJECT_DIR / "config/audio/map_wash.flac"  # espeak-ng "map wash", committed
+
+
+def audio_config(audio: list[dict], words=("map",), methods=("vtu", "linear")) -> dict:
+    config = load_config(PROJECT_DIR / "config/config.yaml")
+    config["synth"].update(words=list(words), methods=list(methods), audio=audio)
+    return config
+
+
+def test_audio_tracks_are_named_by_their_file_and_never_overwrite_a_word():
+    config = load_config(PROJECT_DIR / "config/config.yaml")
+    assert config["synth"]["audio"] == [{"file": "config/audio/map_wash.flac", "text": "map wash"}]
+    names = synth_names(config)
+    assert names[-1] == "map_wash" and "map" in names
+    assert "results/synth/merged/vtu/map_wash.xml" in synth_targets(config)
+    found = synth_audio_files(config, "map_wash")  # relative paths: the working or project dir
+    assert [Path(f).resolve() for f in found] == [DEMO_AUDIO.resolve()]
+    assert synth_audio_files(config, "map") == []
+    clash = audio_config([{"file": "elsewhere/map.wav", "text": None}])
+    with pytest.raises(ConfigError, match=r"synth.audio: elsewhere/map.wav .* map\.xml"):
+        synth_names(clash)
+
+
+def test_stage_synthesizes_the_demo_audio_spanning_it(tmp_path):
+    """rule synth's logic on the demo's audio word: aligned to its text, and (text null) from
+    the phones recognized in it; both tracks last as long as the audio."""
+    config = audio_config(
+        [
+            {"file": str(DEMO_AUDIO), "text": "map wash"},
+            {"file": str(tmp_path / "recognized.flac"), "text": None},
+        ]
+    )
+    config["synth"]["rate"] = 1.5  # words only: the audio sets its own timing
+    (tmp_path / "recognized.flac").write_bytes(DEMO_AUDIO.read_bytes())
+    run_stage(config, [str(DEMO_BANK)], "merged", tmp_path / "out")
+    duration = soundfile.info(DEMO_AUDIO).duration
+    for name, text in (("map_wash", "map wash"), ("recognized", "")):
+        for method in ("vtu", "linear"):
+            motion = read_motion(tmp_path / "out" / method / f"{name}.xml")
+            assert abs((len(motion.frames) - 1) / float(motion.attrs["fps"]) - duration) <= 0.5 / 30
+            synthesis = safe_parse(tmp_path / "out" / method / f"{name}.xml").find("synthesis")
+            assert synthesis.get("input") == "audio" and synthesis.get("text") == text
+            assert float(synthesis.get("rate")) == 1
+    aligned = safe_parse(tmp_path / "out/vtu/map_wash.xml").find("synthesis")
+    assert aligned.get("phones").split()[1:-1] == ["M", "AE", "P", "W", "AA", "SH"]
+
+
+@pytest.mark.workflow
+@pytest.mark.xdist_group("workflow")
+def test_workflow_synthesizes_the_demo_audio_word(tmp_path):
+    """Rule synth with the demo config's synth.audio: results/synth/merged/<method>/map_wash.xml
+    spans the committed audio (the demo's P01 bank stands in for the merged bank)."""
+    (tmp_path / "results/bank").mkdir(parents=True)
+    shutil.copy(DEMO_BANK, tmp_path / "results/bank/merged.xml")
+    config = yaml.safe_load((PROJECT_DIR / "config/config.yaml").read_text())
+    config["synth"].update(words=["map"], methods=["vtu"])
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    target = "results/synth/merged/vtu/map_wash.xml"
+    snakemake(tmp_path, "--cores", "1", "--allowed-rules", "synth", "--", target)
+    motion = read_motion(tmp_path / target)
+    duration = soundfile.info(DEMO_AUDIO).duration
+    assert abs((len(motion.frames) - 1) / float(motion.attrs["fps"]) - duration) <= 0.5 / 30
+    assert (tmp_path / "results/synth/merged/vtu/map.xml").is_file()
+    rerun = snakemake(tmp_path, "--cores", "1", "-n", "--allowed-rules", "synth", "--", target)
+    assert "Nothing to be done" in rerun.stdout + rerun.stderr

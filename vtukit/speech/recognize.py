@@ -79,6 +79,7 @@ class PhoneRecognizer:
             raise AlignmentError(f"{source}: the audio is {duration:.3f} s long, too short")
         pcm = _pcm(_padded(to_model_rate(samples, rate)))
         decoder = self._decoder
+        decoder.reinit_feat()  # live CMN from its prior: the phones never depend on earlier clips
         decoder.start_utt()
         decoder.process_raw(pcm, full_utt=True)
         decoder.end_utt()
