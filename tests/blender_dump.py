@@ -1,6 +1,6 @@
 """Run by tests/test_exports.py in a child process (the test workers never import bpy, which
 loads its own copies of libraries the rest of the suite uses): open a .blend, print its scene
-settings, location keys and, at frame N, the posed bone heads, as one JSON line.
+settings, location keys, sound strips and, at frame N, the posed bone heads, as one JSON line.
 
     python tests/blender_dump.py FILE.blend N
 """
@@ -37,7 +37,21 @@ def dump(path: str, frame: int) -> dict:
             }
         objects[obj.name] = entry
     fps = scene.render.fps / scene.render.fps_base
-    return {"fps": fps, "range": [scene.frame_start, scene.frame_end], "objects": objects}
+    strips = scene.sequence_editor.strips if scene.sequence_editor else []
+    sounds = [
+        {
+            "name": s.name, "type": s.type, "frame_start": s.frame_start,
+            "frames": s.frame_final_duration, "file": s.sound.filepath,
+            "packed_bytes": s.sound.packed_file.size if s.sound.packed_file else 0,
+        }
+        for s in strips
+    ]  # fmt: skip
+    return {
+        "fps": fps,
+        "range": [scene.frame_start, scene.frame_end],
+        "objects": objects,
+        "sounds": sounds,
+    }
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ import types
 
 import numpy as np
 import pytest
+import soundfile
 import yaml
 
 from vtukit.cli import main
@@ -29,15 +30,15 @@ from vtukit.synth.synthesize import (
     Synthesis,
     apply_rig,
     load_chain,
-    synth_words,
+    synth_names,
     synthesize,
-    word_slug,
     write_synthesis,
 )
 
 from .workflow_runs import snakemake
 
 DEMO_BANK = PROJECT_DIR / "tests/data/synth/P01_map_wash.xml"
+DEMO_AUDIO = PROJECT_DIR / "config/audio/map_wash.flac"  # espeak-ng "map wash", committed
 RIG = PROJECT_DIR / "config/rigs/layout_cm.yaml"
 GAP = (slice(5, 9), 2)  # frames 5-8 of the third marker made missing
 OTHER_GAP = (slice(10, 13), 4)  # frames 10-12 of the fifth
@@ -339,6 +340,28 @@ def test_blender_armature_keys_read_back(word, tmp_path):
 
 
 @needs_bpy
+def test_blender_gets_the_audio_as_a_packed_sound_strip(tmp_path):
+    """vtu synth --audio then vtu blender --audio: the .blend holds the speech as a sound strip
+    from the first frame, lasting as the track, packed in (the .blend stands alone)."""
+    xml, blend = tmp_path / "map_wash.xml", tmp_path / "map_wash.blend"
+    argv = ["synth", "map wash", "--audio", str(DEMO_AUDIO), "--bank", str(DEMO_BANK)]
+    assert main([*argv, "--out", str(xml)]) == 0
+    motion = read_motion(xml)
+    result = vtu_blender(xml, blend, "--rig", str(RIG), "--no-gltf", "--audio", str(DEMO_AUDIO))
+    assert result.returncode == 0, result.stderr[-3000:]
+    shutil.copy(blend, tmp_path / "moved.blend")  # elsewhere, the audio file gone
+    (sound,) = read_blend(tmp_path / "moved.blend")["sounds"]
+    assert sound["name"] == "speech" and sound["type"] == "SOUND" and sound["frame_start"] == 1
+    duration_frames = soundfile.info(DEMO_AUDIO).duration * 30
+    assert abs(sound["frames"] - duration_frames) <= 1
+    assert abs(sound["frames"] - (len(motion.frames) - 1)) <= 1  # the track spans the audio
+    assert sound["packed_bytes"] == DEMO_AUDIO.stat().st_size
+    silent = tmp_path / "silent.blend"
+    assert vtu_blender(xml, silent, "--rig", str(RIG), "--no-gltf").returncode == 0
+    assert read_blend(silent)["sounds"] == []
+
+
+@needs_bpy
 def test_blender_empties_and_gltf_positions(word, tmp_path):
     from vtukit.exports.blender import blender_axes
 
@@ -411,7 +434,8 @@ def test_exports_are_opt_in():
     config = load_config(PROJECT_DIR / "config/config.yaml")
     assert config["export"] == [] and export_targets(config) == []
     config["export"] = ["maya", "usd"]
-    words = [word_slug(w) for w in synth_words(config)]
+    words = synth_names(config)  # the words', then the audio files' (synth.audio)
+    assert "map_wash" in words
     assert sorted(export_targets(config)) == sorted(
         f"results/exports/merged/{m}/{w}.{ext}"
         for m in config["synth"]["methods"] for w in words for ext in ("py", "usda")
@@ -428,12 +452,16 @@ def test_workflow_exports_the_merged_banks_words(tmp_path):
     (tmp_path / "results/bank").mkdir(parents=True)
     shutil.copy(DEMO_BANK, tmp_path / "results/bank/merged.xml")
     config = yaml.safe_load((PROJECT_DIR / "config/config.yaml").read_text())
-    config["synth"] = {"words": ["map"], "methods": ["vtu", "linear"]}
+    audio = [{"file": str(DEMO_AUDIO), "text": "map wash"}]
+    config["synth"] = {"words": ["map"], "methods": ["vtu", "linear"], "audio": audio}
     config["export"] = ["blender", "usd", "maya"]
     config["export_rig"] = str(RIG)
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     targets = export_targets(load_config(tmp_path / "config.yaml"))
-    assert len(targets) == 2 * 4  # methods x (.blend .glb .usda .py)
+    assert len(targets) == 2 * 2 * 4  # methods x names x (.blend .glb .usda .py)
+    audio_blend = "results/exports/merged/vtu/map_wash.blend"
+    # the words' exports, and the audio word's Blender export only (keeps the test short)
+    targets = [t for t in targets if "map_wash" not in t] + [audio_blend]
     rules = ["--allowed-rules", "synth", "export_blender", "export_usd", "export_maya"]
     snakemake(tmp_path, "--cores", "2", *rules, "--", *targets)
     for method in ("vtu", "linear"):
@@ -446,6 +474,9 @@ def test_workflow_exports_the_merged_banks_words(tmp_path):
             assert f"endTimeCode = {keys.last}" in usda.read_text()
             doc, _ = read_glb(usda.with_suffix(".glb"))
             assert doc["animations"] and (usda.with_suffix(".blend")).stat().st_size > 0
+    (sound,) = read_blend(tmp_path / audio_blend)["sounds"]  # rule export_blender's audio
+    assert sound["packed_bytes"] == DEMO_AUDIO.stat().st_size and sound["frame_start"] == 1
+    assert not read_blend(tmp_path / "results/exports/merged/vtu/map.blend")["sounds"]
     rerun = snakemake(tmp_path, "--cores", "1", "-n", *rules, "--", *targets)
     assert "Nothing to be done" in rerun.stdout + rerun.stderr
 
