@@ -81,20 +81,27 @@ RECOGNITION_SET = [
 VISEME_MAP = PROJECT_DIR / "config/visemes/thesis20.yaml"
 
 
-def recognition_errors(recognizer: PhoneRecognizer, texts) -> tuple[float, float, float]:
-    """(phone error rate, viseme error rate, median per-utterance viseme error rate); the
-    rates pooled: total edits over total reference length."""
+def recognition_errors(recognizer: PhoneRecognizer, texts) -> dict[str, float]:
+    """Phone and viseme error rates pooled over `texts` (total edits over total reference
+    length), the median per utterance, and, for scale, the viseme error rate against the
+    wrong text (each utterance scored against the next one's text)."""
     vmap = load_map(VISEME_MAP)
-    phones, visemes = np.zeros(2), np.zeros(2)
+    references = [[p for word in text.split() for p in cmudict_phones(word)] for text in texts]
+    phones, visemes, wrong = np.zeros(2), np.zeros(2), np.zeros(2)
     per_utterance = []
-    for text in texts:
-        reference = [p for word in text.split() for p in cmudict_phones(word)]
+    for k, (text, reference) in enumerate(zip(texts, references, strict=True)):
         found = spoken_phones(recognizer.recognize(*speak(text), source=text))
         phones += phone_errors(found, reference)
         found_visemes = viseme_errors(vmap, found, reference)
         visemes += found_visemes
         per_utterance.append(found_visemes[0] / found_visemes[1])
-    return phones[0] / phones[1], visemes[0] / visemes[1], float(np.median(per_utterance))
+        wrong += viseme_errors(vmap, found, references[(k + 1) % len(texts)])
+    return {
+        "phone": phones[0] / phones[1],
+        "viseme": visemes[0] / visemes[1],
+        "median viseme": float(np.median(per_utterance)),
+        "wrong text viseme": wrong[0] / wrong[1],
+    }
 
 
 def boundary_errors(aligner: Aligner, noise: float) -> tuple[np.ndarray, np.ndarray]:
@@ -152,10 +159,12 @@ def main() -> None:
     recognizer = PhoneRecognizer()
     recognizer_load = time.perf_counter() - started
     for name, texts in (("held out", RECOGNITION_SET), ("tuning", RECOGNITION_TUNING)):
-        per, ver, median_ver = recognition_errors(recognizer, texts)
+        rates = recognition_errors(recognizer, texts)
         print(
             f"phone recognition without text, {name} ({len(texts)} utterances): phone error "
-            f"rate {per:.0%}, viseme error rate {ver:.0%} (median per utterance {median_ver:.0%})"
+            f"rate {rates['phone']:.0%}, viseme error rate {rates['viseme']:.0%} (median per "
+            f"utterance {rates['median viseme']:.0%}; against the wrong text "
+            f"{rates['wrong text viseme']:.0%})"
         )
 
     samples, rate, text = ten_second_clip()

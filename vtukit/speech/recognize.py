@@ -6,8 +6,10 @@ audio goes through the same preparation as forced alignment (vtukit.speech.align
 0.3 s padding, the seeded -61 dBFS noise floor), so results are byte-identical between runs.
 
 It is much less reliable than forced alignment of known text: on espeak-ng speech about half of
-the phones are wrong, and a third of the visemes they map to (bench/bench_align.py measures both;
-RELIABILITY_NOTE states the numbers). Use it when the words said are not known.
+the phones are wrong, and over 40 % of the visemes they map to (bench/bench_align.py measures
+both; RELIABILITY_NOTE states the numbers). Use it only when the words said are not known.
+Each clip starts from the model's initial cepstral mean (reinit_feat), so its phones never depend
+on the clips recognized before it in the process.
 
 Accuracy measures (shared by the benchmark and the tests): `phone_error_rate` = edit distance
 between the recognized phones and the CMUdict phones of the spoken text (stress removed, silence
@@ -45,12 +47,12 @@ from vtukit.speech.visemes import VisemeMap, normalise_phone
 
 PHONE_LM = "en-us-phone.lm.bin"
 # language weight of the phone bigram model; on the 7 tuning utterances of bench/bench_align.py
-# the phone error rate was 55 % at 1.5, 52 % at 2, 50 % at 3, 54 % at 4 (the beam and the phone
-# insertion penalty changed nothing; context-dependent phones: 61 % and 50x slower)
+# the phone error rate was 55 % at 1.5, 52 % at 2, 50 % at 3, 54 % at 4 (beams, pip, wip moved
+# it by at most a point; context-dependent phones: 61 % and over 30x slower; no noise floor: 64 %)
 RECOGNITION_LW = 3.0
 # measured by bench/bench_align.py on its held-out espeak-ng utterances (not the tuning ones)
-MEASURED_PER = 0.53
-MEASURED_VER = 0.46
+MEASURED_PER = 0.51
+MEASURED_VER = 0.44
 RELIABILITY_NOTE = (
     f"phones recognized without the text are much less reliable than forced alignment of "
     f"known text: on espeak-ng speech {MEASURED_PER:.0%} of the phones and {MEASURED_VER:.0%} "
