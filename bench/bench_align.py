@@ -84,23 +84,24 @@ VISEME_MAP = PROJECT_DIR / "config/visemes/thesis20.yaml"
 def recognition_errors(recognizer: PhoneRecognizer, texts) -> dict[str, float]:
     """Phone and viseme error rates pooled over `texts` (total edits over total reference
     length), the median per utterance, and, for scale, the viseme error rate against the
-    wrong text (each utterance scored against the next one's text)."""
+    right phones in a random order (same length and phones: what chance would score)."""
     vmap = load_map(VISEME_MAP)
-    references = [[p for word in text.split() for p in cmudict_phones(word)] for text in texts]
     phones, visemes, wrong = np.zeros(2), np.zeros(2), np.zeros(2)
     per_utterance = []
-    for k, (text, reference) in enumerate(zip(texts, references, strict=True)):
+    for k, text in enumerate(texts):
+        reference = [p for word in text.split() for p in cmudict_phones(word)]
+        shuffled = list(np.random.default_rng(k).permutation(reference))
         found = spoken_phones(recognizer.recognize(*speak(text), source=text))
         phones += phone_errors(found, reference)
         found_visemes = viseme_errors(vmap, found, reference)
         visemes += found_visemes
         per_utterance.append(found_visemes[0] / found_visemes[1])
-        wrong += viseme_errors(vmap, found, references[(k + 1) % len(texts)])
+        wrong += viseme_errors(vmap, found, shuffled)
     return {
         "phone": phones[0] / phones[1],
         "viseme": visemes[0] / visemes[1],
         "median viseme": float(np.median(per_utterance)),
-        "wrong text viseme": wrong[0] / wrong[1],
+        "shuffled viseme": wrong[0] / wrong[1],
     }
 
 
@@ -163,8 +164,8 @@ def main() -> None:
         print(
             f"phone recognition without text, {name} ({len(texts)} utterances): phone error "
             f"rate {rates['phone']:.0%}, viseme error rate {rates['viseme']:.0%} (median per "
-            f"utterance {rates['median viseme']:.0%}; against the wrong text "
-            f"{rates['wrong text viseme']:.0%})"
+            f"utterance {rates['median viseme']:.0%}; against the right phones shuffled "
+            f"{rates['shuffled viseme']:.0%})"
         )
 
     samples, rate, text = ten_second_clip()
