@@ -10,20 +10,21 @@ config/visemes/thesis20.yaml, repeats merged), pooled over the held-out RECOGNIT
 recognizer's language weight was tuned on RECOGNITION_TUNING only).
 Speed: a 10 s clip of four connected sentences, aligned by a model loaded beforehand, on one core.
 
-    PYTHONPATH=$PWD .venv/bin/python bench/bench_align.py [--repeats 3]
+    PYTHONPATH=$PWD .venv/bin/python bench/bench_align.py [--repeats 3] [--word-lm]
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import re
 import time
 
 import numpy as np
 
 from vtukit.core.config import PROJECT_DIR
 from vtukit.sim.speech import espeak_available, speak, words_with_pauses
-from vtukit.speech.align import Aligner
+from vtukit.speech.align import SAMPLE_RATE, Aligner, AlignmentError, _padded, _pcm, to_model_rate
 from vtukit.speech.capture_script import cmudict_phones
 from vtukit.speech.recognize import (
     PhoneRecognizer,
@@ -81,17 +82,18 @@ RECOGNITION_SET = [
 VISEME_MAP = PROJECT_DIR / "config/visemes/thesis20.yaml"
 
 
-def recognition_errors(recognizer: PhoneRecognizer, texts) -> dict[str, float]:
+def recognition_errors(phones_heard, texts) -> dict[str, float]:
     """Phone and viseme error rates pooled over `texts` (total edits over total reference
     length), the median per utterance, and, for scale, the viseme error rate against the
-    right phones in a random order (same length and phones: what chance would score)."""
+    right phones in a random order (same length and phones: what chance would score).
+    `phones_heard(samples, rate)` -> the recognized phones."""
     vmap = load_map(VISEME_MAP)
     phones, visemes, wrong = np.zeros(2), np.zeros(2), np.zeros(2)
     per_utterance = []
     for k, text in enumerate(texts):
         reference = [p for word in text.split() for p in cmudict_phones(word)]
         shuffled = list(np.random.default_rng(k).permutation(reference))
-        found = spoken_phones(recognizer.recognize(*speak(text), source=text))
+        found = phones_heard(*speak(text))
         phones += phone_errors(found, reference)
         found_visemes = viseme_errors(vmap, found, reference)
         visemes += found_visemes
@@ -103,6 +105,32 @@ def recognition_errors(recognizer: PhoneRecognizer, texts) -> dict[str, float]:
         "median viseme": float(np.median(per_utterance)),
         "shuffled viseme": wrong[0] / wrong[1],
     }
+
+
+class WordsThenAlignment:
+    """For comparison only (--word-lm; not what vtukit does): PocketSphinx's word recognizer
+    with its en-US language model, then forced alignment of the words it heard."""
+
+    def __init__(self, aligner: Aligner) -> None:
+        from pocketsphinx import Decoder
+
+        self.decoder = Decoder(samprate=SAMPLE_RATE, loglevel="FATAL", dither=False)
+        self.aligner = aligner
+        self.failed = 0
+
+    def phones(self, samples: np.ndarray, rate: int) -> list[str]:
+        decoder = self.decoder
+        decoder.reinit_feat()
+        decoder.start_utt()
+        decoder.process_raw(_pcm(_padded(to_model_rate(samples, rate))), full_utt=True)
+        decoder.end_utt()
+        hyp = decoder.hyp().hypstr if decoder.hyp() else ""
+        words = [re.sub(r"\(\d+\)$", "", w) for w in hyp.split() if w[0] not in "<[+"]
+        try:
+            return spoken_phones(self.aligner.align(samples, rate, words)) if words else []
+        except AlignmentError:  # the words' dictionary phones, untimed
+            self.failed += 1
+            return [p for w in words for p in cmudict_phones(w) or []]
 
 
 def boundary_errors(aligner: Aligner, noise: float) -> tuple[np.ndarray, np.ndarray]:
@@ -135,9 +163,21 @@ def ten_second_clip() -> tuple[np.ndarray, int, str]:
     return np.concatenate(pieces), rate, " ".join(SENTENCES[:4])
 
 
+def print_rates(name: str, phones_heard, texts) -> None:
+    rates = recognition_errors(phones_heard, texts)
+    print(
+        f"{name} ({len(texts)} utterances): phone error rate {rates['phone']:.0%}, viseme error "
+        f"rate {rates['viseme']:.0%} (median per utterance {rates['median viseme']:.0%}; "
+        f"against the right phones shuffled {rates['shuffled viseme']:.0%})"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3, help="timed runs of the 10 s clip")
+    parser.add_argument(
+        "--word-lm", action="store_true", help="also: word recognition + alignment (slower)"
+    )
     args = parser.parse_args()
     if not espeak_available():
         raise SystemExit("espeak-ng is not installed (tests/install_test_tools.sh)")
@@ -159,14 +199,19 @@ def main() -> None:
     started = time.perf_counter()
     recognizer = PhoneRecognizer()
     recognizer_load = time.perf_counter() - started
+
+    def phone_loop(samples, rate):
+        return spoken_phones(recognizer.recognize(samples, rate))
+
     for name, texts in (("held out", RECOGNITION_SET), ("tuning", RECOGNITION_TUNING)):
-        rates = recognition_errors(recognizer, texts)
-        print(
-            f"phone recognition without text, {name} ({len(texts)} utterances): phone error "
-            f"rate {rates['phone']:.0%}, viseme error rate {rates['viseme']:.0%} (median per "
-            f"utterance {rates['median viseme']:.0%}; against the right phones shuffled "
-            f"{rates['shuffled viseme']:.0%})"
+        print_rates(f"phone recognition without text, {name}", phone_loop, texts)
+    if args.word_lm:
+        words = WordsThenAlignment(aligner)
+        started = time.perf_counter()
+        print_rates(
+            "comparison: word recognizer + alignment, held out", words.phones, RECOGNITION_SET
         )
+        print(f"  ({time.perf_counter() - started:.1f} s; {words.failed} not aligned)")
 
     samples, rate, text = ten_second_clip()
     duration = len(samples) / rate
