@@ -1,23 +1,38 @@
-"""Forced alignment (vtukit.speech.align) on espeak-ng speech: boundary error and speed.
+"""Forced alignment (vtukit.speech.align) and phone recognition without text
+(vtukit.speech.recognize) on espeak-ng speech: boundary error, recognition accuracy, speed.
 
 Boundary error: each word is spoken alone by espeak-ng and the words are joined by pauses of
 known length (vtukit.sim.speech.words_with_pauses), so every word's true start and end is known
 to the sample; the error is aligned minus true, over every word start and end.
+Recognition accuracy: phone error rate (edit distance to the CMUdict phones of the text, stress
+removed, over their count) and viseme error rate (the same after the demo bank's viseme map,
+config/visemes/thesis20.yaml, repeats merged), pooled over the held-out RECOGNITION_SET (the
+recognizer's language weight was tuned on RECOGNITION_TUNING only).
 Speed: a 10 s clip of four connected sentences, aligned by a model loaded beforehand, on one core.
 
-    PYTHONPATH=$PWD .venv/bin/python bench/bench_align.py [--repeats 3]
+    PYTHONPATH=$PWD .venv/bin/python bench/bench_align.py [--repeats 3] [--word-lm]
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import re
 import time
 
 import numpy as np
 
+from vtukit.core.config import PROJECT_DIR
 from vtukit.sim.speech import espeak_available, speak, words_with_pauses
-from vtukit.speech.align import Aligner
+from vtukit.speech.align import SAMPLE_RATE, Aligner, AlignmentError, _padded, _pcm, to_model_rate
+from vtukit.speech.capture_script import cmudict_phones
+from vtukit.speech.recognize import (
+    PhoneRecognizer,
+    phone_errors,
+    spoken_phones,
+    viseme_errors,
+)
+from vtukit.speech.visemes import load_map
 
 WORD_SETS = [
     ("school five mouth", [0.25, 0.4]),
@@ -36,6 +51,86 @@ SENTENCES = [
     "how much wood would a woodchuck chuck",
     "we were away a year ago",
 ]
+
+RECOGNITION_TUNING = [
+    "school five mouth",
+    "map wash back cab rat",
+    "please bring the red book",
+    "she sells sea shells",
+    "vision thought judge yes",
+    "the quick brown fox jumps over the lazy dog",
+    "how much wood would a woodchuck chuck",
+]
+RECOGNITION_SET = [
+    "map",
+    "wash",
+    "beef",
+    "shoot",
+    "father",
+    "measure",
+    "open the window",
+    "good morning everyone",
+    "we were away a year ago",
+    "peter piper picked a peck of pickled peppers",
+    "the boy ate five big apples",
+    "my mother moved to maine",
+    "fish and chips for lunch",
+    "ring the bell twice",
+    "do you hear the thunder",
+    "a cup of hot coffee",
+]
+VISEME_MAP = PROJECT_DIR / "config/visemes/thesis20.yaml"
+
+
+def recognition_errors(phones_heard, texts) -> dict[str, float]:
+    """Phone and viseme error rates pooled over `texts` (total edits over total reference
+    length), the median per utterance, and, for scale, the viseme error rate against the
+    right phones in a random order (same length and phones: what chance would score).
+    `phones_heard(samples, rate)` -> the recognized phones."""
+    vmap = load_map(VISEME_MAP)
+    phones, visemes, wrong = np.zeros(2), np.zeros(2), np.zeros(2)
+    per_utterance = []
+    for k, text in enumerate(texts):
+        reference = [p for word in text.split() for p in cmudict_phones(word)]
+        shuffled = list(np.random.default_rng(k).permutation(reference))
+        found = phones_heard(*speak(text))
+        phones += phone_errors(found, reference)
+        found_visemes = viseme_errors(vmap, found, reference)
+        visemes += found_visemes
+        per_utterance.append(found_visemes[0] / found_visemes[1])
+        wrong += viseme_errors(vmap, found, shuffled)
+    return {
+        "phone": phones[0] / phones[1],
+        "viseme": visemes[0] / visemes[1],
+        "median viseme": float(np.median(per_utterance)),
+        "shuffled viseme": wrong[0] / wrong[1],
+    }
+
+
+class WordsThenAlignment:
+    """For comparison only (--word-lm; not what vtukit does): PocketSphinx's word recognizer
+    with its en-US language model, then forced alignment of the words it heard."""
+
+    def __init__(self, aligner: Aligner) -> None:
+        from pocketsphinx import Decoder
+
+        self.decoder = Decoder(samprate=SAMPLE_RATE, loglevel="FATAL", dither=False)
+        self.aligner = aligner
+        self.failed = 0
+
+    def phones(self, samples: np.ndarray, rate: int) -> list[str]:
+        decoder = self.decoder
+        decoder.reinit_feat()
+        decoder.start_utt()
+        decoder.process_raw(_pcm(_padded(to_model_rate(samples, rate))), full_utt=True)
+        decoder.end_utt()
+        hyp = decoder.hyp().hypstr if decoder.hyp() else ""
+        words = [re.sub(r"\(\d+\)$", "", w) for w in hyp.split() if w[0] not in "<[+"]
+        try:
+            return spoken_phones(self.aligner.align(samples, rate, words)) if words else []
+        except AlignmentError:  # the words' dictionary phones, untimed
+            self.failed += 1
+            return [p for w in words for p in cmudict_phones(w) or []]
 
 
 def boundary_errors(aligner: Aligner, noise: float) -> tuple[np.ndarray, np.ndarray]:
@@ -68,9 +163,21 @@ def ten_second_clip() -> tuple[np.ndarray, int, str]:
     return np.concatenate(pieces), rate, " ".join(SENTENCES[:4])
 
 
+def print_rates(name: str, phones_heard, texts) -> None:
+    rates = recognition_errors(phones_heard, texts)
+    print(
+        f"{name} ({len(texts)} utterances): phone error rate {rates['phone']:.0%}, viseme error "
+        f"rate {rates['viseme']:.0%} (median per utterance {rates['median viseme']:.0%}; "
+        f"against the right phones shuffled {rates['shuffled viseme']:.0%})"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3, help="timed runs of the 10 s clip")
+    parser.add_argument(
+        "--word-lm", action="store_true", help="also: word recognition + alignment (slower)"
+    )
     args = parser.parse_args()
     if not espeak_available():
         raise SystemExit("espeak-ng is not installed (tests/install_test_tools.sh)")
@@ -89,6 +196,23 @@ def main() -> None:
             f"{1000 * starts.mean():+.0f} ms, ends {1000 * ends.mean():+.0f} ms"
         )
 
+    started = time.perf_counter()
+    recognizer = PhoneRecognizer()
+    recognizer_load = time.perf_counter() - started
+
+    def phone_loop(samples, rate):
+        return spoken_phones(recognizer.recognize(samples, rate))
+
+    for name, texts in (("held out", RECOGNITION_SET), ("tuning", RECOGNITION_TUNING)):
+        print_rates(f"phone recognition without text, {name}", phone_loop, texts)
+    if args.word_lm:
+        words = WordsThenAlignment(aligner)
+        started = time.perf_counter()
+        print_rates(
+            "comparison: word recognizer + alignment, held out", words.phones, RECOGNITION_SET
+        )
+        print(f"  ({time.perf_counter() - started:.1f} s; {words.failed} not aligned)")
+
     samples, rate, text = ten_second_clip()
     duration = len(samples) / rate
     times = []
@@ -98,11 +222,21 @@ def main() -> None:
         times.append(time.perf_counter() - started)
     assert alignment.spoken_words() == text.split()
     best = min(times)
-    print(f"model load: {load:.2f} s (once per process)")
+    recognized = []
+    for _ in range(args.repeats):
+        started = time.perf_counter()
+        recognizer.recognize(samples, rate)
+        recognized.append(time.perf_counter() - started)
+    print(f"model load: {load:.2f} s, recognizer {recognizer_load:.2f} s (once per process)")
     print(
         f"{duration:.1f} s clip, {len(text.split())} words: aligned in {best:.2f} s "
         f"(best of {args.repeats}; median {np.median(times):.2f} s) on one core; "
         f"target 2 s: ratio {best / 2.0:.2f}; real-time factor {best / duration:.3f}"
+    )
+    print(
+        f"{duration:.1f} s clip: phones recognized (no text) in {min(recognized):.2f} s (best of "
+        f"{args.repeats}; median {np.median(recognized):.2f} s); ratio to alignment "
+        f"{min(recognized) / best:.2f}"
     )
 
 
