@@ -10,7 +10,8 @@ per-rule job counts of the two dry runs must agree, else the trivial shape is ou
 
 Targets (issue 15): project / trivial CPU <= 1.5, project CPU <= 60 s and peak RSS <= 500 MB for
 50 participants. `--shape per-camera` writes the trivial twin of the workflow before issue 15
-(one track job per take and camera), to measure an older tree given with --project.
+(one track job per take and camera, then rule qc_take), to measure an older tree given with
+--project.
 """
 
 from __future__ import annotations
@@ -112,7 +113,7 @@ def trivial_snakefile(config: dict, shape: str) -> str:
     return f"{header}\n{TRIVIAL_RULES}\n{track}"
 
 
-TRIVIAL_RULES = r'''
+TRIVIAL_RULES = r"""
 BANKS = [f"{p}+merged" for p in P] + ["merged"] + ([f"loso_{p}" for p in P] if len(P) > 1 else [])
 TRACKS = "r/{participant}/tracks/{take}/{camera}.csv"
 QC = "r/{participant}/qc/{take}/{camera}"
@@ -196,17 +197,6 @@ rule stereo:
     wildcard_constraints:
         a="|".join(C),
         b="|".join(C),
-    shell:
-        "touch {output}"
-
-
-rule qc_take:
-    input:
-        expand(TRACKS, camera=C, allow_missing=True),
-        expand(QC, camera=C, allow_missing=True),
-    output:
-        "r/{participant}/qc/{take}/summary.yaml",
-        "r/{participant}/qc/{take}/summary.csv",
     shell:
         "touch {output}"
 
@@ -316,9 +306,9 @@ rule word_plots:
         directory("r/plots/words"),
     shell:
         "touch {output}"
-'''
+"""
 
-TRACK_PER_TAKE = r'''
+TRACK_PER_TAKE = r"""
 rule track:
     input:
         "raw/{participant}/takes/{take}",
@@ -327,13 +317,15 @@ rule track:
         "res/markers.yaml",
     output:
         expand(TRACKS, camera=C, allow_missing=True),
-        expand("r/{participant}/masks/{take}/{camera}", camera=C, allow_missing=True),
-        expand(QC, camera=C, allow_missing=True),
+        directory(expand("r/{participant}/masks/{take}/{camera}", camera=C, allow_missing=True)),
+        directory(expand(QC, camera=C, allow_missing=True)),
+        "r/{participant}/qc/{take}/summary.yaml",
+        "r/{participant}/qc/{take}/summary.csv",
     shell:
         "touch {output}"
-'''
+"""
 
-TRACK_PER_CAMERA = r'''
+TRACK_PER_CAMERA = r"""
 rule track:
     input:
         "raw/{participant}/takes/{take}",
@@ -346,7 +338,18 @@ rule track:
         directory(QC),
     shell:
         "touch {output}"
-'''
+
+
+rule qc_take:
+    input:
+        expand(TRACKS, camera=C, allow_missing=True),
+        expand(QC, camera=C, allow_missing=True),
+    output:
+        "r/{participant}/qc/{take}/summary.yaml",
+        "r/{participant}/qc/{take}/summary.csv",
+    shell:
+        "touch {output}"
+"""
 
 
 def write_trivial(workdir: Path, config: dict, shape: str) -> Path:

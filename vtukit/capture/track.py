@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import logging
 from collections.abc import Callable, Iterable
+from contextlib import AbstractContextManager, nullcontext
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -375,3 +376,43 @@ def check_frame_size(frame: Frame, size: tuple[int, int], source: Path, calibrat
         "of a camera must have its calibration views' size (re-export the frames, or "
         "calibrate from views of this size)"
     )
+
+
+@dataclass(frozen=True)
+class CameraJob:
+    """One camera of a take: its folder name, calibration and the three outputs it writes."""
+
+    camera: str
+    calibration: Path
+    tracks_csv: Path
+    masks_dir: Path
+    qc_dir: Path
+
+
+def track_take(
+    config: dict,
+    participant: str,
+    take_dir: Path,
+    cameras: Iterable[CameraJob],
+    participant_yaml: Path | None = None,
+    camera_log: Callable[[str], AbstractContextManager] = lambda camera: nullcontext(),
+) -> dict[str, TrackSummary]:
+    """Every camera of a take, one after the other (rule track is one job per take: a job per
+    camera was seconds of work for a scheduler slot and three DAG nodes). Each camera runs
+    inside `camera_log(camera)` (the job gives it its own log file); the outputs are those
+    of track_camera, camera by camera."""
+    summaries = {}
+    for job in cameras:
+        with camera_log(job.camera):
+            summaries[job.camera] = track_camera(
+                config,
+                participant,
+                take_dir,
+                job.camera,
+                job.calibration,
+                job.tracks_csv,
+                job.masks_dir,
+                job.qc_dir,
+                participant_yaml,
+            )
+    return summaries

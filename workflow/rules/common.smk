@@ -19,6 +19,8 @@ TRUTH = config["truth_dir"]
 PARTICIPANTS = list(config["participants"])
 CAMERAS = list(camera_folders(config).values())
 TAKES = {p: participant_takes(config, p) for p in PARTICIPANTS}
+# DAG-time values computed once per participant, not per job (a 50-speaker study has 9 000 takes)
+TRACK_SETTINGS = {p: track_settings(config, p) for p in PARTICIPANTS}
 
 
 wildcard_constraints:
@@ -65,6 +67,12 @@ def calibration_outputs():
     return expand(paths.CALIBRATION, participant=PARTICIPANTS, camera=CAMERAS)
 
 
+def per_camera(pattern):
+    """`pattern` for every camera, its other wildcards kept: a rule's inputs or outputs over
+    the take's cameras without an input function (evaluated once, not once per job)."""
+    return expand(pattern, camera=CAMERAS, allow_missing=True)
+
+
 def calibration_input(wildcards):
     """The participant's calibration folder (the script picks the camera inside it): with the
     simulator on, a directory output of simulate_calibration; else it must exist already.
@@ -82,9 +90,8 @@ def track_outputs():
     check_raw_study()
     outputs = []
     for p in PARTICIPANTS:
-        for t in TAKES[p]:
-            outputs += expand(paths.TRACKS, participant=p, take=t, camera=CAMERAS)
-            outputs.append(paths.QC_SUMMARY.format(participant=p, take=t))
+        outputs += expand(paths.TRACKS, participant=p, take=TAKES[p], camera=CAMERAS)
+        outputs += expand(paths.QC_SUMMARY, participant=p, take=TAKES[p])
     return outputs
 
 
@@ -99,6 +106,20 @@ def check_raw_study():
         raise ValueError(raw_check.report(problems))
 
 
-def participant_yaml(wildcards):
-    path = f"{DATA}/{wildcards.participant}/participant.yaml"
-    return [path] if config["simulate"]["enabled"] or Path(path).is_file() else []
+def participant_yaml_input():
+    """participant.yaml as an input where it exists (simulated: always): a pattern when every
+    participant has one, else a per-participant lookup made once (one stat per participant,
+    not one per job)."""
+    pattern = f"{DATA}/{{participant}}/participant.yaml"
+    if config["simulate"]["enabled"]:
+        return [pattern]
+    found = {p: Path(pattern.format(participant=p)).is_file() for p in PARTICIPANTS}
+    if all(found.values()):
+        return [pattern]
+    inputs = {
+        p: [pattern.format(participant=p)] if found[p] else [] for p in PARTICIPANTS
+    }
+    return lambda w: inputs[w.participant]
+
+
+participant_yaml = participant_yaml_input()

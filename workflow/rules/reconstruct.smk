@@ -7,13 +7,9 @@ RECONSTRUCT = reconstruct_options(config)
 
 rule reconstruct:
     input:
-        tracks=lambda w: expand(
-            paths.TRACKS, participant=w.participant, take=w.take, camera=CAMERAS
-        ),
-        calibrations=lambda w: expand(
-            paths.CALIBRATION, participant=w.participant, camera=CAMERAS
-        ),
-        stereo=lambda w: stereo_inputs(config, w.participant),
+        tracks=per_camera(paths.TRACKS),
+        calibrations=per_camera(paths.CALIBRATION),
+        stereo=stereo_inputs(config, "{participant}"),
         participant=participant_yaml,
         layout=resource(config["layout"]),
     output:

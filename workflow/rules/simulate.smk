@@ -26,6 +26,11 @@ if config["simulate"]["enabled"]:
         script:
             "../../scripts/simulate_calibration.py"
 
+    # each take's text and phones, looked up once per take id (not searched per job)
+    TAKE_SPECS = {
+        t: take_spec(config, t) for t in {t for ts in TAKES.values() for t in ts}
+    }
+
     rule simulate_take:
         output:
             raw=directory(f"{DATA}/{{participant}}/takes/{{take}}"),
@@ -41,7 +46,7 @@ if config["simulate"]["enabled"]:
             mem_mb=1000,
             runtime=30,
         params:
-            spec=lambda w: take_spec(config, w.take),
+            spec=lambda w: TAKE_SPECS[w.take],
         script:
             "../../scripts/simulate_take.py"
 
