@@ -46,12 +46,15 @@ include: "workflow/rules/export.smk"
 report: overview_page()
 
 
+check_raw_study()
+
+
+# The study's end products; every take's raw data, tracks and QC summary are inputs of them (each
+# file a target twice over is DAG work for nothing at 9 000 takes).
 rule all:
     default_target: True
     input:
-        simulated_outputs(),
         calibration_outputs(),
-        track_outputs(),
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
         synth_targets(config),

@@ -107,6 +107,7 @@ def trivial_snakefile(config: dict, shape: str) -> str:
         "METHODS": list(config["synth"]["methods"]),
         "WORDS": [word_slug(w) for w in synth_words(config)],
         "EVAL": {p: evaluation_takes(config, p) for p in participants},
+        "PER_CAMERA": shape == "per-camera",
     }
     header = "\n".join(f"{name} = {value!r}" for name, value in plan.items())
     track = TRACK_PER_CAMERA if shape == "per-camera" else TRACK_PER_TAKE
@@ -122,6 +123,14 @@ SYNTH = "r/synth/{bank}/{method}/{word}.xml"
 EVAL_MOTION = [f"r/{p}/motion/{t}.xml" for p in P for ts in EVAL[p].values() for t in ts]
 EVAL_SYNTH = expand(SYNTH, bank=BANKS, method=METHODS, word=WORDS)
 EVAL_VTU = [f"r/{p}/vtu" for p in P if EVAL[p]]
+# before issue 15, rule all also listed every raw take, tracks CSV and QC summary
+ALL_EXTRA = [
+    expand("raw/{participant}/calibration", participant=P),
+    expand("raw/{participant}/participant.yaml", participant=P),
+    expand("raw/{participant}/takes/{take}", participant=P, take=T),
+    expand(TRACKS, participant=P, take=T, camera=C),
+    expand("r/{participant}/qc/{take}/summary.yaml", participant=P, take=T),
+] if PER_CAMERA else []
 
 
 def bank_file(name):
@@ -141,12 +150,8 @@ wildcard_constraints:
 rule all:
     default_target: True
     input:
-        expand("raw/{participant}/calibration", participant=P),
-        expand("raw/{participant}/participant.yaml", participant=P),
-        expand("raw/{participant}/takes/{take}", participant=P, take=T),
+        ALL_EXTRA,
         expand(CALIB, participant=P, camera=C),
-        expand(TRACKS, participant=P, take=T, camera=C),
-        expand("r/{participant}/qc/{take}/summary.yaml", participant=P, take=T),
         expand("r/{participant}/calibration/stereo_{a}_{b}.yaml", participant=P, a=C[0], b=SIDES),
         expand("r/{participant}/motion/{take}.xml", participant=P, take=T),
         expand("r/{participant}/bank.xml", participant=P),

@@ -85,16 +85,6 @@ def calibration_input(wildcards):
     return str(folder)
 
 
-def track_outputs():
-    """Every tracks CSV and every take's QC summary (for rule all)."""
-    check_raw_study()
-    outputs = []
-    for p in PARTICIPANTS:
-        outputs += expand(paths.TRACKS, participant=p, take=TAKES[p], camera=CAMERAS)
-        outputs += expand(paths.QC_SUMMARY, participant=p, take=TAKES[p])
-    return outputs
-
-
 def check_raw_study():
     """A real study (simulate off) is checked whole before any job runs (`vtu check`): fail at
     DAG construction listing every problem with its path. With the simulator on, the DAG
