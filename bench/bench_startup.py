@@ -1,7 +1,7 @@
 """Job start-up per stage: importing each rule's module in a fresh interpreter, side by side.
 
 Every Snakemake job is a new Python process, so a module's import time is paid once per job
-(the demo runs 308 jobs; 144 of them are track jobs). Printed: the median over --repeats fresh
+(the demo runs 173 jobs; 48 of them are track jobs, one per take for its three cameras). Printed: the median over --repeats fresh
 interpreters of each stage's import, and its ratio to the bare floor (numpy + cv2 + yaml, which
 every stage needs). A heavy import creeping into a stage shows here as a jump in its ratio.
 """
@@ -18,8 +18,7 @@ STAGES = {  # rule(s) -> the module its script imports
     "simulate_calibration, simulate_take": "vtukit.sim.simulate",
     "calibrate": "vtukit.capture.calibrate",
     "stereo": "vtukit.capture.stereo",
-    "track": "vtukit.capture.track",
-    "qc_take": "vtukit.capture.qc",
+    "track (per take, QC summary in it)": "vtukit.capture.track, vtukit.capture.qc",
     "reconstruct": "vtukit.motion3d.reconstruct",
     "segment": "vtukit.vtu.segment",
     "speaker_bank, loso_bank, merged_bank": "vtukit.vtu.bank",

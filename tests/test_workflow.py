@@ -37,9 +37,15 @@ def test_simulated_study_has_the_raw_layout(workdir):
 
 
 def test_every_job_wrote_its_log_and_benchmark(workdir):
-    logs = list((workdir / "results/logs").rglob("*.log"))
-    benchmarks = list((workdir / "results/benchmarks").rglob("*.tsv"))
-    assert logs and len(logs) == len(benchmarks)
+    """One benchmark per job and a log of the same name (a track job also logs each camera)."""
+
+    def names(folder: str, suffix: str) -> set[Path]:
+        root = workdir / "results" / folder
+        return {path.relative_to(root).with_suffix("") for path in root.rglob(f"*{suffix}")}
+
+    benchmarks, logs = names("benchmarks", ".tsv"), names("logs", ".log")
+    assert benchmarks and benchmarks <= logs
+    assert {Path("track/T01/w_map_1", camera) for camera in ("front", "left", "right")} <= logs
 
 
 def test_second_run_has_nothing_to_do(workdir):
@@ -303,7 +309,7 @@ def planned_rules(workdir: Path, change=None, edit: Path | None = None) -> dict[
 
 # one participant: its leave-one-out bank holds no speaker bank, so only a resource reruns it
 BANKS = {"speaker_bank": 1, "merged_bank": 1, "all": 1}
-AFTER_TRACK = {"qc_take": 1, "reconstruct": 1, "segment": 1, **BANKS}
+AFTER_TRACK = {"reconstruct": 1, "segment": 1, **BANKS}  # track: one job per take, QC in it
 
 
 def test_a_changed_setting_or_resource_reruns_exactly_the_jobs_it_affects(lab_study):
@@ -315,9 +321,9 @@ def test_a_changed_setting_or_resource_reruns_exactly_the_jobs_it_affects(lab_st
     def tolerance(config):
         config["quality"] = {**config["quality"], "alignment_tolerance_s": 0.3}
 
-    assert planned_rules(lab_study, hsv) == {"track": 3, **AFTER_TRACK}
+    assert planned_rules(lab_study, hsv) == {"track": 1, **AFTER_TRACK}
     layout, visemes = lab_study / "markers.yaml", lab_study / "visemes.yaml"
-    assert planned_rules(lab_study, edit=layout) == {"track": 3, **AFTER_TRACK}
+    assert planned_rules(lab_study, edit=layout) == {"track": 1, **AFTER_TRACK}
     assert planned_rules(lab_study, edit=visemes) == {"segment": 1, **BANKS, "loso_bank": 1}
     assert planned_rules(lab_study, tolerance) == {"segment": 1, **BANKS}
     assert planned_rules(lab_study, lambda c: c.update(fps=25)) == {
