@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -376,6 +377,7 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=1)
     parser.add_argument("--project", type=Path, default=PROJECT_DIR, help="tree to measure")
     parser.add_argument("--shape", choices=("per-take", "per-camera"), default="per-take")
+    parser.add_argument("--keep", action="store_true", help="keep the dry runs' directories")
     args = parser.parse_args()
 
     config = study_config(args.participants)
@@ -397,6 +399,10 @@ def main() -> None:
             runs[name].append(measure(command, workdir, env))
             print(f"  {name} run {repeat + 1}: {runs[name][-1].cpu_s:.1f} s CPU", flush=True)
     report(args, runs)
+    if args.keep:
+        print(f"  dry runs kept in {root}")
+    else:
+        shutil.rmtree(root)
 
 
 def report(args, runs: dict[str, list[Run]]) -> None:

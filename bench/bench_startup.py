@@ -1,9 +1,10 @@
 """Job start-up per stage: importing each rule's module in a fresh interpreter, side by side.
 
 Every Snakemake job is a new Python process, so a module's import time is paid once per job
-(the demo runs 173 jobs; 48 of them are track jobs, one per take for its three cameras). Printed: the median over --repeats fresh
-interpreters of each stage's import, and its ratio to the bare floor (numpy + cv2 + yaml, which
-every stage needs). A heavy import creeping into a stage shows here as a jump in its ratio.
+(the demo runs 173 jobs; 48 of them are track jobs, one per take for its three cameras).
+Printed: the median over --repeats fresh interpreters of each stage's import, and its ratio to
+the bare floor (numpy + cv2 + yaml, which every stage needs). A heavy import creeping into a
+stage shows here as a jump in its ratio.
 """
 
 from __future__ import annotations
