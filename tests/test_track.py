@@ -705,3 +705,33 @@ def test_an_empty_camera_folder_is_named(tiny_study, tmp_path):
     (take / "front/.DS_Store").write_bytes(b"Bud1")
     with pytest.raises(TrackError, match=f"{take / 'front'}: no frames"):
         track_copy(config, take, calibrations, "front", tmp_path / "out")
+
+
+def test_track_take_writes_each_camera_as_track_camera_does_and_logs_it_apart(tiny_study, tmp_path):
+    """Rule track is one job per take: its cameras one after another, each in its own log."""
+    from contextlib import contextmanager
+
+    from vtukit.capture.track import CameraJob, track_take
+
+    config, root = tiny_study
+    take = root / "raw/T01/takes/w_map_1"
+    true_cameras = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
+    cameras, logged = [], []
+    for camera in ("front", "left"):
+        calibration = truth_calibration(true_cameras[camera], tmp_path / f"{camera}.yaml")
+        out = tmp_path / "take" / camera
+        cameras.append(CameraJob(camera, calibration, out / "t.csv", out / "m", out / "q"))
+        track_copy(config, take, {camera: calibration}, camera, tmp_path / "alone" / camera)
+
+    @contextmanager
+    def camera_log(camera):
+        logged.append(camera)
+        yield
+
+    summaries = track_take(config, "T01", take, cameras, camera_log=camera_log)
+    assert list(summaries) == logged == ["front", "left"]
+    for job in cameras:
+        alone = tmp_path / "alone" / job.camera
+        assert job.tracks_csv.read_bytes() == (alone / "tracks.csv").read_bytes()
+        assert (job.qc_dir / "track.json").read_bytes() == (alone / "qc/track.json").read_bytes()
+        assert summaries[job.camera].frames == 39
