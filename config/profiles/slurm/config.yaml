@@ -40,7 +40,9 @@ set-resources:
 
 # Job grouping: a participant's setup (calibration render, per-camera and stereo calibration)
 # is one group job; a take's chain (render -> track its cameras + QC -> 3-D reconstruction) is
-# another, and group-components packs that many participants or takes into one submission.
+# another; a participant's segmentation, bank and plots a third; the study's banks, synthesis
+# and evaluation the last. group-components packs that many participants or takes into one
+# submission.
 # A study of P participants x T takes then needs about P/4 + P*T/4 + P/4 + 1 submissions
 # instead of one per job (more than 3*P*T).
 # A group asks for the threads and mem_mb of the jobs that may run at once (summed, capped by
@@ -55,13 +57,17 @@ groups:
   reconstruct: take_chain
   segment: participant_results
   speaker_bank: participant_results
-  merged_bank: study_banks
-  loso_bank: study_banks
+  plots: participant_results
+  merged_bank: study_results     # the study's banks, synthesis and evaluation: short jobs
+  loso_bank: study_results       # (seconds each), submitted together
+  synth: study_results
+  evaluate: study_results
+  word_plots: study_results
 group-components:
   participant_setup: 4
   take_chain: 4
   participant_results: 4
-  study_banks: 100
+  study_results: 100
 # The most cores one group job asks of a node (set it to the nodes' CPU count): a group's jobs
 # beyond it run one after another. On a cluster it does not limit how many jobs run at once.
 cores: 4
