@@ -33,7 +33,6 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/stereo.smk"
 include: "workflow/rules/track.smk"
-include: "workflow/rules/qc.smk"
 include: "workflow/rules/reconstruct.smk"
 include: "workflow/rules/align.smk"
 include: "workflow/rules/segment.smk"
@@ -47,12 +46,15 @@ include: "workflow/rules/export.smk"
 report: overview_page()
 
 
+check_raw_study()
+
+
+# The study's end products; every take's raw data, tracks and QC summary are inputs of them (each
+# file a target twice over is DAG work for nothing at 9 000 takes).
 rule all:
     default_target: True
     input:
-        simulated_outputs(),
         calibration_outputs(),
-        track_outputs(),
         motion_targets(config, PARTICIPANTS, TAKES),
         bank_targets(config),
         synth_targets(config),
