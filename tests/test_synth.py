@@ -245,6 +245,19 @@ def test_a_unit_marker_without_z_keeps_its_recorded_x_y(vmap):
     assert list(prepared.status[3:10, 5]) == ["seen"] + ["filled"] * 5 + ["seen"]
 
 
+def test_a_marker_no_unit_has_a_z_for_is_missing_in_the_synthesized_track(tmp_path, vmap):
+    source = bank(MAP)
+    for u in source.units.values():
+        u.frames[:, 5, 2] = np.nan
+        u.z_status = u.status.copy()
+        u.z_status[:, 5] = "missing"
+    for method in METHODS:
+        synth = synthesize(from_text("map", vmap), chain_of(source), method)
+        assert (synth.motion.status[:, 5] == "missing").all()
+        assert (synth.motion.status[:, [4, 6]] != "missing").all()
+        write_synthesis(tmp_path / f"{method}.xml", synth)  # schema-valid
+
+
 def test_missing_units_fall_back_and_say_so(tmp_path, vmap):
     speaker = bank([(0, 19), (1, 19), (19, 0)], {(19, 1): LOST_TO_QC})
     merged = bank(MAP + [(0, 5), (1, 0)], participant="", kind="merged", seed=1)

@@ -187,7 +187,9 @@ def synthesize(
             frames = cohen_massaro(targets, centres / fps, times, dominance)
         else:
             frames = piecewise(targets, centres, method)
-        status = np.where(np.isfinite(frames).all(axis=2), "filled", "missing").astype("<U7")
+        status = np.full(frames.shape[:2], "filled", dtype="<U7")
+    # a rig needs all three axes: a marker without z (no unit of the banks has it there) is missing
+    status[~np.isfinite(frames).all(axis=2)] = "missing"
     frames[status == "missing"] = np.nan
     motion = _motion(chain, utterance, frames, status, fps)
     attrs = _attrs(utterance, chain, method, fps, rate, segments, joints)
