@@ -60,6 +60,8 @@ def test_stereo_and_the_triangulated_take_follow(workdir):
         assert stereo["rms"] < 0.5 and min(stereo["corners_per_view"].values()) >= 6
     motion = read_motion(workdir / "results/T01/motion/w_map_1.xml")
     assert motion.attrs["mode"] == "triangulate"
-    assert np.isfinite(motion.frames[motion.status == "seen"]).all()
+    assert np.isfinite(motion.frames[motion.status == "seen"][:, :2]).all()  # x, y: front camera
+    assert np.isfinite(motion.frames[..., 2][motion.z_statuses() == "seen"]).all()
+    assert (motion.z_statuses() == "seen").mean() > 0.4  # side views merge 4+6+8, 5+7+9, ...
     assert (workdir / "results/T01/bank.xml").is_file()
     assert (workdir / "results/bank/merged.xml").is_file()
