@@ -375,6 +375,19 @@ def _subsample_offsets(supersample: int) -> np.ndarray:
     return (np.arange(supersample) + 0.5) / supersample - 0.5
 
 
+@functools.cache
+def _subsample_weights(supersample: int) -> np.ndarray:
+    """(9, ss^2) bilinear weights of each sub-sample of a pixel (row-major, offsets as
+    _subsample_offsets) on the 3 x 3 pixel centres around it (row-major, -1 .. 1); contiguous,
+    as numpy's matmul is ~100x slower with a transposed view."""
+    def axis(offset: float) -> np.ndarray:
+        return np.array([-offset, 1 + offset, 0.0] if offset < 0 else [0.0, 1 - offset, offset])
+
+    offsets = _subsample_offsets(supersample)
+    rows = [np.outer(axis(dv), axis(du)).ravel() for dv in offsets for du in offsets]
+    return np.ascontiguousarray(np.array(rows).T)
+
+
 def _sample_rays(
     camera: Camera, window: tuple[int, int, int, int], supersample: int
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -756,7 +769,7 @@ class FaceScene:
 
 @dataclass
 class _Samples:
-    """Every sub-pixel sample of every marker's window, concatenated marker by marker."""
+    """Sub-pixel samples of the marker windows, concatenated marker by marker."""
 
     x: np.ndarray  # ideal normalised ray coordinates (ray = (x, y, 1) in the camera frame)
     y: np.ndarray
@@ -765,7 +778,7 @@ class _Samples:
     v: np.ndarray
     owner: np.ndarray  # marker whose window holds the sample
     cell: np.ndarray  # index into the concatenated window pixels
-    blocks: dict[int, tuple[int, int]]  # marker -> its range of samples
+    blocks: dict[int, tuple[int, int]]  # marker -> its range of samples (owners ascend)
 
 
 class _MarkerCaster:
@@ -791,7 +804,7 @@ class _MarkerCaster:
         self.base_colour = np.array(colour, float) / 255.0
         self.windows, self.reach, self.centre_px = self._windows(poses)
         self.region = self._union(self.windows)
-        self.cell_start: dict[int, int] = {}
+        self.cell_start, self.n_cells = self._cells()
         self.pixel_coverage: dict[int, np.ndarray] = {}
         self.area = np.zeros(n)
         self.centroid = np.full((n, 2), np.nan)
@@ -852,36 +865,55 @@ class _MarkerCaster:
         close = (gap < reach[:, :, None] + reach[:, None, :]).any(0)
         return [(present[a], present[b]) for a, b in zip(*np.nonzero(close), strict=True) if a != b]
 
-    def _samples(self) -> _Samples:
-        ss = self.ss
-        present = [i for i, w in enumerate(self.windows) if w is not None]
-        sizes = [(w[1] - w[0]) * (w[3] - w[2]) for w in (self.windows[i] for i in present)]
-        total = sum(sizes) * ss * ss
-        smp = _Samples(
-            *(np.empty(total) for _ in range(5)),
-            owner=np.empty(total, np.int64),
-            cell=np.empty(total, np.int64),
-            blocks={},
+    def _cells(self) -> tuple[dict[int, int], int]:
+        """Each present window's first index into the concatenated window pixels, their total,
+        and per such pixel (cell) its column, row and window (self.cell_u, cell_v, cell_owner)."""
+        starts, us, vs, owners = {}, [], [], []
+        cells = 0
+        for i, w in enumerate(self.windows):
+            if w is not None:
+                starts[i] = cells
+                v, u = np.mgrid[w[2] : w[3], w[0] : w[1]]
+                us.append(u.ravel())
+                vs.append(v.ravel())
+                owners.append(np.full(u.size, i, np.int64))
+                cells += u.size
+        if cells:
+            self.cell_u, self.cell_v = np.concatenate(us), np.concatenate(vs)
+            self.cell_owner = np.concatenate(owners)
+        return starts, cells
+
+    def _samples(self, cells: np.ndarray, ss: int) -> _Samples:
+        """ss x ss samples (a regular grid) in each of these cells (ascending), as _Samples:
+        ideal coordinates bilinear in the camera's cached pixel grid."""
+        grid = _normalised_grid(self.camera)
+        offsets = _subsample_offsets(ss)
+        cell = np.repeat(cells, ss * ss)
+        u = (self.cell_u[cells][:, None] + np.tile(offsets, ss)).ravel()
+        v = (self.cell_v[cells][:, None] + np.repeat(offsets, ss)).ravel()
+        rows, cols = self.cell_v[cells] + 1, self.cell_u[cells] + 1  # the grid starts at -1
+        if ss == 1:
+            x, y = grid[rows, cols].T
+        else:
+            weights = _subsample_weights(ss)
+            x, y = (
+                (np.stack([g[rows + dr, cols + dc] for dr in (-1, 0, 1) for dc in (-1, 0, 1)], 1)
+                 @ weights).ravel()
+                for g in (grid[..., 0], grid[..., 1])
+            )  # fmt: skip  # each sub-sample from the 3 x 3 pixel centres around its cell
+        owner = self.cell_owner[cell]
+        first = np.r_[0, np.flatnonzero(np.diff(owner)) + 1] if len(owner) else np.zeros(0, int)
+        ends = np.r_[first[1:], len(owner)]
+        return _Samples(
+            x=x,
+            y=y,
+            a=x * x + y * y + 1.0,
+            u=u,
+            v=v,
+            owner=owner,
+            cell=cell,
+            blocks={int(owner[lo]): (int(lo), int(hi)) for lo, hi in zip(first, ends, strict=True)},
         )
-        start = cells = 0
-        for i, size in zip(present, sizes, strict=True):
-            u0, u1, v0, v1 = self.windows[i]
-            us, vs, ideal = _sample_rays(self.camera, self.windows[i], ss)
-            shape = ideal.shape[:2]
-            end = start + shape[0] * shape[1]
-            local = ((np.arange(shape[0]) // ss) * (u1 - u0))[:, None] + np.arange(shape[1]) // ss
-            smp.x[start:end] = ideal[..., 0].ravel()
-            smp.y[start:end] = ideal[..., 1].ravel()
-            smp.u[start:end].reshape(shape)[:] = us
-            smp.v[start:end].reshape(shape)[:] = vs[:, None]
-            smp.owner[start:end] = i
-            smp.cell[start:end] = local.ravel() + cells
-            smp.blocks[i] = (start, end)
-            self.cell_start[i] = cells
-            start, cells = end, cells + size
-        smp.a[:] = smp.x * smp.x + smp.y * smp.y + 1.0
-        self.n_cells = cells
-        return smp
 
     def _cell_patches(self, raster: _Raster) -> tuple[np.ndarray, np.ndarray]:
         """Distinct face patches under the windows, and each cell's index into them (-1)."""
@@ -956,9 +988,8 @@ class _MarkerCaster:
         inside &= (t <= p[9]) & safe & (t > 0)
         return np.where(inside, t, np.inf)
 
-    def _visible_samples(self, smp: _Samples, s: int, planes: np.ndarray) -> tuple:
-        """Indices of samples showing their owner's dome in sub-frame s, and their ray depth."""
-        domes = self._domes(s)
+    def _visible_samples(self, smp: _Samples, domes: np.ndarray, planes: np.ndarray) -> tuple:
+        """Indices of samples showing their owner's dome, and their ray depth."""
         hits, depths, ranges, pos = [], [], {}, 0
         for i, (lo, hi) in smp.blocks.items():
             idx, t = self._hits(smp.x[lo:hi], smp.y[lo:hi], smp.a[lo:hi], domes[:, i])
@@ -971,13 +1002,23 @@ class _MarkerCaster:
         face = self._face_depth(smp.x[hit], smp.y[hit], np.take(planes, compact, axis=1))
         keep = th <= np.where(compact >= 0, face, np.inf) + DEPTH_MARGIN_MM
         for i, j in self.pairs:
-            p0, p1 = ranges[i]
+            p0, p1 = ranges.get(i, (0, 0))
             if p1 > p0:
                 k = hit[p0:p1]
                 keep[p0:p1] &= th[p0:p1] <= self._hit_depth(
                     smp.x[k], smp.y[k], smp.a[k], domes[:, j]
                 )
         return hit[keep], th[keep]
+
+    def _reachable_cells(self) -> np.ndarray:
+        """Indices of the window pixels whose samples can meet their dome in some sub-frame:
+        within the dome's reach (the radius its window is built from) of its projected centre,
+        plus the half diagonal of a pixel; the window's corners beyond it are skipped."""
+        owner = self.cell_owner
+        du = self.cell_u[None] - self.centre_px[:, owner, 0]  # (s, cells)
+        dv = self.cell_v[None] - self.centre_px[:, owner, 1]
+        limit = self.reach[:, owner] + 0.75
+        return np.flatnonzero((du * du + dv * dv <= limit * limit).any(0))
 
     def _shade(self, point: np.ndarray, owner: np.ndarray, s: int) -> np.ndarray:
         """Lambert + ambient + a mild Blinn specular highlight of the key light."""
@@ -994,22 +1035,19 @@ class _MarkerCaster:
         return colour + (app["marker_specular"] * specular)[:, None]
 
     def _cast_all(self, raster: _Raster, displacement: np.ndarray) -> None:
-        smp = self._samples()
+        smp = self._samples(self._reachable_cells(), self.ss)
         patches, self.cell_compact = self._cell_patches(raster)
         n = self.scene.layout.n
         count = np.zeros(self.n_cells)
         colour = np.zeros((self.n_cells, 3))
         sums = np.zeros((3, n))
-        cell_owner = np.zeros(self.n_cells, np.int64)
-        for i, start in self.cell_start.items():
-            u0, u1, v0, v1 = self.windows[i]
-            cell_owner[start : start + (u1 - u0) * (v1 - v0)] = i
         for s in range(self.subframes):
             if self.subframes == 1:
                 cam_vertices = raster.cam_vertices
             else:
                 cam_vertices = self.camera.to_camera(self.scene.deformed_vertices(displacement[s]))
-            shown, depth = self._visible_samples(smp, s, self._face_planes(cam_vertices, patches))
+            planes = self._face_planes(cam_vertices, patches)
+            shown, depth = self._visible_samples(smp, self._domes(s), planes)
             cell, owner = smp.cell[shown], smp.owner[shown]
             here = np.bincount(cell, minlength=self.n_cells).astype(float)
             count += here
@@ -1018,7 +1056,7 @@ class _MarkerCaster:
             weights = (smp.x[shown] * depth, smp.y[shown] * depth, depth)
             point = [np.bincount(cell, weights=w, minlength=self.n_cells)[lit] for w in weights]
             mean_point = np.column_stack(point) / here[lit, None]
-            colour[lit] += self._shade(mean_point, cell_owner[lit], s) * here[lit, None]
+            colour[lit] += self._shade(mean_point, self.cell_owner[lit], s) * here[lit, None]
             for k, w in enumerate((None, smp.u[shown], smp.v[shown])):
                 sums[k] += np.bincount(owner, weights=w, minlength=n)
         self._finish(count, colour, sums)
