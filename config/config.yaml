@@ -22,7 +22,7 @@ simulate:
     - {word: map}
     - {word: wash}
     - {word: antidisestablishmentarianism, repeats: 2}   # the thesis's evaluation word + noise floor
-  image_format: png
+  image_format: jpg                # JPEG at simulate.jpeg_quality (95): ~55 kB a frame, PNG ~420 kB
 calibration:
   board: 9x6
   square_mm: 10.0
