@@ -715,17 +715,22 @@ class FaceScene:
         shade = self._vertex_shading(camera, raster.vertices)
         planes = self._patch_planes(raster, np.column_stack([shade, self.p0[:, :2]]))
         # patch -1 (background) takes the last row: a zero plane, and material "background"
-        g = np.take(planes[:, :, 0], ids, axis=0)
-        shade = u * g[:, 0] + v * g[:, 1] + g[:, 2]
-        face = _tint(shade, _colour(app, "skin_bgr"))
+        cu, cv, cc = (np.ascontiguousarray(planes[:, k, 0]) for k in range(3))
+        shade = np.take(cu, ids) * u + np.take(cv, ids) * v + np.take(cc, ids)
+        skin = _colour(app, "skin_bgr")
+        face = [shade * skin[c] for c in range(3)]  # B, G, R planes (faster than interleaved)
         material = np.take(self.patch_material[np.r_[raster.codes, -1]], ids)
         lips = np.flatnonzero(material == _LIPS)
         if len(lips):
             colour = self._lip_colour(planes[:, :, 1:], ids[lips], u[lips], v[lips])
-            face[lips] = colour * shade[lips, None]
+            for c in range(3):
+                face[c][lips] = colour[:, c] * shade[lips]
         mouth = np.flatnonzero(material == _MOUTH)
-        face[mouth] = _tint(shade[mouth], _colour(app, "mouth_bgr"))
-        cv2.copyTo(face.reshape(h, w, 3), drawn[box], image[box])  # 3x a boolean-mask store
+        dark = _colour(app, "mouth_bgr")
+        for c in range(3):
+            face[c][mouth] = shade[mouth] * dark[c]
+        merged = cv2.merge([f.reshape(h, w) for f in face])
+        cv2.copyTo(merged, drawn[box], image[box])  # 3x a boolean-mask store
         return image
 
     def _backdrop(self, size: tuple[int, int]) -> np.ndarray:
