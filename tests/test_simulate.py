@@ -196,6 +196,25 @@ def test_other_image_formats_are_written(tmp_path):
     assert image.spec().format == oiio.UINT16 and image.spec().nchannels == 3
 
 
+def test_png_frames_are_lossless_and_no_bigger_than_opencv_default(tiny_study, tmp_path):
+    """The faster PNG settings (Huffman only after the sub filter) lose nothing and cost no
+    size on a noisy frame; JPEG 95 (the demo's format) keeps the picture but not all its noise."""
+    from vtukit.capture.frames import write_frame
+
+    config, root = tiny_study
+    first = sorted((root / "raw/T01/takes/w_map_1/front").glob("*.png"))[0]
+    image = cv2.imread(str(first)).astype(np.float32) / 255.0
+    written = write_frame(tmp_path / "frame", image, "png")
+    np.testing.assert_array_equal(cv2.imread(str(written)), cv2.imread(str(first)))
+    default = cv2.imencode(".png", cv2.imread(str(first)))[1]
+    assert written.stat().st_size <= 1.01 * len(default)
+    jpeg = cv2.imread(str(write_frame(tmp_path / "frame", image, "jpg", 95))).astype(float)
+    png = cv2.imread(str(first)).astype(float)
+    assert np.abs(jpeg - png).mean() < 2.5  # it drops part of the sensor noise (sd 2 levels)
+    blur = (cv2.GaussianBlur(x, (0, 0), 1.5) for x in (jpeg, png))
+    assert np.abs(np.subtract(*blur)).mean() < 0.5  # and keeps the picture
+
+
 REALISTIC = Path(__file__).resolve().parents[1] / "config" / "presets" / "realistic.yaml"
 
 

@@ -388,23 +388,6 @@ def _subsample_weights(supersample: int) -> np.ndarray:
     return np.ascontiguousarray(np.array(rows).T)
 
 
-def _sample_rays(
-    camera: Camera, window: tuple[int, int, int, int], supersample: int
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Sub-pixel samples of pixels [u0, u1) x [v0, v1): sample u (columns), sample v (rows) and
-    their ideal normalised coordinates (rows, columns, 2), bilinear in the cached pixel grid."""
-    u0, u1, v0, v1 = window
-    grid = _normalised_grid(camera)[v0 : v1 + 2, u0 : u1 + 2]
-    # cv2.resize's linear sampling of output pixel k is at input (k + 0.5) / ss - 0.5, which is
-    # exactly the sub-sample offset inside each pixel; the one-pixel border is cut off again.
-    ss = supersample
-    ideal = cv2.resize(grid, None, fx=ss, fy=ss, interpolation=cv2.INTER_LINEAR)[ss:-ss, ss:-ss]
-    offsets = _subsample_offsets(ss)
-    us = (np.arange(u0, u1)[:, None] + offsets).ravel()
-    vs = (np.arange(v0, v1)[:, None] + offsets).ravel()
-    return us, vs, ideal
-
-
 # ----------------------------------------------------------------------------- the scene
 
 
