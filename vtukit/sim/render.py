@@ -425,30 +425,43 @@ def _plane_coefficients(uv: np.ndarray, tri: np.ndarray, values: np.ndarray) -> 
     return np.stack([cu, cv, cc], 1).astype(np.float32)
 
 
-def _signed_area2(uv: np.ndarray, tri: np.ndarray) -> np.ndarray:
-    """Twice the signed image area of each triangle; positive = facing the camera."""
-    p = uv[tri]
-    e1, e2 = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
-    return e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
+def _corners(values: np.ndarray, grid_shape: tuple[int, int]) -> list[np.ndarray]:
+    """Per-vertex values at the corners a, b, c, d of every grid cell (_grid_quads order), as
+    flat arrays: slices of the grid, no gathers."""
+    g = values.reshape(grid_shape)
+    return [x.ravel() for x in (g[:-1, :-1], g[:-1, 1:], g[1:, 1:], g[1:, :-1])]
 
 
-def _convex(uv: np.ndarray, quads: np.ndarray) -> np.ndarray:
-    """Quads whose image is a convex polygon turning the front-facing way at every corner."""
-    p = uv[quads]  # (q, 4, 2)
-    e = np.roll(p, -1, axis=1) - p
-    turn = (
-        e[:, :, 0] * np.roll(e, -1, axis=1)[:, :, 1] - e[:, :, 1] * np.roll(e, -1, axis=1)[:, :, 0]
-    )
-    return (turn > 1e-4).all(1)
+def _signed_area2(u: list[np.ndarray], v: list[np.ndarray]) -> np.ndarray:
+    """Twice the signed image area of each triangle (_quad_triangles order, from the corner
+    coordinates of _corners); positive = facing the camera."""
+    out = []
+    for p0, p1, p2 in ((0, 1, 3), (1, 2, 3)):
+        e1u, e1v, e2u, e2v = u[p1] - u[p0], v[p1] - v[p0], u[p2] - u[p0], v[p2] - v[p0]
+        out.append(e1u * e2v - e1v * e2u)
+    return np.concatenate(out)
 
 
-def _on_image(uv: np.ndarray, tri: np.ndarray, size: tuple[int, int]) -> np.ndarray:
-    u, v = uv[:, 0][tri], uv[:, 1][tri]
-    u_lo = np.minimum(np.minimum(u[:, 0], u[:, 1]), u[:, 2])
-    u_hi = np.maximum(np.maximum(u[:, 0], u[:, 1]), u[:, 2])
-    v_lo = np.minimum(np.minimum(v[:, 0], v[:, 1]), v[:, 2])
-    v_hi = np.maximum(np.maximum(v[:, 0], v[:, 1]), v[:, 2])
-    return (u_hi > -1) & (v_hi > -1) & (u_lo < size[0]) & (v_lo < size[1])
+def _convex(u: list[np.ndarray], v: list[np.ndarray]) -> np.ndarray:
+    """Cells whose image is a convex polygon turning the front-facing way at every corner."""
+    eu = [u[(k + 1) % 4] - u[k] for k in range(4)]
+    ev = [v[(k + 1) % 4] - v[k] for k in range(4)]
+    convex = np.ones(len(u[0]), bool)
+    for k in range(4):
+        j = (k + 1) % 4
+        convex &= eu[k] * ev[j] - ev[k] * eu[j] > 1e-4
+    return convex
+
+
+def _on_image(u: list[np.ndarray], v: list[np.ndarray], size: tuple[int, int]) -> np.ndarray:
+    out = []
+    for p0, p1, p2 in ((0, 1, 3), (1, 2, 3)):
+        u_lo = np.minimum(np.minimum(u[p0], u[p1]), u[p2])
+        u_hi = np.maximum(np.maximum(u[p0], u[p1]), u[p2])
+        v_lo = np.minimum(np.minimum(v[p0], v[p1]), v[p2])
+        v_hi = np.maximum(np.maximum(v[p0], v[p1]), v[p2])
+        out.append((u_hi > -1) & (v_hi > -1) & (u_lo < size[0]) & (v_lo < size[1]))
+    return np.concatenate(out)
 
 
 _SKIN, _LIPS, _MOUTH, _BACKGROUND = 0, 1, 2, 3  # patch materials
@@ -656,12 +669,14 @@ class FaceScene:
         uv = camera.project(vertices)
         ok_vertex = (cam[:, 2] > 1.0) & (np.abs(cam[:, :2]).max(1) < 0.8 * cam[:, 2])
         n_quads = len(self.quads)
-        area2 = _signed_area2(uv, self.triangles)
-        usable = ok_vertex[self.triangles].all(1) & _on_image(uv, self.triangles, camera.size)
+        u, v = (_corners(uv[:, k].copy(), self.grid_shape) for k in (0, 1))
+        ok = _corners(ok_vertex, self.grid_shape)
+        area2 = _signed_area2(u, v)
+        usable = np.r_[ok[0] & ok[1] & ok[3], ok[1] & ok[2] & ok[3]] & _on_image(u, v, camera.size)
         front = usable & (area2 > 1e-4)
         # the mouth interior is two-sided, so that an open mouth is not a window to the far side
         drawn = front | (usable & self.interior_tri & (area2 < -1e-4))
-        whole = front[:n_quads] & front[n_quads:] & _convex(uv, self.quads)
+        whole = front[:n_quads] & front[n_quads:] & _convex(u, v)
         single = np.flatnonzero(drawn & ~np.r_[whole, whole])
         quads = np.flatnonzero(whole)
         polygons = [self.triangles[single], self.quads[quads]]
