@@ -84,17 +84,18 @@ def take_poses(config: dict, participant: str, take: str, frames_wanted: int) ->
 
 
 def old_encode(image: np.ndarray, fmt: str) -> bytes:
-    """Today's write_frame: clip, round to 8 bits, OpenCV's default PNG (or JPEG 95)."""
+    """Today's write_frame: clip, round to 8 bits, OpenCV's default PNG (or JPEG 95, 4:2:0)."""
     eight_bit = np.round(np.clip(image, 0.0, 1.0) * 255.0).astype(np.uint8)
     params = [cv2.IMWRITE_JPEG_QUALITY, 95] if fmt == "jpg" else []
     return cv2.imencode(f".{fmt}", eight_bit, params)[1].tobytes()
 
 
-def new_encode(image: np.ndarray, fmt: str) -> bytes:
-    """This tree's write_frame, to bytes."""
+def new_encode(image: np.ndarray, fmt: str, jpeg_quality: int = 92) -> bytes:
+    """This tree's write_frame, to bytes (JPEG: 4:4:4, the demo config's quality)."""
     clipped = np.clip(image, 0.0, 1.0)
     eight_bit = cv2.convertScaleAbs(clipped, alpha=255.0)
-    params = [cv2.IMWRITE_JPEG_QUALITY, 95] if fmt == "jpg" else frames.PNG_PARAMS
+    jpeg = [*frames.JPEG_PARAMS, cv2.IMWRITE_JPEG_QUALITY, jpeg_quality]
+    params = jpeg if fmt == "jpg" else frames.PNG_PARAMS
     return cv2.imencode(f".{fmt}", eight_bit, params)[1].tobytes()
 
 

@@ -22,7 +22,8 @@ simulate:
     - {word: map}
     - {word: wash}
     - {word: antidisestablishmentarianism, repeats: 2}   # the thesis's evaluation word + noise floor
-  image_format: jpg                # JPEG at simulate.jpeg_quality (95): ~55 kB a frame, PNG ~420 kB
+  image_format: jpg                # JPEG, full colour resolution (4:4:4): ~48 kB a frame at
+  jpeg_quality: 92                 # quality 92, against ~420 kB as PNG (issue 15)
 calibration:
   board: 9x6
   square_mm: 10.0

@@ -33,6 +33,9 @@ PNG_PARAMS = [
     cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_SUB,
 ]  # fmt: skip
 JPEG_END = b"\xff\xd9"
+# Full-resolution colour (4:4:4): with OpenCV's default 4:2:0 the markers' hue edges blur by a
+# pixel and the side cameras' centroids lose ~0.3 px (bench/bench_track.py on the demo data).
+JPEG_PARAMS = [cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_444]
 
 Frame = tuple[int, str, "np.ndarray | None", "str | None"]
 
@@ -52,7 +55,7 @@ def write_frame(path: Path, image: np.ndarray, fmt: str, jpeg_quality: int = 95)
         eight_bit = cv2.convertScaleAbs(clipped, alpha=255.0)
     else:
         eight_bit = np.round(clipped * 255.0).astype(np.uint8)
-    params = [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality] if fmt == "jpg" else PNG_PARAMS
+    params = PNG_PARAMS if fmt == "png" else [*JPEG_PARAMS, cv2.IMWRITE_JPEG_QUALITY, jpeg_quality]
     if not cv2.imwrite(str(path), eight_bit, params):
         raise OSError(f"{path}: could not write frame")
     return path
