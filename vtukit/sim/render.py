@@ -11,7 +11,8 @@ patch-id buffer, then per-pixel interpolation of shading and of neutral coordina
 decide skin, vermilion or mouth colour.
 
 Markers: hemispherical domes (radius layout.radius_mm) centred on the skin, oriented along the
-deformed skin normal, ray cast exactly on a supersample x supersample grid per pixel. A sample
+deformed skin normal, ray cast exactly on a supersample x supersample grid per pixel, over the
+pixels of the dome's window that lie within its reach of its projected centre. A sample
 shows marker i when its ray's first hit on sphere i lies on the outer half (above the tangent
 plane) and is nearer than the face (within DEPTH_MARGIN_MM) and than every other marker.
 Pixel colour = coverage-weighted mix of the marker colour (shaded at the mean hit point of the
