@@ -90,7 +90,7 @@ def old_encode(image: np.ndarray, fmt: str) -> bytes:
     return cv2.imencode(f".{fmt}", eight_bit, params)[1].tobytes()
 
 
-def new_encode(image: np.ndarray, fmt: str, jpeg_quality: int = 92) -> bytes:
+def new_encode(image: np.ndarray, fmt: str, jpeg_quality: int = 94) -> bytes:
     """This tree's write_frame, to bytes (JPEG: 4:4:4, the demo config's quality)."""
     clipped = np.clip(image, 0.0, 1.0)
     eight_bit = cv2.convertScaleAbs(clipped, alpha=255.0)
