@@ -381,6 +381,7 @@ def _subsample_weights(supersample: int) -> np.ndarray:
     """(9, ss^2) bilinear weights of each sub-sample of a pixel (row-major, offsets as
     _subsample_offsets) on the 3 x 3 pixel centres around it (row-major, -1 .. 1); contiguous,
     as numpy's matmul is ~100x slower with a transposed view."""
+
     def axis(offset: float) -> np.ndarray:
         return np.array([-offset, 1 + offset, 0.0] if offset < 0 else [0.0, 1 - offset, offset])
 
