@@ -1011,12 +1011,20 @@ class _MarkerCaster:
         keep = th <= np.where(compact >= 0, face, np.inf) + DEPTH_MARGIN_MM
         for i, j in self.pairs:
             p0, p1 = ranges.get(i, (0, 0))
-            if p1 > p0:
-                k = hit[p0:p1]
-                keep[p0:p1] &= th[p0:p1] <= self._hit_depth(
-                    smp.x[k], smp.y[k], smp.a[k], domes[:, j]
-                )
+            # only rays within dome j's reach can meet it (as in _reachable_cells)
+            near = p0 + np.flatnonzero(self._within_reach(smp.u[hit[p0:p1]], smp.v[hit[p0:p1]], j))
+            if len(near):
+                k = hit[near]
+                keep[near] &= th[near] <= self._hit_depth(smp.x[k], smp.y[k], smp.a[k], domes[:, j])
         return hit[keep], th[keep]
+
+    def _within_reach(self, u: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
+        """Which pixel positions lie within dome i's reach (plus half a pixel diagonal) of its
+        projected centre in some sub-frame: only there can a ray meet the dome."""
+        du = u[None] - self.centre_px[:, i, 0, None]
+        dv = v[None] - self.centre_px[:, i, 1, None]
+        limit = self.reach[:, i, None] + 0.75
+        return (du * du + dv * dv <= limit * limit).any(0)
 
     def _reachable_cells(self) -> np.ndarray:
         """Indices of the window pixels whose samples can meet their dome in some sub-frame:
