@@ -372,6 +372,21 @@ def _normalised_grid(camera: Camera) -> np.ndarray:
     return grid
 
 
+_CHANNELS: OrderedDict[tuple, tuple[np.ndarray, np.ndarray]] = OrderedDict()
+
+
+def _grid_channels(camera: Camera) -> tuple[np.ndarray, np.ndarray]:
+    """_normalised_grid's x and y as flat contiguous arrays (fast np.take), cached alike."""
+    key = (camera.K.tobytes(), camera.dist.tobytes(), camera.size)
+    if key not in _CHANNELS:
+        grid = _normalised_grid(camera)
+        _CHANNELS[key] = (grid[..., 0].ravel(), grid[..., 1].ravel())
+        while len(_CHANNELS) > _GRID_CACHE_SIZE:
+            _CHANNELS.popitem(last=False)
+    _CHANNELS.move_to_end(key)
+    return _CHANNELS[key]
+
+
 def _subsample_offsets(supersample: int) -> np.ndarray:
     return (np.arange(supersample) + 0.5) / supersample - 0.5
 
@@ -904,23 +919,29 @@ class _MarkerCaster:
             x, y = grid[rows, cols].T
         else:
             weights = _subsample_weights(ss)
+            width = grid.shape[1]
+            at = rows * width + cols
+            around = [at + dr * width + dc for dr in (-1, 0, 1) for dc in (-1, 0, 1)]
             x, y = (
-                (np.stack([g[rows + dr, cols + dc] for dr in (-1, 0, 1) for dc in (-1, 0, 1)], 1)
-                 @ weights).ravel()
-                for g in (grid[..., 0], grid[..., 1])
-            )  # fmt: skip  # each sub-sample from the 3 x 3 pixel centres around its cell
-        owner = self.cell_owner[cell]
-        first = np.r_[0, np.flatnonzero(np.diff(owner)) + 1] if len(owner) else np.zeros(0, int)
-        ends = np.r_[first[1:], len(owner)]
+                (np.stack([np.take(g, k) for k in around], 1) @ weights).ravel()
+                for g in _grid_channels(self.camera)
+            )  # each sub-sample from the 3 x 3 pixel centres around its cell
+        owners = self.cell_owner[cells]
+        first = np.r_[0, np.flatnonzero(np.diff(owners)) + 1] if len(cells) else np.zeros(0, int)
+        ends = np.r_[first[1:], len(cells)] * ss * ss
+        blocks = {
+            int(owners[lo]): (int(lo) * ss * ss, int(hi))
+            for lo, hi in zip(first, ends, strict=True)
+        }
         return _Samples(
             x=x,
             y=y,
             a=x * x + y * y + 1.0,
             u=u,
             v=v,
-            owner=owner,
+            owner=np.repeat(owners, ss * ss),
             cell=cell,
-            blocks={int(owner[lo]): (int(lo), int(hi)) for lo, hi in zip(first, ends, strict=True)},
+            blocks=blocks,
         )
 
     def _cell_patches(self, raster: _Raster) -> tuple[np.ndarray, np.ndarray]:
