@@ -241,45 +241,6 @@ def test_rendering_is_deterministic_and_noisy_as_asked(scene, rig, layout):
     np.testing.assert_array_equal(a.centroid_uv, clean.centroid_uv)
 
 
-def test_markers_cast_within_their_reach_as_over_their_whole_window(
-    scene, rig, layout, monkeypatch
-):
-    """Casting only the window pixels within a dome's reach (_reachable_cells) drops no sample
-    that meets a dome: frame and truth are those of casting every pixel of every window."""
-    from vtukit.sim.render import _MarkerCaster
-
-    pose = _jaw_open(layout, 8.0)
-    culled = {n: scene.render(c, pose, np.random.default_rng(3)) for n, c in rig.items()}
-    monkeypatch.setattr(_MarkerCaster, "_reachable_cells", lambda self: np.arange(self.n_cells))
-    for name, camera in rig.items():
-        whole = scene.render(camera, pose, np.random.default_rng(3))
-        np.testing.assert_array_equal(culled[name].image, whole.image)
-        np.testing.assert_array_equal(culled[name].area_px, whole.area_px)
-        np.testing.assert_array_equal(culled[name].centroid_uv, whole.centroid_uv)
-        assert culled[name].touching == whole.touching
-
-
-def test_marker_sub_samples_are_bilinear_in_the_pixel_grid(scene, rig, layout):
-    """The ss x ss sub-samples of a pixel, built from its 3 x 3 neighbourhood of pixel centres,
-    are the bilinear interpolation of the camera's ideal-coordinate grid at their positions."""
-    from vtukit.sim.render import _bilinear, _MarkerCaster, _normalised_grid
-
-    camera = rig["left"]
-    displacement = np.zeros_like(layout.neutral_mm)
-    raster = scene._rasterise(camera, scene.deformed_vertices(displacement))
-    caster = _MarkerCaster(
-        scene, camera, raster, layout.neutral_mm[None], displacement[None], supersample=4
-    )
-    samples = caster._samples(caster._reachable_cells(), 4)
-    expected = _bilinear(_normalised_grid(camera), samples.u + 1.0, samples.v + 1.0)
-    np.testing.assert_allclose(samples.x, expected[0], rtol=0, atol=1e-13)
-    np.testing.assert_allclose(samples.y, expected[1], rtol=0, atol=1e-13)
-    offsets = (samples.u - caster.cell_u[samples.cell], samples.v - caster.cell_v[samples.cell])
-    for offset in offsets:  # a regular 4 x 4 grid in each pixel, centred on it
-        assert set(np.unique(offset)) == {-0.375, -0.125, 0.125, 0.375}
-        np.testing.assert_array_equal(offset.reshape(-1, 16).sum(1), 0.0)
-
-
 def test_a_face_frame_renders_quickly(scene, rig, layout):
     rng = np.random.default_rng(7)
     cpu = []

@@ -11,8 +11,7 @@ patch-id buffer, then per-pixel interpolation of shading and of neutral coordina
 decide skin, vermilion or mouth colour.
 
 Markers: hemispherical domes (radius layout.radius_mm) centred on the skin, oriented along the
-deformed skin normal, ray cast exactly on a supersample x supersample grid per pixel, over the
-pixels of the dome's window that lie within its reach of its projected centre. A sample
+deformed skin normal, ray cast exactly on a supersample x supersample grid per pixel. A sample
 shows marker i when its ray's first hit on sphere i lies on the outer half (above the tangent
 plane) and is nearer than the face (within DEPTH_MARGIN_MM) and than every other marker.
 Pixel colour = coverage-weighted mix of the marker colour (shaded at the mean hit point of the
@@ -372,37 +371,25 @@ def _normalised_grid(camera: Camera) -> np.ndarray:
     return grid
 
 
-_CHANNELS: OrderedDict[tuple, tuple[np.ndarray, np.ndarray]] = OrderedDict()
-
-
-def _grid_channels(camera: Camera) -> tuple[np.ndarray, np.ndarray]:
-    """_normalised_grid's x and y as flat contiguous arrays (fast np.take), cached alike."""
-    key = (camera.K.tobytes(), camera.dist.tobytes(), camera.size)
-    if key not in _CHANNELS:
-        grid = _normalised_grid(camera)
-        _CHANNELS[key] = (grid[..., 0].ravel(), grid[..., 1].ravel())
-        while len(_CHANNELS) > _GRID_CACHE_SIZE:
-            _CHANNELS.popitem(last=False)
-    _CHANNELS.move_to_end(key)
-    return _CHANNELS[key]
-
-
 def _subsample_offsets(supersample: int) -> np.ndarray:
     return (np.arange(supersample) + 0.5) / supersample - 0.5
 
 
-@functools.cache
-def _subsample_weights(supersample: int) -> np.ndarray:
-    """(9, ss^2) bilinear weights of each sub-sample of a pixel (row-major, offsets as
-    _subsample_offsets) on the 3 x 3 pixel centres around it (row-major, -1 .. 1); contiguous,
-    as numpy's matmul is ~100x slower with a transposed view."""
-
-    def axis(offset: float) -> np.ndarray:
-        return np.array([-offset, 1 + offset, 0.0] if offset < 0 else [0.0, 1 - offset, offset])
-
-    offsets = _subsample_offsets(supersample)
-    rows = [np.outer(axis(dv), axis(du)).ravel() for dv in offsets for du in offsets]
-    return np.ascontiguousarray(np.array(rows).T)
+def _sample_rays(
+    camera: Camera, window: tuple[int, int, int, int], supersample: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Sub-pixel samples of pixels [u0, u1) x [v0, v1): sample u (columns), sample v (rows) and
+    their ideal normalised coordinates (rows, columns, 2), bilinear in the cached pixel grid."""
+    u0, u1, v0, v1 = window
+    grid = _normalised_grid(camera)[v0 : v1 + 2, u0 : u1 + 2]
+    # cv2.resize's linear sampling of output pixel k is at input (k + 0.5) / ss - 0.5, which is
+    # exactly the sub-sample offset inside each pixel; the one-pixel border is cut off again.
+    ss = supersample
+    ideal = cv2.resize(grid, None, fx=ss, fy=ss, interpolation=cv2.INTER_LINEAR)[ss:-ss, ss:-ss]
+    offsets = _subsample_offsets(ss)
+    us = (np.arange(u0, u1)[:, None] + offsets).ravel()
+    vs = (np.arange(v0, v1)[:, None] + offsets).ravel()
+    return us, vs, ideal
 
 
 # ----------------------------------------------------------------------------- the scene
@@ -730,22 +717,17 @@ class FaceScene:
         shade = self._vertex_shading(camera, raster.vertices)
         planes = self._patch_planes(raster, np.column_stack([shade, self.p0[:, :2]]))
         # patch -1 (background) takes the last row: a zero plane, and material "background"
-        cu, cv, cc = (np.ascontiguousarray(planes[:, k, 0]) for k in range(3))
-        shade = np.take(cu, ids) * u + np.take(cv, ids) * v + np.take(cc, ids)
-        skin = _colour(app, "skin_bgr")
-        face = [shade * skin[c] for c in range(3)]  # B, G, R planes (faster than interleaved)
+        g = np.take(planes[:, :, 0], ids, axis=0)
+        shade = u * g[:, 0] + v * g[:, 1] + g[:, 2]
+        face = _tint(shade, _colour(app, "skin_bgr"))
         material = np.take(self.patch_material[np.r_[raster.codes, -1]], ids)
         lips = np.flatnonzero(material == _LIPS)
         if len(lips):
             colour = self._lip_colour(planes[:, :, 1:], ids[lips], u[lips], v[lips])
-            for c in range(3):
-                face[c][lips] = colour[:, c] * shade[lips]
+            face[lips] = colour * shade[lips, None]
         mouth = np.flatnonzero(material == _MOUTH)
-        dark = _colour(app, "mouth_bgr")
-        for c in range(3):
-            face[c][mouth] = shade[mouth] * dark[c]
-        merged = cv2.merge([f.reshape(h, w) for f in face])
-        cv2.copyTo(merged, drawn[box], image[box])  # 3x a boolean-mask store
+        face[mouth] = _tint(shade[mouth], _colour(app, "mouth_bgr"))
+        cv2.copyTo(face.reshape(h, w, 3), drawn[box], image[box])  # 3x a boolean-mask store
         return image
 
     def _backdrop(self, size: tuple[int, int]) -> np.ndarray:
@@ -789,7 +771,7 @@ class FaceScene:
 
 @dataclass
 class _Samples:
-    """Sub-pixel samples of the marker windows, concatenated marker by marker."""
+    """Every sub-pixel sample of every marker's window, concatenated marker by marker."""
 
     x: np.ndarray  # ideal normalised ray coordinates (ray = (x, y, 1) in the camera frame)
     y: np.ndarray
@@ -798,7 +780,7 @@ class _Samples:
     v: np.ndarray
     owner: np.ndarray  # marker whose window holds the sample
     cell: np.ndarray  # index into the concatenated window pixels
-    blocks: dict[int, tuple[int, int]]  # marker -> its range of samples (owners ascend)
+    blocks: dict[int, tuple[int, int]]  # marker -> its range of samples
 
 
 class _MarkerCaster:
@@ -824,7 +806,7 @@ class _MarkerCaster:
         self.base_colour = np.array(colour, float) / 255.0
         self.windows, self.reach, self.centre_px = self._windows(poses)
         self.region = self._union(self.windows)
-        self.cell_start, self.n_cells = self._cells()
+        self.cell_start: dict[int, int] = {}
         self.pixel_coverage: dict[int, np.ndarray] = {}
         self.area = np.zeros(n)
         self.centroid = np.full((n, 2), np.nan)
@@ -839,14 +821,13 @@ class _MarkerCaster:
         cam, r = self.camera, self.scene.radius
         uv = np.stack([cam.project(p) for p in poses])  # (s, n, 2)
         n = poses.shape[1]
-        all_reach = self._reach_px(uv)
         reach = np.zeros((len(poses), n))
         windows: list[tuple[int, int, int, int] | None] = []
         for i in range(n):
             if (self.centres[:, i, 2] <= 4.0 * r).any():
                 windows.append(None)
                 continue
-            reach[:, i] = all_reach[:, i]
+            reach[:, i] = self._reach_px(i, uv[:, i])
             lo = np.floor((uv[:, i] - reach[:, i, None]).min(0)).astype(int)
             hi = np.ceil((uv[:, i] + reach[:, i, None]).max(0)).astype(int) + 1
             u0, v0 = np.maximum(lo, 0)
@@ -854,17 +835,15 @@ class _MarkerCaster:
             windows.append((int(u0), int(u1), int(v0), int(v1)) if u1 > u0 and v1 > v0 else None)
         return windows, reach, uv
 
-    def _reach_px(self, uv: np.ndarray) -> np.ndarray:
-        """(s, n) pixel radius that surely holds each dome's image (local lens scale included);
-        meaningless for domes less than 4 radii in front of the camera (they get no window)."""
+    def _reach_px(self, i: int, uv: np.ndarray) -> np.ndarray:
+        """Pixel radius that surely holds dome i's image (local lens scale included)."""
         cam, r = self.camera, self.scene.radius
         sideways = np.array([[r, 0, 0], [-r, 0, 0], [0, r, 0], [0, -r, 0]])
-        points = (self.centres[:, :, None, :] + sideways).reshape(-1, 3)
+        points = (self.centres[:, i, None, :] + sideways).reshape(-1, 3)
         pixels = cv2.projectPoints(points, np.zeros(3), np.zeros(3), cam.K, cam.dist)[0]
-        spread = np.abs(pixels.reshape(*uv.shape[:2], 4, 2) - uv[:, :, None, :]).max((2, 3))
-        depth = self.centres[:, :, 2]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return spread * depth / (depth - r) * 1.06 + 1.0
+        spread = np.abs(pixels.reshape(len(uv), 4, 2) - uv[:, None, :]).max((1, 2))
+        depth = self.centres[:, i, 2]
+        return spread * depth / (depth - r) * 1.06 + 1.0
 
     @staticmethod
     def _union(windows: list[tuple[int, int, int, int] | None]) -> tuple[int, int, int, int]:
@@ -888,61 +867,36 @@ class _MarkerCaster:
         close = (gap < reach[:, :, None] + reach[:, None, :]).any(0)
         return [(present[a], present[b]) for a, b in zip(*np.nonzero(close), strict=True) if a != b]
 
-    def _cells(self) -> tuple[dict[int, int], int]:
-        """Each present window's first index into the concatenated window pixels, their total,
-        and per such pixel (cell) its column, row and window (self.cell_u, cell_v, cell_owner)."""
-        starts, us, vs, owners = {}, [], [], []
-        cells = 0
-        for i, w in enumerate(self.windows):
-            if w is not None:
-                starts[i] = cells
-                v, u = np.mgrid[w[2] : w[3], w[0] : w[1]]
-                us.append(u.ravel())
-                vs.append(v.ravel())
-                owners.append(np.full(u.size, i, np.int64))
-                cells += u.size
-        if cells:
-            self.cell_u, self.cell_v = np.concatenate(us), np.concatenate(vs)
-            self.cell_owner = np.concatenate(owners)
-        return starts, cells
-
-    def _samples(self, cells: np.ndarray, ss: int) -> _Samples:
-        """ss x ss samples (a regular grid) in each of these cells (ascending), as _Samples:
-        ideal coordinates bilinear in the camera's cached pixel grid."""
-        grid = _normalised_grid(self.camera)
-        offsets = _subsample_offsets(ss)
-        cell = np.repeat(cells, ss * ss)
-        u = (self.cell_u[cells][:, None] + np.tile(offsets, ss)).ravel()
-        v = (self.cell_v[cells][:, None] + np.repeat(offsets, ss)).ravel()
-        rows, cols = self.cell_v[cells] + 1, self.cell_u[cells] + 1  # the grid starts at -1
-        if ss == 1:
-            x, y = grid[rows, cols].T
-        else:
-            weights = _subsample_weights(ss)
-            width = grid.shape[1]
-            at = rows * width + cols
-            around = [at + dr * width + dc for dr in (-1, 0, 1) for dc in (-1, 0, 1)]
-            x, y = (
-                (np.stack([np.take(g, k) for k in around], 1) @ weights).ravel()
-                for g in _grid_channels(self.camera)
-            )  # each sub-sample from the 3 x 3 pixel centres around its cell
-        owners = self.cell_owner[cells]
-        first = np.r_[0, np.flatnonzero(np.diff(owners)) + 1] if len(cells) else np.zeros(0, int)
-        ends = np.r_[first[1:], len(cells)] * ss * ss
-        blocks = {
-            int(owners[lo]): (int(lo) * ss * ss, int(hi))
-            for lo, hi in zip(first, ends, strict=True)
-        }
-        return _Samples(
-            x=x,
-            y=y,
-            a=x * x + y * y + 1.0,
-            u=u,
-            v=v,
-            owner=np.repeat(owners, ss * ss),
-            cell=cell,
-            blocks=blocks,
+    def _samples(self) -> _Samples:
+        ss = self.ss
+        present = [i for i, w in enumerate(self.windows) if w is not None]
+        sizes = [(w[1] - w[0]) * (w[3] - w[2]) for w in (self.windows[i] for i in present)]
+        total = sum(sizes) * ss * ss
+        smp = _Samples(
+            *(np.empty(total) for _ in range(5)),
+            owner=np.empty(total, np.int64),
+            cell=np.empty(total, np.int64),
+            blocks={},
         )
+        start = cells = 0
+        for i, size in zip(present, sizes, strict=True):
+            u0, u1, v0, v1 = self.windows[i]
+            us, vs, ideal = _sample_rays(self.camera, self.windows[i], ss)
+            shape = ideal.shape[:2]
+            end = start + shape[0] * shape[1]
+            local = ((np.arange(shape[0]) // ss) * (u1 - u0))[:, None] + np.arange(shape[1]) // ss
+            smp.x[start:end] = ideal[..., 0].ravel()
+            smp.y[start:end] = ideal[..., 1].ravel()
+            smp.u[start:end].reshape(shape)[:] = us
+            smp.v[start:end].reshape(shape)[:] = vs[:, None]
+            smp.owner[start:end] = i
+            smp.cell[start:end] = local.ravel() + cells
+            smp.blocks[i] = (start, end)
+            self.cell_start[i] = cells
+            start, cells = end, cells + size
+        smp.a[:] = smp.x * smp.x + smp.y * smp.y + 1.0
+        self.n_cells = cells
+        return smp
 
     def _cell_patches(self, raster: _Raster) -> tuple[np.ndarray, np.ndarray]:
         """Distinct face patches under the windows, and each cell's index into them (-1)."""
@@ -1017,8 +971,9 @@ class _MarkerCaster:
         inside &= (t <= p[9]) & safe & (t > 0)
         return np.where(inside, t, np.inf)
 
-    def _visible_samples(self, smp: _Samples, domes: np.ndarray, planes: np.ndarray) -> tuple:
-        """Indices of samples showing their owner's dome, and their ray depth."""
+    def _visible_samples(self, smp: _Samples, s: int, planes: np.ndarray) -> tuple:
+        """Indices of samples showing their owner's dome in sub-frame s, and their ray depth."""
+        domes = self._domes(s)
         hits, depths, ranges, pos = [], [], {}, 0
         for i, (lo, hi) in smp.blocks.items():
             idx, t = self._hits(smp.x[lo:hi], smp.y[lo:hi], smp.a[lo:hi], domes[:, i])
@@ -1031,31 +986,13 @@ class _MarkerCaster:
         face = self._face_depth(smp.x[hit], smp.y[hit], np.take(planes, compact, axis=1))
         keep = th <= np.where(compact >= 0, face, np.inf) + DEPTH_MARGIN_MM
         for i, j in self.pairs:
-            p0, p1 = ranges.get(i, (0, 0))
-            # only rays within dome j's reach can meet it (as in _reachable_cells)
-            near = p0 + np.flatnonzero(self._within_reach(smp.u[hit[p0:p1]], smp.v[hit[p0:p1]], j))
-            if len(near):
-                k = hit[near]
-                keep[near] &= th[near] <= self._hit_depth(smp.x[k], smp.y[k], smp.a[k], domes[:, j])
+            p0, p1 = ranges[i]
+            if p1 > p0:
+                k = hit[p0:p1]
+                keep[p0:p1] &= th[p0:p1] <= self._hit_depth(
+                    smp.x[k], smp.y[k], smp.a[k], domes[:, j]
+                )
         return hit[keep], th[keep]
-
-    def _within_reach(self, u: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
-        """Which pixel positions lie within dome i's reach (plus half a pixel diagonal) of its
-        projected centre in some sub-frame: only there can a ray meet the dome."""
-        du = u[None] - self.centre_px[:, i, 0, None]
-        dv = v[None] - self.centre_px[:, i, 1, None]
-        limit = self.reach[:, i, None] + 0.75
-        return (du * du + dv * dv <= limit * limit).any(0)
-
-    def _reachable_cells(self) -> np.ndarray:
-        """Indices of the window pixels whose samples can meet their dome in some sub-frame:
-        within the dome's reach (the radius its window is built from) of its projected centre,
-        plus the half diagonal of a pixel; the window's corners beyond it are skipped."""
-        owner = self.cell_owner
-        du = self.cell_u[None] - self.centre_px[:, owner, 0]  # (s, cells)
-        dv = self.cell_v[None] - self.centre_px[:, owner, 1]
-        limit = self.reach[:, owner] + 0.75
-        return np.flatnonzero((du * du + dv * dv <= limit * limit).any(0))
 
     def _shade(self, point: np.ndarray, owner: np.ndarray, s: int) -> np.ndarray:
         """Lambert + ambient + a mild Blinn specular highlight of the key light."""
@@ -1072,19 +1009,22 @@ class _MarkerCaster:
         return colour + (app["marker_specular"] * specular)[:, None]
 
     def _cast_all(self, raster: _Raster, displacement: np.ndarray) -> None:
-        smp = self._samples(self._reachable_cells(), self.ss)
+        smp = self._samples()
         patches, self.cell_compact = self._cell_patches(raster)
         n = self.scene.layout.n
         count = np.zeros(self.n_cells)
         colour = np.zeros((self.n_cells, 3))
         sums = np.zeros((3, n))
+        cell_owner = np.zeros(self.n_cells, np.int64)
+        for i, start in self.cell_start.items():
+            u0, u1, v0, v1 = self.windows[i]
+            cell_owner[start : start + (u1 - u0) * (v1 - v0)] = i
         for s in range(self.subframes):
             if self.subframes == 1:
                 cam_vertices = raster.cam_vertices
             else:
                 cam_vertices = self.camera.to_camera(self.scene.deformed_vertices(displacement[s]))
-            planes = self._face_planes(cam_vertices, patches)
-            shown, depth = self._visible_samples(smp, self._domes(s), planes)
+            shown, depth = self._visible_samples(smp, s, self._face_planes(cam_vertices, patches))
             cell, owner = smp.cell[shown], smp.owner[shown]
             here = np.bincount(cell, minlength=self.n_cells).astype(float)
             count += here
@@ -1093,7 +1033,7 @@ class _MarkerCaster:
             weights = (smp.x[shown] * depth, smp.y[shown] * depth, depth)
             point = [np.bincount(cell, weights=w, minlength=self.n_cells)[lit] for w in weights]
             mean_point = np.column_stack(point) / here[lit, None]
-            colour[lit] += self._shade(mean_point, self.cell_owner[lit], s) * here[lit, None]
+            colour[lit] += self._shade(mean_point, cell_owner[lit], s) * here[lit, None]
             for k, w in enumerate((None, smp.u[shown], smp.v[shown])):
                 sums[k] += np.bincount(owner, weights=w, minlength=n)
         self._finish(count, colour, sums)
