@@ -94,7 +94,8 @@ def new_encode(image: np.ndarray, fmt: str, jpeg_quality: int = 94) -> bytes:
     """This tree's write_frame, to bytes (JPEG: 4:4:4, the demo config's quality)."""
     clipped = np.clip(image, 0.0, 1.0)
     eight_bit = cv2.convertScaleAbs(clipped, alpha=255.0)
-    jpeg = [*frames.JPEG_PARAMS, cv2.IMWRITE_JPEG_QUALITY, jpeg_quality]
+    jpeg = [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality]
+    jpeg += [cv2.IMWRITE_JPEG_SAMPLING_FACTOR, frames.JPEG_CHROMA["444"]]
     params = jpeg if fmt == "jpg" else frames.PNG_PARAMS
     return cv2.imencode(f".{fmt}", eight_bit, params)[1].tobytes()
 

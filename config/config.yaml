@@ -24,6 +24,7 @@ simulate:
     - {word: antidisestablishmentarianism, repeats: 2}   # the thesis's evaluation word + noise floor
   image_format: jpg                # JPEG, full colour resolution (4:4:4): ~65 kB a frame at
   jpeg_quality: 94                 # quality 94, against ~420 kB as PNG (issue 15)
+  jpeg_chroma: "444"
 calibration:
   board: 9x6
   square_mm: 10.0

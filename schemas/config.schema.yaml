@@ -121,6 +121,12 @@ properties:
         minimum: 50
         maximum: 100
         default: 95
+      jpeg_chroma:
+        description: >
+          JPEG colour resolution: '420' = half in both directions (OpenCV's default and most
+          cameras'), '444' = full (the markers' hue edges stay sharp)
+        enum: ["420", "444"]
+        default: "420"
       noise_sigma:
         description: sensor noise, standard deviation in 8-bit grey levels
         type: number

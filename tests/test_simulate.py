@@ -198,8 +198,8 @@ def test_other_image_formats_are_written(tmp_path):
 
 def test_png_frames_are_lossless_and_no_bigger_than_opencv_default(tiny_study, tmp_path):
     """The faster PNG settings (Huffman only after the sub filter) lose nothing and cost no
-    size on a noisy frame; JPEG (the demo's format) is full-resolution colour (4:4:4), keeps the
-    picture but not all its noise."""
+    size on a noisy frame; JPEG has the colour resolution asked for (the demo's: 4:4:4) and
+    keeps the picture but not all its noise."""
     from vtukit.capture.frames import write_frame
 
     config, root = tiny_study
@@ -209,12 +209,13 @@ def test_png_frames_are_lossless_and_no_bigger_than_opencv_default(tiny_study, t
     np.testing.assert_array_equal(cv2.imread(str(written)), cv2.imread(str(first)))
     default = cv2.imencode(".png", cv2.imread(str(first)))[1]
     assert written.stat().st_size <= 1.01 * len(default)
-    jpeg_file = write_frame(tmp_path / "frame", image, "jpg", 95)
-    data = jpeg_file.read_bytes()
-    sof = data.index(b"\xff\xc0")  # baseline frame header: 3 components, their sampling
-    components = data[sof + 10 : sof + 19]
-    assert data[sof + 9] == 3 and components[1::3] == b"\x11\x11\x11"  # 4:4:4
-    jpeg = cv2.imread(str(jpeg_file)).astype(float)
+    for chroma, luma_sampling in (("444", b"\x11"), ("420", b"\x22")):
+        jpeg_file = write_frame(tmp_path / "frame", image, "jpg", 95, chroma)
+        data = jpeg_file.read_bytes()
+        sof = data.index(b"\xff\xc0")  # baseline frame header: 3 components, their sampling
+        components = data[sof + 10 : sof + 19]
+        assert data[sof + 9] == 3 and components[1::3] == luma_sampling + b"\x11\x11"
+    jpeg = cv2.imread(str(write_frame(tmp_path / "frame", image, "jpg", 95, "444"))).astype(float)
     png = cv2.imread(str(first)).astype(float)
     assert np.abs(jpeg - png).mean() < 2.5  # it drops part of the sensor noise (sd 2 levels)
     blur = (cv2.GaussianBlur(x, (0, 0), 1.5) for x in (jpeg, png))

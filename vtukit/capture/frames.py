@@ -33,9 +33,12 @@ PNG_PARAMS = [
     cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_SUB,
 ]  # fmt: skip
 JPEG_END = b"\xff\xd9"
-# Full-resolution colour (4:4:4): with OpenCV's default 4:2:0 the markers' hue edges blur by a
-# pixel and the side cameras' centroids lose ~0.3 px (bench/bench_track.py on the demo data).
-JPEG_PARAMS = [cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_444]
+# JPEG colour resolution: 4:2:0 (OpenCV's default) blurs the markers' hue edges by a pixel; on
+# the demo data the side cameras' centroids lose ~0.3 px against 4:4:4 (bench/bench_track.py).
+JPEG_CHROMA = {
+    "420": cv2.IMWRITE_JPEG_SAMPLING_FACTOR_420,
+    "444": cv2.IMWRITE_JPEG_SAMPLING_FACTOR_444,
+}
 
 Frame = tuple[int, str, "np.ndarray | None", "str | None"]
 
@@ -44,7 +47,9 @@ class FrameError(Exception):
     """An unreadable or truncated frame; the message names the file (and the frame index)."""
 
 
-def write_frame(path: Path, image: np.ndarray, fmt: str, jpeg_quality: int = 95) -> Path:
+def write_frame(
+    path: Path, image: np.ndarray, fmt: str, jpeg_quality: int = 95, jpeg_chroma: str = "420"
+) -> Path:
     """Write a float BGR image in [0, 1]; `path` is given without a suffix. Returns the file."""
     path = Path(path).with_suffix(EXTENSIONS[fmt])
     clipped = np.clip(image, 0.0, 1.0)
@@ -55,7 +60,10 @@ def write_frame(path: Path, image: np.ndarray, fmt: str, jpeg_quality: int = 95)
         eight_bit = cv2.convertScaleAbs(clipped, alpha=255.0)
     else:
         eight_bit = np.round(clipped * 255.0).astype(np.uint8)
-    params = PNG_PARAMS if fmt == "png" else [*JPEG_PARAMS, cv2.IMWRITE_JPEG_QUALITY, jpeg_quality]
+    params = PNG_PARAMS
+    if fmt == "jpg":
+        chroma = JPEG_CHROMA[jpeg_chroma]
+        params = [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality, cv2.IMWRITE_JPEG_SAMPLING_FACTOR, chroma]
     if not cv2.imwrite(str(path), eight_bit, params):
         raise OSError(f"{path}: could not write frame")
     return path

@@ -408,7 +408,9 @@ def _phone_truth(segments, fps: float, spec: TakeSpec, n_frames: int) -> dict:
 
 def _write(path_without_suffix: Path, image: np.ndarray, sim: dict) -> None:
     path_without_suffix.parent.mkdir(parents=True, exist_ok=True)
-    write_frame(path_without_suffix, image, sim["image_format"], sim["jpeg_quality"])
+    write_frame(
+        path_without_suffix, image, sim["image_format"], sim["jpeg_quality"], sim["jpeg_chroma"]
+    )
 
 
 def write_participant_yaml(config: dict, participant: str, path: Path) -> None:
