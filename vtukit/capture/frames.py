@@ -26,7 +26,7 @@ OPENCV_SUFFIXES = (".png", ".jpg", ".jpeg")
 VIDEO_SUFFIXES = (".mp4", ".avi", ".mkv")
 PNG_END = b"IEND\xaeB`\x82"
 # Huffman coding alone after the "sub" filter: the size of OpenCV's default on a noisy sensor
-# frame (deflate's string matching finds nothing in noise), ~10-30 % faster to write.
+# frame (deflate's string matching finds nothing in noise), ~1.2x faster (bench/bench_render.py).
 PNG_PARAMS = [
     cv2.IMWRITE_PNG_COMPRESSION, 1,
     cv2.IMWRITE_PNG_STRATEGY, cv2.IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY,
