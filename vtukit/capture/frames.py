@@ -25,7 +25,20 @@ IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".dpx")
 OPENCV_SUFFIXES = (".png", ".jpg", ".jpeg")
 VIDEO_SUFFIXES = (".mp4", ".avi", ".mkv")
 PNG_END = b"IEND\xaeB`\x82"
+# Huffman coding alone after the "sub" filter: the size of OpenCV's default on a noisy sensor
+# frame (deflate's string matching finds nothing in noise), ~1.2x faster (bench/bench_render.py).
+PNG_PARAMS = [
+    cv2.IMWRITE_PNG_COMPRESSION, 1,
+    cv2.IMWRITE_PNG_STRATEGY, cv2.IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY,
+    cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_SUB,
+]  # fmt: skip
 JPEG_END = b"\xff\xd9"
+# JPEG colour resolution: 4:2:0 (OpenCV's default) blurs the markers' hue edges by a pixel; on
+# the demo data the side cameras' centroids lose ~0.3 px against 4:4:4 (bench/bench_track.py).
+JPEG_CHROMA = {
+    "420": cv2.IMWRITE_JPEG_SAMPLING_FACTOR_420,
+    "444": cv2.IMWRITE_JPEG_SAMPLING_FACTOR_444,
+}
 
 Frame = tuple[int, str, "np.ndarray | None", "str | None"]
 
@@ -34,15 +47,23 @@ class FrameError(Exception):
     """An unreadable or truncated frame; the message names the file (and the frame index)."""
 
 
-def write_frame(path: Path, image: np.ndarray, fmt: str, jpeg_quality: int = 95) -> Path:
+def write_frame(
+    path: Path, image: np.ndarray, fmt: str, jpeg_quality: int = 95, jpeg_chroma: str = "420"
+) -> Path:
     """Write a float BGR image in [0, 1]; `path` is given without a suffix. Returns the file."""
     path = Path(path).with_suffix(EXTENSIONS[fmt])
     clipped = np.clip(image, 0.0, 1.0)
     if fmt == "tiff16":
         _write_tiff16(path, clipped)
         return path
-    eight_bit = np.round(clipped * 255.0).astype(np.uint8)
-    params = [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality] if fmt == "jpg" else []
+    if clipped.dtype == np.float32:  # the same bytes as below, in one pass
+        eight_bit = cv2.convertScaleAbs(clipped, alpha=255.0)
+    else:
+        eight_bit = np.round(clipped * 255.0).astype(np.uint8)
+    params = PNG_PARAMS
+    if fmt == "jpg":
+        chroma = JPEG_CHROMA[jpeg_chroma]
+        params = [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality, cv2.IMWRITE_JPEG_SAMPLING_FACTOR, chroma]
     if not cv2.imwrite(str(path), eight_bit, params):
         raise OSError(f"{path}: could not write frame")
     return path
