@@ -38,6 +38,7 @@ BOARD = {"board": "charuco", "squares": [10, 7], "square_mm": 10, "marker_mm": 7
 CORNERS = 54
 CAMERAS = ("front", "left")
 GOOD, CUT_OFF = 12, 6
+IMAGE_FORMAT = load_config("config/config.yaml")["simulate"]["image_format"]  # the demo's views
 
 
 @pytest.fixture(scope="module")
@@ -66,7 +67,7 @@ def results(study) -> dict[str, dict]:
 
 def _kinds(root: Path, camera: str) -> dict[str, str]:
     views = yaml.safe_load((root / "truth/calibration.yaml").read_text())["views"][camera]
-    return {f"{v['view']}.png": v["kind"] for v in views}
+    return {f"{v['view']}.{IMAGE_FORMAT}": v["kind"] for v in views}
 
 
 def test_the_config_board_is_a_charuco_board(study):
@@ -132,7 +133,7 @@ def test_the_rendered_corners_are_where_the_camera_projects_them(study):
     board = charuco_board(config["calibration"])
     view = yaml.safe_load((root / "truth/calibration.yaml").read_text())["views"]["front"][0]
     pose = (np.array(view["rvec"]), np.array(view["tvec_mm"]))
-    corners, ids = find_charuco(read_gray(root / "raw/front/view00.png"), board)
+    corners, ids = find_charuco(read_gray(root / f"raw/front/view00.{IMAGE_FORMAT}"), board)
     truth = board_corners_px(camera, pose, *board.inner, board.square_mm)
     error = np.linalg.norm(corners.reshape(-1, 2) - truth[ids], axis=1)
     assert len(ids) == CORNERS and np.median(error) < 0.15 and error.max() < 0.5
@@ -213,10 +214,13 @@ def test_stereo_from_partial_view_pairs_alone(study, intrinsics, tmp_path):
     for camera in CAMERAS:
         (tmp_path / camera).mkdir()
         for view in partial:
-            source = root / "raw/extrinsics" / camera / f"{view}.png"
+            source = root / "raw/extrinsics" / camera / f"{view}.{IMAGE_FORMAT}"
             (tmp_path / camera / source.name).write_bytes(source.read_bytes())
     for view in partial:
-        assert find_corners(read_gray(tmp_path / "left" / f"{view}.png"), Board(9, 6, 10.0)) is None
+        assert (
+            find_corners(read_gray(tmp_path / "left" / f"{view}.{IMAGE_FORMAT}"), Board(9, 6, 10.0))
+            is None
+        )
     result = stereo_calibrate(
         tmp_path / "front", tmp_path / "left", intrinsics["front"], intrinsics["left"],
         ("front", "left"), **stereo_options(config["calibration"]),
