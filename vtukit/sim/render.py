@@ -37,6 +37,7 @@ import numpy as np
 from scipy.interpolate import PchipInterpolator
 
 from vtukit.core.layout import MarkerLayout
+from vtukit.sim import kernels
 from vtukit.sim.optics import Camera
 
 MIN_VISIBLE_AREA_PX = 6.0
@@ -93,6 +94,9 @@ _RBF_SIGMA_MM = 7.0
 _FALLOFF = {"upper": (1.0, 7.0), "lower": (2.0, 14.0)}
 _CAVITY_DEPTH = 0.6  # the stretched band recedes by this fraction of the lip gap ...
 _CAVITY_MAX_MM = 4.0  # ... but no deeper than the teeth, so side views cannot see across it
+# Face shading, marker ray casting and sensor noise by the compiled loops of vtukit.sim.kernels;
+# False: by the numpy passes below, the reference the kernels are tested against.
+KERNELS = True
 
 
 @dataclass
@@ -482,7 +486,11 @@ def add_sensor_noise(image: np.ndarray, sigma: float, rng: np.random.Generator) 
 
             _NOISE_TABLE = ndtri((np.arange(65536) + 0.5) / 65536).astype(np.float32)
         uniform = rng.integers(0, 65536, image.shape, dtype=np.uint16)
-        image += np.take(_NOISE_TABLE * np.float32(sigma), uniform)
+        table = _NOISE_TABLE * np.float32(sigma)
+        if KERNELS and image.dtype == np.float32 and image.flags.c_contiguous:
+            kernels.add_noise(image.reshape(-1), uniform.reshape(-1), table)
+            return
+        image += np.take(table, uniform)
     np.clip(image, 0.0, 1.0, out=image)
 
 
@@ -571,6 +579,9 @@ class FaceScene:
         material[np.r_[self.interior_tri, self.interior_quad]] = _MOUTH
         self.patch_material = np.r_[material, _BACKGROUND].astype(np.uint8)
         self.lip_table = self.shape.lipness_table()
+        self.lip_table_rows = np.stack(self.lip_table)
+        app = self.appearance
+        self.face_colours = np.stack([_colour(app, k) for k in ("skin_bgr", "lip_bgr", "mouth_bgr")])
 
     def _build_mouth(self, band: np.ndarray, lens: np.ndarray, lower_share: np.ndarray) -> None:
         rows, cols = self.grid_shape
@@ -716,6 +727,11 @@ class FaceScene:
         )
         shade = self._vertex_shading(camera, raster.vertices)
         planes = self._patch_planes(raster, np.column_stack([shade, self.p0[:, :2]]))
+        if KERNELS:
+            material = self.patch_material[np.r_[raster.codes, -1]]
+            kernels.shade_face(image, raster.ids, (x, y, w, h), planes, material,
+                               self.lip_table_rows, self.face_colours)  # fmt: skip
+            return image
         # patch -1 (background) takes the last row: a zero plane, and material "background"
         g = np.take(planes[:, :, 0], ids, axis=0)
         shade = u * g[:, 0] + v * g[:, 1] + g[:, 2]
@@ -1009,6 +1025,9 @@ class _MarkerCaster:
         return colour + (app["marker_specular"] * specular)[:, None]
 
     def _cast_all(self, raster: _Raster, displacement: np.ndarray) -> None:
+        if KERNELS:
+            self._cast_compiled(raster, displacement)
+            return
         smp = self._samples()
         patches, self.cell_compact = self._cell_patches(raster)
         n = self.scene.layout.n
@@ -1036,6 +1055,43 @@ class _MarkerCaster:
             colour[lit] += self._shade(mean_point, cell_owner[lit], s) * here[lit, None]
             for k, w in enumerate((None, smp.u[shown], smp.v[shown])):
                 sums[k] += np.bincount(owner, weights=w, minlength=n)
+        self._finish(count, colour, sums)
+
+    def _cast_compiled(self, raster: _Raster, displacement: np.ndarray) -> None:
+        """_cast_all by kernels.cast_markers: no per-sample arrays, one pass per sub-frame."""
+        n, rows, cells = self.scene.layout.n, [], 0
+        cell_owner = []
+        for i, window in enumerate(self.windows):
+            if window is not None:
+                u0, u1, v0, v1 = window
+                rows.append((i, u0, u1, v0, v1, cells))
+                self.cell_start[i] = cells
+                cells += (u1 - u0) * (v1 - v0)
+                cell_owner.append(np.full((u1 - u0) * (v1 - v0), i))
+        self.n_cells = cells
+        windows, cell_owner = np.array(rows, np.int64), np.concatenate(cell_owner)
+        patches, self.cell_compact = self._cell_patches(raster)
+        compact = np.ascontiguousarray(self.cell_compact, np.int64)
+        pairs = np.array(sorted(self.pairs), np.int64).reshape(-1, 2)
+        pair_ptr = np.searchsorted(pairs[:, 0], np.arange(n + 1)).astype(np.int64)
+        pair_j = np.ascontiguousarray(pairs[:, 1])
+        grid = _normalised_grid(self.camera)
+        count, colour, sums = np.zeros(cells), np.zeros((cells, 3)), np.zeros((3, n))
+        for s in range(self.subframes):
+            if self.subframes == 1:
+                cam_vertices = raster.cam_vertices
+            else:
+                cam_vertices = self.camera.to_camera(self.scene.deformed_vertices(displacement[s]))
+            planes = self._face_planes(cam_vertices, patches)
+            out = np.zeros((7, max(cells, n)))
+            kernels.cast_markers(grid, windows, self.ss, self._domes(s), pair_ptr, pair_j,
+                                 compact, planes, DEPTH_MARGIN_MM, out)  # fmt: skip
+            here = out[0, :cells]
+            count += here
+            lit = np.flatnonzero(here)
+            mean_point = out[1:4, lit].T / here[lit, None]
+            colour[lit] += self._shade(mean_point, cell_owner[lit], s) * here[lit, None]
+            sums += out[4:7, :n]
         self._finish(count, colour, sums)
 
     def _finish(self, count: np.ndarray, colour: np.ndarray, sums: np.ndarray) -> None:

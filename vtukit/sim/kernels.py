@@ -1,0 +1,154 @@
+"""Compiled (numba) per-pixel loops of the renderer: face shading, marker ray casting and sensor
+noise, each one pass over its pixels instead of a chain of numpy passes (render.py keeps the
+numpy versions as the reference; tests/test_render.py checks that the two agree).
+
+Compiled with cache=True: the machine code is kept in __pycache__ beside this file (or numba's
+user cache dir when that is read-only), so a job loads it instead of compiling (~0.2 s instead of
+several seconds). numba writes each cache file to a unique temporary file and renames it into
+place, so parallel jobs racing to fill the cache are safe; the worst case is that each compiles.
+No fastmath: the float32 arithmetic rounds as numpy's does, so most pixels agree bit for bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+_F0, _F1 = np.float32(0.0), np.float32(1.0)
+
+
+@njit(cache=True, nogil=True)
+def _smoothstep(x: float) -> float:
+    x = min(max(x, 0.0), 1.0)
+    return x * x * (3.0 - 2.0 * x)
+
+
+@njit(cache=True, nogil=True)
+def shade_face(image, ids, box, planes, material, lip_table, colours):  # noqa: ANN001, ANN201
+    """Face pixels of `box` (x, y, w, h) into image (H, W, 3) float32, in place.
+
+    planes (P + 1, 3, 3) float32: per drawn polygon the image-affine (u, v, 1) coefficients of
+    shade, neutral x and neutral y; material (P + 1,) uint8: 0 skin, 1 lips, 2 mouth; lip_table
+    (4, k): x samples, mouth line, upper and lower colour edges; colours (3, 3) float32: skin,
+    lip, mouth BGR. Pixels with id < 0 keep the background."""
+    xs, line, upper, lower = lip_table[0], lip_table[1], lip_table[2], lip_table[3]
+    x_first, x_last = xs[0], xs[-1]
+    bx, by, bw, bh = box
+    for row in range(by, by + bh):
+        v = np.float32(row)
+        for col in range(bx, bx + bw):
+            k = ids[row, col]
+            if k < 0:
+                continue
+            u = np.float32(col)
+            g = planes[k]
+            shade = u * g[0, 0] + v * g[1, 0] + g[2, 0]
+            kind = material[k]
+            if kind == 1:
+                x0 = u * g[0, 1] + v * g[1, 1] + g[2, 1]
+                y0 = u * g[0, 2] + v * g[1, 2] + g[2, 2]
+                xd, yd = np.float64(x0), np.float64(y0)
+                if yd >= np.interp(xd, xs, line):
+                    edge = np.interp(xd, xs, upper) - yd
+                else:
+                    edge = yd - np.interp(xd, xs, lower)
+                inside_x = min(xd - x_first, x_last - xd)
+                lip = np.float32(_smoothstep(0.5 + edge / 0.5) * _smoothstep(0.5 + inside_x / 0.5))
+                for c in range(3):
+                    colour = colours[0, c] * (_F1 - lip) + colours[1, c] * lip
+                    image[row, col, c] = colour * shade
+            else:
+                source = 2 if kind == 2 else 0
+                for c in range(3):
+                    image[row, col, c] = shade * colours[source, c]
+
+
+@njit(cache=True, nogil=True)
+def add_noise(image, uniform, table):  # noqa: ANN001, ANN201
+    """image += table[uniform], clipped to [0, 1], in place (flat float32 / uint16 arrays)."""
+    for k in range(image.size):
+        value = image[k] + table[uniform[k]]
+        image[k] = min(max(value, _F0), _F1)
+
+
+@njit(cache=True, nogil=True)
+def _dome_hit(x: float, y: float, a: float, domes, i: int) -> float:  # noqa: ANN001
+    """Ray parameter (camera z) of the ray (x, y, 1)'s first hit on dome i's outer half, or inf."""
+    b = x * domes[0, i] + y * domes[1, i] + domes[2, i]
+    disc = b * b - a * domes[6, i]
+    if not disc > 0:
+        return np.inf
+    t = (b - np.sqrt(disc)) / a
+    above = (x * t - domes[0, i]) * domes[3, i] + (y * t - domes[1, i]) * domes[4, i]
+    if above + (t - domes[2, i]) * domes[5, i] >= 0.0:
+        return t
+    return np.inf
+
+
+@njit(cache=True, nogil=True)
+def _face_depth(x: float, y: float, planes, k: int) -> float:  # noqa: ANN001
+    """Camera z where the ray meets face patch k's plane inside the patch's box, or inf."""
+    denom = planes[0, k] * x + planes[1, k] * y + planes[2, k]
+    if not abs(denom) > 1e-12:
+        return np.inf
+    t = planes[3, k] / denom
+    px, py = x * t, y * t
+    inside = px >= planes[4, k] and py >= planes[5, k] and t >= planes[6, k]
+    inside = inside and px <= planes[7, k] and py <= planes[8, k] and t <= planes[9, k]
+    return t if inside and t > 0 else np.inf
+
+
+@njit(cache=True, nogil=True)
+def cast_markers(grid, windows, ss, domes, pair_ptr, pair_j, cell_compact, planes, margin, out):  # noqa: ANN001, ANN201, E501
+    """Ray cast every sub-pixel sample of every marker window in one sub-frame.
+
+    grid (H + 2, W + 2, 2): ideal normalised coordinates of the pixel centres from -1; windows
+    (m, 6) int64: owner, u0, u1, v0, v1, first cell; domes (7, n) (render._MarkerCaster._domes);
+    the neighbours j of marker i are pair_j[pair_ptr[i]:pair_ptr[i + 1]]; cell_compact: each
+    cell's face patch (column of planes, -1 none). A sample counts for its owner when its hit is
+    no farther than the face (+ margin) and than every neighbour's dome. Accumulates into out:
+    rows 0-3 per cell (samples, sum of hit x, y, z), then rows 4-6 of the first n columns per
+    marker (samples, sum of sample u, v)."""
+    offsets = (np.arange(ss) + 0.5) / ss - 0.5
+    for b in range(windows.shape[0]):
+        i, u0, u1, v0, v1, first = windows[b, 0], windows[b, 1], windows[b, 2], windows[b, 3], \
+            windows[b, 4], windows[b, 5]
+        width = u1 - u0
+        for sv in range((v1 - v0) * ss):
+            row = sv // ss
+            v = v0 + row + offsets[sv % ss]
+            r0 = int(np.floor(v + 1.0))
+            fv = v + 1.0 - r0
+            for su in range(width * ss):
+                col = su // ss
+                u = u0 + col + offsets[su % ss]
+                c0 = int(np.floor(u + 1.0))
+                fu = u + 1.0 - c0
+                x = (grid[r0, c0, 0] * (1 - fu) + grid[r0, c0 + 1, 0] * fu) * (1 - fv) + (
+                    grid[r0 + 1, c0, 0] * (1 - fu) + grid[r0 + 1, c0 + 1, 0] * fu
+                ) * fv
+                y = (grid[r0, c0, 1] * (1 - fu) + grid[r0, c0 + 1, 1] * fu) * (1 - fv) + (
+                    grid[r0 + 1, c0, 1] * (1 - fu) + grid[r0 + 1, c0 + 1, 1] * fu
+                ) * fv
+                a = x * x + y * y + 1.0
+                t = _dome_hit(x, y, a, domes, i)
+                if t == np.inf:
+                    continue
+                cell = first + row * width + col
+                k = cell_compact[cell]
+                if k >= 0 and not t <= _face_depth(x, y, planes, k) + margin:
+                    continue
+                hidden = False
+                for q in range(pair_ptr[i], pair_ptr[i + 1]):
+                    if not t <= _dome_hit(x, y, a, domes, pair_j[q]):
+                        hidden = True
+                        break
+                if hidden:
+                    continue
+                out[0, cell] += 1.0
+                out[1, cell] += x * t
+                out[2, cell] += y * t
+                out[3, cell] += t
+                out[4, i] += 1.0
+                out[5, i] += u
+                out[6, i] += v
