@@ -24,6 +24,32 @@ def _smoothstep(x: float) -> float:
 
 
 @njit(cache=True, nogil=True)
+def _segment(x: float, xs) -> int:  # noqa: ANN001
+    """j with xs[j] <= x < xs[j + 1] (xs increasing, x inside [xs[0], xs[-1])): a guess from
+    the (nearly) even spacing, then corrected."""
+    j = int((x - xs[0]) / (xs[1] - xs[0]))
+    j = min(max(j, 0), len(xs) - 2)
+    while j > 0 and xs[j] > x:
+        j -= 1
+    while j < len(xs) - 2 and xs[j + 1] <= x:
+        j += 1
+    return j
+
+
+@njit(cache=True, nogil=True)
+def _interp(x: float, xs, fs, j: int) -> float:  # noqa: ANN001
+    """np.interp(x, xs, fs) given j = _segment(x, xs), with numpy's own arithmetic."""
+    if x < xs[0]:
+        return fs[0]
+    if x >= xs[-1]:
+        return fs[-1]
+    if xs[j] == x:
+        return fs[j]
+    slope = (fs[j + 1] - fs[j]) / (xs[j + 1] - xs[j])
+    return slope * (x - xs[j]) + fs[j]
+
+
+@njit(cache=True, nogil=True)
 def shade_face(image, ids, box, planes, material, lip_table, colours):  # noqa: ANN001, ANN201
     """Face pixels of `box` (x, y, w, h) into image (H, W, 3) float32, in place.
 
@@ -48,10 +74,11 @@ def shade_face(image, ids, box, planes, material, lip_table, colours):  # noqa: 
                 x0 = u * g[0, 1] + v * g[1, 1] + g[2, 1]
                 y0 = u * g[0, 2] + v * g[1, 2] + g[2, 2]
                 xd, yd = np.float64(x0), np.float64(y0)
-                if yd >= np.interp(xd, xs, line):
-                    edge = np.interp(xd, xs, upper) - yd
+                j = _segment(xd, xs)
+                if yd >= _interp(xd, xs, line, j):
+                    edge = _interp(xd, xs, upper, j) - yd
                 else:
-                    edge = yd - np.interp(xd, xs, lower)
+                    edge = yd - _interp(xd, xs, lower, j)
                 inside_x = min(xd - x_first, x_last - xd)
                 lip = np.float32(_smoothstep(0.5 + edge / 0.5) * _smoothstep(0.5 + inside_x / 0.5))
                 for c in range(3):
