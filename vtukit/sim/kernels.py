@@ -126,6 +126,15 @@ def _face_depth(x: float, y: float, planes, k: int) -> float:  # noqa: ANN001
 
 
 @njit(cache=True, nogil=True)
+def _in_front(x: float, y: float, a: float, t: float, domes, i: int, pair_ptr, pair_j) -> bool:  # noqa: ANN001, E501
+    """No neighbour's dome is hit nearer than t (marker i's hit) along the ray."""
+    for q in range(pair_ptr[i], pair_ptr[i + 1]):
+        if not t <= _dome_hit(x, y, a, domes, pair_j[q]):
+            return False
+    return True
+
+
+@njit(cache=True, nogil=True)
 def cast_markers(grid, windows, ss, domes, pair_ptr, pair_j, cell_compact, planes, margin, out):  # noqa: ANN001, ANN201, E501
     """Ray cast every sub-pixel sample of every marker window in one sub-frame.
 
@@ -136,46 +145,40 @@ def cast_markers(grid, windows, ss, domes, pair_ptr, pair_j, cell_compact, plane
     no farther than the face (+ margin) and than every neighbour's dome. Accumulates into out:
     rows 0-3 per cell (samples, sum of hit x, y, z), then rows 4-6 of the first n columns per
     marker (samples, sum of sample u, v)."""
+    # a sample sits at pixel + offset; in the grid (index = pixel + 1) its left / upper
+    # neighbour is pixel + step and its weight the same for every pixel
     offsets = (np.arange(ss) + 0.5) / ss - 0.5
+    step = np.floor(offsets + 1.0).astype(np.int64)
+    frac = offsets + 1.0 - step
     for b in range(windows.shape[0]):
         i, u0, u1, v0, v1, first = windows[b, 0], windows[b, 1], windows[b, 2], windows[b, 3], \
             windows[b, 4], windows[b, 5]
         width = u1 - u0
-        for sv in range((v1 - v0) * ss):
-            row = sv // ss
-            v = v0 + row + offsets[sv % ss]
-            r0 = int(np.floor(v + 1.0))
-            fv = v + 1.0 - r0
-            for su in range(width * ss):
-                col = su // ss
-                u = u0 + col + offsets[su % ss]
-                c0 = int(np.floor(u + 1.0))
-                fu = u + 1.0 - c0
-                x = (grid[r0, c0, 0] * (1 - fu) + grid[r0, c0 + 1, 0] * fu) * (1 - fv) + (
-                    grid[r0 + 1, c0, 0] * (1 - fu) + grid[r0 + 1, c0 + 1, 0] * fu
-                ) * fv
-                y = (grid[r0, c0, 1] * (1 - fu) + grid[r0, c0 + 1, 1] * fu) * (1 - fv) + (
-                    grid[r0 + 1, c0, 1] * (1 - fu) + grid[r0 + 1, c0 + 1, 1] * fu
-                ) * fv
-                a = x * x + y * y + 1.0
-                t = _dome_hit(x, y, a, domes, i)
-                if t == np.inf:
-                    continue
-                cell = first + row * width + col
-                k = cell_compact[cell]
-                if k >= 0 and not t <= _face_depth(x, y, planes, k) + margin:
-                    continue
-                hidden = False
-                for q in range(pair_ptr[i], pair_ptr[i + 1]):
-                    if not t <= _dome_hit(x, y, a, domes, pair_j[q]):
-                        hidden = True
-                        break
-                if hidden:
-                    continue
-                out[0, cell] += 1.0
-                out[1, cell] += x * t
-                out[2, cell] += y * t
-                out[3, cell] += t
-                out[4, i] += 1.0
-                out[5, i] += u
-                out[6, i] += v
+        for row in range(v1 - v0):
+            for kv in range(ss):
+                r0, fv = v0 + row + step[kv], frac[kv]
+                v = v0 + row + offsets[kv]
+                for col in range(width):
+                    cell = first + row * width + col
+                    for ku in range(ss):
+                        c0, fu = u0 + col + step[ku], frac[ku]
+                        x = (grid[r0, c0, 0] * (1 - fu) + grid[r0, c0 + 1, 0] * fu) * (1 - fv) + (
+                            grid[r0 + 1, c0, 0] * (1 - fu) + grid[r0 + 1, c0 + 1, 0] * fu
+                        ) * fv
+                        y = (grid[r0, c0, 1] * (1 - fu) + grid[r0, c0 + 1, 1] * fu) * (1 - fv) + (
+                            grid[r0 + 1, c0, 1] * (1 - fu) + grid[r0 + 1, c0 + 1, 1] * fu
+                        ) * fv
+                        a = x * x + y * y + 1.0
+                        t = _dome_hit(x, y, a, domes, i)
+                        if t == np.inf or not _in_front(x, y, a, t, domes, i, pair_ptr, pair_j):
+                            continue
+                        k = cell_compact[cell]
+                        if k >= 0 and not t <= _face_depth(x, y, planes, k) + margin:
+                            continue
+                        out[0, cell] += 1.0
+                        out[1, cell] += x * t
+                        out[2, cell] += y * t
+                        out[3, cell] += t
+                        out[4, i] += 1.0
+                        out[5, i] += u0 + col + offsets[ku]
+                        out[6, i] += v

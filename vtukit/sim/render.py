@@ -838,12 +838,13 @@ class _MarkerCaster:
         uv = np.stack([cam.project(p) for p in poses])  # (s, n, 2)
         n = poses.shape[1]
         reach = np.zeros((len(poses), n))
+        all_reach = self._reach_px(uv)
         windows: list[tuple[int, int, int, int] | None] = []
         for i in range(n):
             if (self.centres[:, i, 2] <= 4.0 * r).any():
                 windows.append(None)
                 continue
-            reach[:, i] = self._reach_px(i, uv[:, i])
+            reach[:, i] = all_reach[:, i]
             lo = np.floor((uv[:, i] - reach[:, i, None]).min(0)).astype(int)
             hi = np.ceil((uv[:, i] + reach[:, i, None]).max(0)).astype(int) + 1
             u0, v0 = np.maximum(lo, 0)
@@ -851,15 +852,17 @@ class _MarkerCaster:
             windows.append((int(u0), int(u1), int(v0), int(v1)) if u1 > u0 and v1 > v0 else None)
         return windows, reach, uv
 
-    def _reach_px(self, i: int, uv: np.ndarray) -> np.ndarray:
-        """Pixel radius that surely holds dome i's image (local lens scale included)."""
+    def _reach_px(self, uv: np.ndarray) -> np.ndarray:
+        """(s, n) pixel radius that surely holds each dome's image (local lens scale included),
+        from uv (s, n, 2); meaningless for domes near or behind the camera (depth <= r)."""
         cam, r = self.camera, self.scene.radius
         sideways = np.array([[r, 0, 0], [-r, 0, 0], [0, r, 0], [0, -r, 0]])
-        points = (self.centres[:, i, None, :] + sideways).reshape(-1, 3)
+        points = (self.centres[:, :, None, :] + sideways).reshape(-1, 3)
         pixels = cv2.projectPoints(points, np.zeros(3), np.zeros(3), cam.K, cam.dist)[0]
-        spread = np.abs(pixels.reshape(len(uv), 4, 2) - uv[:, None, :]).max((1, 2))
-        depth = self.centres[:, i, 2]
-        return spread * depth / (depth - r) * 1.06 + 1.0
+        spread = np.abs(pixels.reshape(*uv.shape[:2], 4, 2) - uv[:, :, None, :]).max((2, 3))
+        depth = self.centres[:, :, 2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return spread * depth / (depth - r) * 1.06 + 1.0
 
     @staticmethod
     def _union(windows: list[tuple[int, int, int, int] | None]) -> tuple[int, int, int, int]:
