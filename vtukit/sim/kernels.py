@@ -182,3 +182,35 @@ def cast_markers(grid, windows, ss, domes, pair_ptr, pair_j, cell_compact, plane
                         out[4, i] += 1.0
                         out[5, i] += u0 + col + offsets[ku]
                         out[6, i] += v
+
+
+@njit(cache=True, nogil=True)
+def _plane_into(uv, tri, values, out, p: int) -> None:  # noqa: ANN001
+    """render._plane_coefficients of one triangle, float64 rounded to float32, into out[p]."""
+    a, b, c = tri[0], tri[1], tri[2]
+    e1u, e1v = uv[b, 0] - uv[a, 0], uv[b, 1] - uv[a, 1]
+    e2u, e2v = uv[c, 0] - uv[a, 0], uv[c, 1] - uv[a, 1]
+    det = e1u * e2v - e1v * e2u
+    inv = 1.0 / det if abs(det) > 1e-9 else 0.0
+    for k in range(values.shape[1]):
+        d1, d2 = values[b, k] - values[a, k], values[c, k] - values[a, k]
+        cu = (d1 * e2v - d2 * e1v) * inv
+        cv = (d2 * e1u - d1 * e2u) * inv
+        out[p, 0, k] = np.float32(cu)
+        out[p, 1, k] = np.float32(cv)
+        out[p, 2, k] = np.float32(values[a, k] - cu * uv[a, 0] - cv * uv[a, 1])
+
+
+@njit(cache=True, nogil=True)
+def patch_planes(uv, triangles, first, second, values, out):  # noqa: ANN001, ANN201
+    """render.FaceScene._patch_planes: per drawn patch p the mean of the image-affine planes of
+    triangles first[p] and second[p] (float32, as numpy rounds them); out has a zero row last."""
+    scratch = np.empty((2, 3, values.shape[1]), np.float32)
+    half = np.float32(0.5)
+    for p in range(len(first)):
+        _plane_into(uv, triangles[first[p]], values, scratch, 0)
+        _plane_into(uv, triangles[second[p]], values, scratch, 1)
+        for r in range(3):
+            for k in range(values.shape[1]):
+                out[p, r, k] = half * (scratch[0, r, k] + scratch[1, r, k])
+    out[len(first)] = 0.0

@@ -762,6 +762,11 @@ class FaceScene:
         is_quad = quad >= 0
         first = np.where(is_quad, quad, raster.codes)
         second = np.where(is_quad, quad + len(self.quads), raster.codes)
+        if KERNELS:
+            out = np.empty((len(first) + 1, 3, values.shape[1]), np.float32)
+            kernels.patch_planes(raster.uv, self.triangles, first, second,
+                                 np.ascontiguousarray(values, float), out)  # fmt: skip
+            return out
         a = _plane_coefficients(raster.uv, self.triangles[first], values)
         b = _plane_coefficients(raster.uv, self.triangles[second], values)
         return np.concatenate([0.5 * (a + b), np.zeros((1, *a.shape[1:]), np.float32)])
