@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from vtukit.core.layout import MarkerLayout, load_layout
+from vtukit.sim import render
 from vtukit.sim.optics import Camera, build_rig
 from vtukit.sim.render import (
     BLURRED_VIEW_SIGMA_PX,
@@ -239,6 +240,36 @@ def test_rendering_is_deterministic_and_noisy_as_asked(scene, rig, layout):
     noise = (a.image - clean.image)[100:140, 20:60]  # plain skin, far from clipping
     assert abs(noise.std() - 2 / 255) < 0.2 / 255
     np.testing.assert_array_equal(a.centroid_uv, clean.centroid_uv)
+
+
+@pytest.mark.parametrize("kind", ["still", "open", "blurred"])
+def test_compiled_kernels_equal_the_numpy_reference(scene, rig, layout, monkeypatch, kind):
+    """render.KERNELS (vtukit.sim.kernels: shading planes, face shading, marker ray casting,
+    noise) against the numpy passes they replace, every camera: frames before noise within
+    1e-6 (measured: identical), pixel truth within 1e-9 px, noise identical for one seed."""
+    end = _jaw_open(layout, 10.0)
+    poses = {
+        "still": layout.neutral_mm,
+        "open": end,
+        "blurred": np.stack(
+            [layout.neutral_mm + (end - layout.neutral_mm) * f for f in (0, 0.5, 1)]
+        ),
+    }[kind]
+    for camera in rig.values():
+        out = {}
+        for compiled in (True, False):
+            monkeypatch.setattr(render, "KERNELS", compiled)
+            clean = scene.render(camera, poses, np.random.default_rng(8), noise_sigma=0)
+            noisy = scene.render(camera, poses, np.random.default_rng(8))
+            out[compiled] = (clean, noisy)
+        (clean, noisy), (ref_clean, ref_noisy) = out[True], out[False]
+        assert clean.visible.any()
+        np.testing.assert_allclose(clean.image, ref_clean.image, rtol=0, atol=1e-6)
+        np.testing.assert_array_equal(clean.visible, ref_clean.visible)
+        np.testing.assert_allclose(clean.centroid_uv, ref_clean.centroid_uv, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(clean.area_px, ref_clean.area_px, rtol=0, atol=1e-9)
+        assert clean.touching == ref_clean.touching
+        np.testing.assert_allclose(noisy.image, ref_noisy.image, rtol=0, atol=1e-6)
 
 
 def test_a_face_frame_renders_quickly(scene, rig, layout):

@@ -151,8 +151,8 @@ def cast_markers(grid, windows, ss, domes, pair_ptr, pair_j, cell_compact, plane
     step = np.floor(offsets + 1.0).astype(np.int64)
     frac = offsets + 1.0 - step
     for b in range(windows.shape[0]):
-        i, u0, u1, v0, v1, first = windows[b, 0], windows[b, 1], windows[b, 2], windows[b, 3], \
-            windows[b, 4], windows[b, 5]
+        i, u0, u1 = windows[b, 0], windows[b, 1], windows[b, 2]
+        v0, v1, first = windows[b, 3], windows[b, 4], windows[b, 5]
         width = u1 - u0
         for row in range(v1 - v0):
             for kv in range(ss):

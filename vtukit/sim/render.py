@@ -581,7 +581,9 @@ class FaceScene:
         self.lip_table = self.shape.lipness_table()
         self.lip_table_rows = np.stack(self.lip_table)
         app = self.appearance
-        self.face_colours = np.stack([_colour(app, k) for k in ("skin_bgr", "lip_bgr", "mouth_bgr")])
+        self.face_colours = np.stack(
+            [_colour(app, k) for k in ("skin_bgr", "lip_bgr", "mouth_bgr")]
+        )
 
     def _build_mouth(self, band: np.ndarray, lens: np.ndarray, lower_share: np.ndarray) -> None:
         rows, cols = self.grid_shape
