@@ -135,11 +135,15 @@ def _in_front(x: float, y: float, a: float, t: float, domes, i: int, pair_ptr, p
 
 
 @njit(cache=True, nogil=True)
-def cast_markers(grid, windows, ss, domes, pair_ptr, pair_j, cell_compact, planes, margin, out):  # noqa: ANN001, ANN201, E501
+def cast_markers(
+    grid, windows, ss, domes, reach, pair_ptr, pair_j, cell_compact, planes, margin, out
+):  # noqa: ANN001, ANN201, E501
     """Ray cast every sub-pixel sample of every marker window in one sub-frame.
 
     grid (H + 2, W + 2, 2): ideal normalised coordinates of the pixel centres from -1; windows
     (m, 6) int64: owner, u0, u1, v0, v1, first cell; domes (7, n) (render._MarkerCaster._domes);
+    reach (3, n): the pixel circle (u, v, radius) holding each dome's image (pixels wholly
+    outside it are skipped: their samples cannot hit);
     the neighbours j of marker i are pair_j[pair_ptr[i]:pair_ptr[i + 1]]; cell_compact: each
     cell's face patch (column of planes, -1 none). A sample counts for its owner when its hit is
     no farther than the face (+ margin) and than every neighbour's dome. Accumulates into out:
@@ -154,11 +158,15 @@ def cast_markers(grid, windows, ss, domes, pair_ptr, pair_j, cell_compact, plane
         i, u0, u1 = windows[b, 0], windows[b, 1], windows[b, 2]
         v0, v1, first = windows[b, 3], windows[b, 4], windows[b, 5]
         width = u1 - u0
+        cu, cv, radius = reach[0, i], reach[1, i], reach[2, i] + 0.7072  # + half a diagonal
         for row in range(v1 - v0):
             for kv in range(ss):
                 r0, fv = v0 + row + step[kv], frac[kv]
                 v = v0 + row + offsets[kv]
                 for col in range(width):
+                    du, dv = u0 + col - cu, v0 + row - cv
+                    if du * du + dv * dv > radius * radius:
+                        continue
                     cell = first + row * width + col
                     for ku in range(ss):
                         c0, fu = u0 + col + step[ku], frac[ku]

@@ -1094,8 +1094,9 @@ class _MarkerCaster:
                 cam_vertices = self.camera.to_camera(self.scene.deformed_vertices(displacement[s]))
             planes = self._face_planes(cam_vertices, patches)
             out = np.zeros((7, max(cells, n)))
-            kernels.cast_markers(grid, windows, self.ss, self._domes(s), pair_ptr, pair_j,
-                                 compact, planes, DEPTH_MARGIN_MM, out)  # fmt: skip
+            reach = np.vstack([self.centre_px[s].T, self.reach[s]])
+            kernels.cast_markers(grid, windows, self.ss, self._domes(s), reach, pair_ptr,
+                                 pair_j, compact, planes, DEPTH_MARGIN_MM, out)  # fmt: skip
             here = out[0, :cells]
             count += here
             lit = np.flatnonzero(here)
