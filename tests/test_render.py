@@ -272,6 +272,14 @@ def test_compiled_kernels_equal_the_numpy_reference(scene, rig, layout, monkeypa
         np.testing.assert_allclose(noisy.image, ref_noisy.image, rtol=0, atol=1e-6)
 
 
+def test_compiled_projection_equals_opencv(scene, rig):
+    for camera in rig.values():
+        cam = camera.to_camera(scene.p0)
+        front = cam[:, 2] > 1.0
+        compiled = render._project_camera(camera, cam, scene.p0)
+        np.testing.assert_allclose(compiled[front], camera.project(scene.p0)[front], atol=1e-9)
+
+
 def test_a_face_frame_renders_quickly(scene, rig, layout):
     rng = np.random.default_rng(7)
     cpu = []

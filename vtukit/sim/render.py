@@ -472,6 +472,18 @@ def _on_image(u: list[np.ndarray], v: list[np.ndarray], size: tuple[int, int]) -
     return np.concatenate(out)
 
 
+def _project_camera(camera: Camera, cam: np.ndarray, world: np.ndarray) -> np.ndarray:
+    """camera.project(world), given cam = camera.to_camera(world); compiled for the plain
+    5-coefficient lens model (no skew)."""
+    dist = np.ravel(camera.dist)
+    K = camera.K
+    if not KERNELS or len(dist) not in (4, 5) or K[0, 1] != 0:
+        return camera.project(world)
+    dist = np.r_[dist, 0.0][:5].astype(float)
+    return kernels.project_camera(np.ascontiguousarray(cam, float), float(K[0, 0]),
+                                  float(K[1, 1]), float(K[0, 2]), float(K[1, 2]), dist)  # fmt: skip
+
+
 _SKIN, _LIPS, _MOUTH, _BACKGROUND = 0, 1, 2, 3  # patch materials
 _NOISE_TABLE = None
 
@@ -683,7 +695,7 @@ class FaceScene:
         the index of the drawn polygon (into raster.codes), so that per-patch tables need only
         the drawn quarter of the mesh."""
         cam = camera.to_camera(vertices)
-        uv = camera.project(vertices)
+        uv = _project_camera(camera, cam, vertices)
         ok_vertex = (cam[:, 2] > 1.0) & (np.abs(cam[:, :2]).max(1) < 0.8 * cam[:, 2])
         n_quads = len(self.quads)
         u, v = (_corners(uv[:, k].copy(), self.grid_shape) for k in (0, 1))
