@@ -734,11 +734,6 @@ class FaceScene:
         x, y, w, h = cv2.boundingRect(drawn)
         if w == 0 or h == 0:
             return image
-        box = (slice(y, y + h), slice(x, x + w))
-        ids = raster.ids[box].ravel()
-        u, v = (
-            c.reshape(camera.height, camera.width)[box].ravel() for c in _pixel_coords(*camera.size)
-        )
         shade = self._vertex_shading(camera, raster.vertices)
         planes = self._patch_planes(raster, np.column_stack([shade, self.p0[:, :2]]))
         if KERNELS:
@@ -746,6 +741,11 @@ class FaceScene:
             kernels.shade_face(image, raster.ids, (x, y, w, h), planes, material,
                                self.lip_table_rows, self.face_colours)  # fmt: skip
             return image
+        box = (slice(y, y + h), slice(x, x + w))
+        ids = raster.ids[box].ravel()
+        u, v = (
+            c.reshape(camera.height, camera.width)[box].ravel() for c in _pixel_coords(*camera.size)
+        )
         # patch -1 (background) takes the last row: a zero plane, and material "background"
         g = np.take(planes[:, :, 0], ids, axis=0)
         shade = u * g[:, 0] + v * g[:, 1] + g[:, 2]
