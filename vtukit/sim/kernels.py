@@ -159,6 +159,8 @@ def cast_markers(
         v0, v1, first = windows[b, 3], windows[b, 4], windows[b, 5]
         width = u1 - u0
         cu, cv, radius = reach[0, i], reach[1, i], reach[2, i] + 0.7072  # + half a diagonal
+        # running sums in registers, added in the same order as into memory (same rounding)
+        seen, sum_u, sum_v = out[4, i], out[5, i], out[6, i]
         for row in range(v1 - v0):
             for kv in range(ss):
                 r0, fv = v0 + row + step[kv], frac[kv]
@@ -168,6 +170,8 @@ def cast_markers(
                     if du * du + dv * dv > radius * radius:
                         continue
                     cell = first + row * width + col
+                    k = cell_compact[cell]
+                    n, px, py, pz = out[0, cell], out[1, cell], out[2, cell], out[3, cell]
                     for ku in range(ss):
                         c0, fu = u0 + col + step[ku], frac[ku]
                         x = (grid[r0, c0, 0] * (1 - fu) + grid[r0, c0 + 1, 0] * fu) * (1 - fv) + (
@@ -180,16 +184,17 @@ def cast_markers(
                         t = _dome_hit(x, y, a, domes, i)
                         if t == np.inf or not _in_front(x, y, a, t, domes, i, pair_ptr, pair_j):
                             continue
-                        k = cell_compact[cell]
                         if k >= 0 and not t <= _face_depth(x, y, planes, k) + margin:
                             continue
-                        out[0, cell] += 1.0
-                        out[1, cell] += x * t
-                        out[2, cell] += y * t
-                        out[3, cell] += t
-                        out[4, i] += 1.0
-                        out[5, i] += u0 + col + offsets[ku]
-                        out[6, i] += v
+                        n += 1.0
+                        px += x * t
+                        py += y * t
+                        pz += t
+                        seen += 1.0
+                        sum_u += u0 + col + offsets[ku]
+                        sum_v += v
+                    out[0, cell], out[1, cell], out[2, cell], out[3, cell] = n, px, py, pz
+        out[4, i], out[5, i], out[6, i] = seen, sum_u, sum_v
 
 
 @njit(cache=True, nogil=True)
