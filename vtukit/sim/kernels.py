@@ -59,6 +59,9 @@ def shade_face(image, ids, box, planes, material, lip_table, colours):  # noqa: 
     lip, mouth BGR. Pixels with id < 0 keep the background."""
     xs, line, upper, lower = lip_table[0], lip_table[1], lip_table[2], lip_table[3]
     x_first, x_last = xs[0], xs[-1]
+    skin = (colours[0, 0], colours[0, 1], colours[0, 2])  # locals: image stores cannot alias
+    lips = (colours[1, 0], colours[1, 1], colours[1, 2])
+    mouth = (colours[2, 0], colours[2, 1], colours[2, 2])
     bx, by, bw, bh = box
     for row in range(by, by + bh):
         v = np.float32(row)
@@ -67,12 +70,11 @@ def shade_face(image, ids, box, planes, material, lip_table, colours):  # noqa: 
             if k < 0:
                 continue
             u = np.float32(col)
-            g = planes[k]
-            shade = u * g[0, 0] + v * g[1, 0] + g[2, 0]
+            shade = u * planes[k, 0, 0] + v * planes[k, 1, 0] + planes[k, 2, 0]
             kind = material[k]
             if kind == 1:
-                x0 = u * g[0, 1] + v * g[1, 1] + g[2, 1]
-                y0 = u * g[0, 2] + v * g[1, 2] + g[2, 2]
+                x0 = u * planes[k, 0, 1] + v * planes[k, 1, 1] + planes[k, 2, 1]
+                y0 = u * planes[k, 0, 2] + v * planes[k, 1, 2] + planes[k, 2, 2]
                 xd, yd = np.float64(x0), np.float64(y0)
                 j = _segment(xd, xs)
                 if yd >= _interp(xd, xs, line, j):
@@ -82,12 +84,11 @@ def shade_face(image, ids, box, planes, material, lip_table, colours):  # noqa: 
                 inside_x = min(xd - x_first, x_last - xd)
                 lip = np.float32(_smoothstep(0.5 + edge / 0.5) * _smoothstep(0.5 + inside_x / 0.5))
                 for c in range(3):
-                    colour = colours[0, c] * (_F1 - lip) + colours[1, c] * lip
-                    image[row, col, c] = colour * shade
+                    image[row, col, c] = (skin[c] * (_F1 - lip) + lips[c] * lip) * shade
             else:
-                source = 2 if kind == 2 else 0
+                tint = mouth if kind == 2 else skin
                 for c in range(3):
-                    image[row, col, c] = shade * colours[source, c]
+                    image[row, col, c] = shade * tint[c]
 
 
 @njit(cache=True, nogil=True)
