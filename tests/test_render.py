@@ -242,11 +242,14 @@ def test_rendering_is_deterministic_and_noisy_as_asked(scene, rig, layout):
     np.testing.assert_array_equal(a.centroid_uv, clean.centroid_uv)
 
 
-@pytest.mark.parametrize("kind", ["still", "open", "blurred"])
-def test_compiled_kernels_equal_the_numpy_reference(scene, rig, layout, monkeypatch, kind):
+@pytest.mark.parametrize(("kind", "supersample"), [("still", 4), ("open", 3), ("blurred", 4)])
+def test_compiled_kernels_equal_the_numpy_reference(
+    scene, rig, layout, monkeypatch, kind, supersample
+):
     """render.KERNELS (vtukit.sim.kernels: shading planes, face shading, marker ray casting,
     noise) against the numpy passes they replace, every camera: frames before noise within
-    1e-6 (measured: identical), pixel truth within 1e-9 px, noise identical for one seed."""
+    1e-6 (measured: identical at supersample 4, <= 1.5e-7 at odd ones), pixel truth within
+    1e-9 px, the noise the same for one seed."""
     end = _jaw_open(layout, 10.0)
     poses = {
         "still": layout.neutral_mm,
@@ -259,8 +262,9 @@ def test_compiled_kernels_equal_the_numpy_reference(scene, rig, layout, monkeypa
         out = {}
         for compiled in (True, False):
             monkeypatch.setattr(render, "KERNELS", compiled)
-            clean = scene.render(camera, poses, np.random.default_rng(8), noise_sigma=0)
-            noisy = scene.render(camera, poses, np.random.default_rng(8))
+            rng = np.random.default_rng(8)
+            clean = scene.render(camera, poses, rng, noise_sigma=0, supersample=supersample)
+            noisy = scene.render(camera, poses, np.random.default_rng(8), supersample=supersample)
             out[compiled] = (clean, noisy)
         (clean, noisy), (ref_clean, ref_noisy) = out[True], out[False]
         assert clean.visible.any()
