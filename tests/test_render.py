@@ -246,7 +246,7 @@ def test_rendering_is_deterministic_and_noisy_as_asked(scene, rig, layout):
 def test_compiled_kernels_equal_the_numpy_reference(
     scene, rig, layout, monkeypatch, kind, supersample
 ):
-    """render.KERNELS (vtukit.sim.kernels: shading planes, face shading, marker ray casting,
+    """render.KERNELS (vtukit.sim.kernels: shading planes, face shading, ray casting, composite,
     noise) against the numpy passes they replace, every camera: frames before noise within
     1e-6 (measured: identical at supersample 4, <= 1.5e-7 at odd ones), pixel truth within
     1e-9 px, the noise the same for one seed."""

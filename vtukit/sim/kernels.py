@@ -1,6 +1,7 @@
-"""Compiled (numba) per-pixel loops of the renderer: face shading, marker ray casting and sensor
-noise, each one pass over its pixels instead of a chain of numpy passes (render.py keeps the
-numpy versions as the reference; tests/test_render.py checks that the two agree).
+"""Compiled (numba) loops of the renderer: the face's shading planes and per-pixel shading, the
+raster's vertex projection, marker ray casting and compositing, sensor noise; each one pass
+instead of a chain of numpy passes (render.py keeps the numpy / OpenCV versions as the
+reference, render.KERNELS = False; tests/test_render.py checks that the two agree).
 
 Compiled with cache=True: the machine code is kept in __pycache__ beside this file (or numba's
 user cache dir when that is read-only), so a job loads it instead of compiling (~0.2 s instead of
@@ -248,3 +249,33 @@ def project_camera(points, fx, fy, cx, cy, dist):  # noqa: ANN001, ANN201
         out[n, 0] = xd * fx + cx
         out[n, 1] = yd * fy + cy
     return out
+
+
+@njit(cache=True, nogil=True)
+def composite(image, windows, coverage, colour, region):  # noqa: ANN001, ANN201
+    """render._MarkerCaster.composite: the domes' per-cell coverage (n_cells,) and colour
+    (n_cells, 3) summed over the windows (rows as in cast_markers) in float32, then mixed into
+    image (H, W, 3) float32 over region (u0, u1, v0, v1), in place, rounding as numpy does."""
+    ru0, ru1, rv0, rv1 = region
+    cover = np.zeros((rv1 - rv0, ru1 - ru0), np.float32)
+    paint = np.zeros((rv1 - rv0, ru1 - ru0, 3), np.float32)
+    for b in range(windows.shape[0]):
+        u0, u1, v0, v1, first = (
+            windows[b, 1],
+            windows[b, 2],
+            windows[b, 3],
+            windows[b, 4],
+            windows[b, 5],
+        )
+        for row in range(v1 - v0):
+            for col in range(u1 - u0):
+                cell = first + row * (u1 - u0) + col
+                r, c = v0 - rv0 + row, u0 - ru0 + col
+                cover[r, c] = np.float32(np.float64(cover[r, c]) + coverage[cell])
+                for ch in range(3):
+                    paint[r, c, ch] = np.float32(np.float64(paint[r, c, ch]) + colour[cell, ch])
+    for r in range(rv1 - rv0):
+        for c in range(ru1 - ru0):
+            keep = _F1 - cover[r, c]
+            for ch in range(3):
+                image[rv0 + r, ru0 + c, ch] = image[rv0 + r, ru0 + c, ch] * keep + paint[r, c, ch]

@@ -842,6 +842,7 @@ class _MarkerCaster:
         self.windows, self.reach, self.centre_px = self._windows(poses)
         self.region = self._union(self.windows)
         self.cell_start: dict[int, int] = {}
+        self.window_rows: np.ndarray | None = None  # the windows as kernels.cast_markers has them
         self.pixel_coverage: dict[int, np.ndarray] = {}
         self.area = np.zeros(n)
         self.centroid = np.full((n, 2), np.nan)
@@ -1092,6 +1093,7 @@ class _MarkerCaster:
                 cell_owner.append(np.full((u1 - u0) * (v1 - v0), i))
         self.n_cells = cells
         windows, cell_owner = np.array(rows, np.int64), np.concatenate(cell_owner)
+        self.window_rows = windows
         patches, self.cell_compact = self._cell_patches(raster)
         compact = np.ascontiguousarray(self.cell_compact, np.int64)
         pairs = np.array(sorted(self.pairs), np.int64).reshape(-1, 2)
@@ -1136,6 +1138,12 @@ class _MarkerCaster:
     def composite(self, image: np.ndarray) -> None:
         """Mix the domes into the face image in place (coverage-weighted)."""
         ru0, ru1, rv0, rv1 = self.region
+        if not self.cell_start:
+            return
+        if KERNELS and image.dtype == np.float32 and self.window_rows is not None:
+            kernels.composite(image, self.window_rows, self.cell_coverage, self.cell_colour,
+                              self.region)  # fmt: skip
+            return
         coverage = np.zeros((rv1 - rv0, ru1 - ru0), np.float32)
         colour = np.zeros((rv1 - rv0, ru1 - ru0, 3), np.float32)
         for i, start in self.cell_start.items():
