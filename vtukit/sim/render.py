@@ -94,8 +94,9 @@ _RBF_SIGMA_MM = 7.0
 _FALLOFF = {"upper": (1.0, 7.0), "lower": (2.0, 14.0)}
 _CAVITY_DEPTH = 0.6  # the stretched band recedes by this fraction of the lip gap ...
 _CAVITY_MAX_MM = 4.0  # ... but no deeper than the teeth, so side views cannot see across it
-# Face shading, marker ray casting and sensor noise by the compiled loops of vtukit.sim.kernels;
-# False: by the numpy passes below, the reference the kernels are tested against.
+# The face's shading planes and pixels, the raster's vertex projection, marker ray casting and
+# compositing, and sensor noise by the compiled loops of vtukit.sim.kernels; False: by the numpy
+# / OpenCV passes below, the reference the kernels are tested against (tests/test_render.py).
 KERNELS = True
 
 
