@@ -37,6 +37,7 @@ import numpy as np
 from scipy.interpolate import PchipInterpolator
 
 from vtukit.core.layout import MarkerLayout
+from vtukit.sim import kernels
 from vtukit.sim.optics import Camera
 
 MIN_VISIBLE_AREA_PX = 6.0
@@ -93,6 +94,10 @@ _RBF_SIGMA_MM = 7.0
 _FALLOFF = {"upper": (1.0, 7.0), "lower": (2.0, 14.0)}
 _CAVITY_DEPTH = 0.6  # the stretched band recedes by this fraction of the lip gap ...
 _CAVITY_MAX_MM = 4.0  # ... but no deeper than the teeth, so side views cannot see across it
+# The face's shading planes and pixels, the raster's vertex projection, marker ray casting and
+# compositing, and sensor noise by the compiled loops of vtukit.sim.kernels; False: by the numpy
+# / OpenCV passes below, the reference the kernels are tested against (tests/test_render.py).
+KERNELS = True
 
 
 @dataclass
@@ -468,6 +473,18 @@ def _on_image(u: list[np.ndarray], v: list[np.ndarray], size: tuple[int, int]) -
     return np.concatenate(out)
 
 
+def _project_camera(camera: Camera, cam: np.ndarray, world: np.ndarray) -> np.ndarray:
+    """camera.project(world), given cam = camera.to_camera(world); compiled for the plain
+    5-coefficient lens model (no skew)."""
+    dist = np.ravel(camera.dist)
+    K = camera.K
+    if not KERNELS or len(dist) not in (4, 5) or K[0, 1] != 0:
+        return camera.project(world)
+    dist = np.r_[dist, 0.0][:5].astype(float)
+    return kernels.project_camera(np.ascontiguousarray(cam, float), float(K[0, 0]),
+                                  float(K[1, 1]), float(K[0, 2]), float(K[1, 2]), dist)  # fmt: skip
+
+
 _SKIN, _LIPS, _MOUTH, _BACKGROUND = 0, 1, 2, 3  # patch materials
 _NOISE_TABLE = None
 
@@ -482,7 +499,11 @@ def add_sensor_noise(image: np.ndarray, sigma: float, rng: np.random.Generator) 
 
             _NOISE_TABLE = ndtri((np.arange(65536) + 0.5) / 65536).astype(np.float32)
         uniform = rng.integers(0, 65536, image.shape, dtype=np.uint16)
-        image += np.take(_NOISE_TABLE * np.float32(sigma), uniform)
+        table = _NOISE_TABLE * np.float32(sigma)
+        if KERNELS and image.dtype == np.float32 and image.flags.c_contiguous:
+            kernels.add_noise(image.reshape(-1), uniform.reshape(-1), table)
+            return
+        image += np.take(table, uniform)
     np.clip(image, 0.0, 1.0, out=image)
 
 
@@ -571,6 +592,11 @@ class FaceScene:
         material[np.r_[self.interior_tri, self.interior_quad]] = _MOUTH
         self.patch_material = np.r_[material, _BACKGROUND].astype(np.uint8)
         self.lip_table = self.shape.lipness_table()
+        self.lip_table_rows = np.stack(self.lip_table)
+        app = self.appearance
+        self.face_colours = np.stack(
+            [_colour(app, k) for k in ("skin_bgr", "lip_bgr", "mouth_bgr")]
+        )
 
     def _build_mouth(self, band: np.ndarray, lens: np.ndarray, lower_share: np.ndarray) -> None:
         rows, cols = self.grid_shape
@@ -670,7 +696,7 @@ class FaceScene:
         the index of the drawn polygon (into raster.codes), so that per-patch tables need only
         the drawn quarter of the mesh."""
         cam = camera.to_camera(vertices)
-        uv = camera.project(vertices)
+        uv = _project_camera(camera, cam, vertices)
         ok_vertex = (cam[:, 2] > 1.0) & (np.abs(cam[:, :2]).max(1) < 0.8 * cam[:, 2])
         n_quads = len(self.quads)
         u, v = (_corners(uv[:, k].copy(), self.grid_shape) for k in (0, 1))
@@ -709,13 +735,18 @@ class FaceScene:
         x, y, w, h = cv2.boundingRect(drawn)
         if w == 0 or h == 0:
             return image
+        shade = self._vertex_shading(camera, raster.vertices)
+        planes = self._patch_planes(raster, np.column_stack([shade, self.p0[:, :2]]))
+        if KERNELS:
+            material = self.patch_material[np.r_[raster.codes, -1]]
+            kernels.shade_face(image, raster.ids, (x, y, w, h), planes, material,
+                               self.lip_table_rows, self.face_colours)  # fmt: skip
+            return image
         box = (slice(y, y + h), slice(x, x + w))
         ids = raster.ids[box].ravel()
         u, v = (
             c.reshape(camera.height, camera.width)[box].ravel() for c in _pixel_coords(*camera.size)
         )
-        shade = self._vertex_shading(camera, raster.vertices)
-        planes = self._patch_planes(raster, np.column_stack([shade, self.p0[:, :2]]))
         # patch -1 (background) takes the last row: a zero plane, and material "background"
         g = np.take(planes[:, :, 0], ids, axis=0)
         shade = u * g[:, 0] + v * g[:, 1] + g[:, 2]
@@ -746,6 +777,11 @@ class FaceScene:
         is_quad = quad >= 0
         first = np.where(is_quad, quad, raster.codes)
         second = np.where(is_quad, quad + len(self.quads), raster.codes)
+        if KERNELS:
+            out = np.empty((len(first) + 1, 3, values.shape[1]), np.float32)
+            kernels.patch_planes(raster.uv, self.triangles, first, second,
+                                 np.ascontiguousarray(values, float), out)  # fmt: skip
+            return out
         a = _plane_coefficients(raster.uv, self.triangles[first], values)
         b = _plane_coefficients(raster.uv, self.triangles[second], values)
         return np.concatenate([0.5 * (a + b), np.zeros((1, *a.shape[1:]), np.float32)])
@@ -807,6 +843,7 @@ class _MarkerCaster:
         self.windows, self.reach, self.centre_px = self._windows(poses)
         self.region = self._union(self.windows)
         self.cell_start: dict[int, int] = {}
+        self.window_rows: np.ndarray | None = None  # the windows as kernels.cast_markers has them
         self.pixel_coverage: dict[int, np.ndarray] = {}
         self.area = np.zeros(n)
         self.centroid = np.full((n, 2), np.nan)
@@ -822,12 +859,13 @@ class _MarkerCaster:
         uv = np.stack([cam.project(p) for p in poses])  # (s, n, 2)
         n = poses.shape[1]
         reach = np.zeros((len(poses), n))
+        all_reach = self._reach_px(uv)
         windows: list[tuple[int, int, int, int] | None] = []
         for i in range(n):
             if (self.centres[:, i, 2] <= 4.0 * r).any():
                 windows.append(None)
                 continue
-            reach[:, i] = self._reach_px(i, uv[:, i])
+            reach[:, i] = all_reach[:, i]
             lo = np.floor((uv[:, i] - reach[:, i, None]).min(0)).astype(int)
             hi = np.ceil((uv[:, i] + reach[:, i, None]).max(0)).astype(int) + 1
             u0, v0 = np.maximum(lo, 0)
@@ -835,15 +873,17 @@ class _MarkerCaster:
             windows.append((int(u0), int(u1), int(v0), int(v1)) if u1 > u0 and v1 > v0 else None)
         return windows, reach, uv
 
-    def _reach_px(self, i: int, uv: np.ndarray) -> np.ndarray:
-        """Pixel radius that surely holds dome i's image (local lens scale included)."""
+    def _reach_px(self, uv: np.ndarray) -> np.ndarray:
+        """(s, n) pixel radius that surely holds each dome's image (local lens scale included),
+        from uv (s, n, 2); meaningless for domes near or behind the camera (depth <= r)."""
         cam, r = self.camera, self.scene.radius
         sideways = np.array([[r, 0, 0], [-r, 0, 0], [0, r, 0], [0, -r, 0]])
-        points = (self.centres[:, i, None, :] + sideways).reshape(-1, 3)
+        points = (self.centres[:, :, None, :] + sideways).reshape(-1, 3)
         pixels = cv2.projectPoints(points, np.zeros(3), np.zeros(3), cam.K, cam.dist)[0]
-        spread = np.abs(pixels.reshape(len(uv), 4, 2) - uv[:, None, :]).max((1, 2))
-        depth = self.centres[:, i, 2]
-        return spread * depth / (depth - r) * 1.06 + 1.0
+        spread = np.abs(pixels.reshape(*uv.shape[:2], 4, 2) - uv[:, :, None, :]).max((2, 3))
+        depth = self.centres[:, :, 2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return spread * depth / (depth - r) * 1.06 + 1.0
 
     @staticmethod
     def _union(windows: list[tuple[int, int, int, int] | None]) -> tuple[int, int, int, int]:
@@ -1009,6 +1049,9 @@ class _MarkerCaster:
         return colour + (app["marker_specular"] * specular)[:, None]
 
     def _cast_all(self, raster: _Raster, displacement: np.ndarray) -> None:
+        if KERNELS:
+            self._cast_compiled(raster, displacement)
+            return
         smp = self._samples()
         patches, self.cell_compact = self._cell_patches(raster)
         n = self.scene.layout.n
@@ -1038,6 +1081,45 @@ class _MarkerCaster:
                 sums[k] += np.bincount(owner, weights=w, minlength=n)
         self._finish(count, colour, sums)
 
+    def _cast_compiled(self, raster: _Raster, displacement: np.ndarray) -> None:
+        """_cast_all by kernels.cast_markers: no per-sample arrays, one pass per sub-frame."""
+        n, rows, cells = self.scene.layout.n, [], 0
+        cell_owner = []
+        for i, window in enumerate(self.windows):
+            if window is not None:
+                u0, u1, v0, v1 = window
+                rows.append((i, u0, u1, v0, v1, cells))
+                self.cell_start[i] = cells
+                cells += (u1 - u0) * (v1 - v0)
+                cell_owner.append(np.full((u1 - u0) * (v1 - v0), i))
+        self.n_cells = cells
+        windows, cell_owner = np.array(rows, np.int64), np.concatenate(cell_owner)
+        self.window_rows = windows
+        patches, self.cell_compact = self._cell_patches(raster)
+        compact = np.ascontiguousarray(self.cell_compact, np.int64)
+        pairs = np.array(sorted(self.pairs), np.int64).reshape(-1, 2)
+        pair_ptr = np.searchsorted(pairs[:, 0], np.arange(n + 1)).astype(np.int64)
+        pair_j = np.ascontiguousarray(pairs[:, 1])
+        grid = _normalised_grid(self.camera)
+        count, colour, sums = np.zeros(cells), np.zeros((cells, 3)), np.zeros((3, n))
+        for s in range(self.subframes):
+            if self.subframes == 1:
+                cam_vertices = raster.cam_vertices
+            else:
+                cam_vertices = self.camera.to_camera(self.scene.deformed_vertices(displacement[s]))
+            planes = self._face_planes(cam_vertices, patches)
+            out = np.zeros((7, max(cells, n)))
+            reach = np.vstack([self.centre_px[s].T, self.reach[s]])
+            kernels.cast_markers(grid, windows, self.ss, self._domes(s), reach, pair_ptr,
+                                 pair_j, compact, planes, DEPTH_MARGIN_MM, out)  # fmt: skip
+            here = out[0, :cells]
+            count += here
+            lit = np.flatnonzero(here)
+            mean_point = out[1:4, lit].T / here[lit, None]
+            colour[lit] += self._shade(mean_point, cell_owner[lit], s) * here[lit, None]
+            sums += out[4:7, :n]
+        self._finish(count, colour, sums)
+
     def _finish(self, count: np.ndarray, colour: np.ndarray, sums: np.ndarray) -> None:
         scale = 1.0 / (self.ss**2 * self.subframes)
         self.cell_coverage = count * scale
@@ -1057,6 +1139,12 @@ class _MarkerCaster:
     def composite(self, image: np.ndarray) -> None:
         """Mix the domes into the face image in place (coverage-weighted)."""
         ru0, ru1, rv0, rv1 = self.region
+        if not self.cell_start:
+            return
+        if KERNELS and image.dtype == np.float32 and self.window_rows is not None:
+            kernels.composite(image, self.window_rows, self.cell_coverage, self.cell_colour,
+                              self.region)  # fmt: skip
+            return
         coverage = np.zeros((rv1 - rv0, ru1 - ru0), np.float32)
         colour = np.zeros((rv1 - rv0, ru1 - ru0, 3), np.float32)
         for i, start in self.cell_start.items():
