@@ -17,7 +17,9 @@ Figures (targets of issue 10 for the realistic preset in brackets):
   disc 1 px wider touching no other visible one's, as bench_track.py; only the markers of the
   camera's template), against the visible region's centroid [<= 0.30 px]; % of them
   found (`seen`) [>= 99.5 %]; identity swaps (a `seen` marker nearer another marker's truth
-  than its own) [0].
+  than its own) [0]. Beside them, the markers that touch another visible one and are reported
+  `seen`: how many and their RMSE / p90 against the visible region's centroid (no target; a
+  marker called seen on a merged blob or on another marker's blob shows here, not in the swaps).
 - 3D: lip-relative RMSE per take, marker and axis over its `seen` frames, as % of the truth's
   range of motion; median [<= 2 %] and 90th percentile [<= 5 %] over all marker-axes of all
   takes; % of marker-axis-frames `seen` [>= 90 %] (x, y by `status`, z by `z_status` where the
@@ -208,10 +210,10 @@ def figures_2d(config, participant, takes, calibrations, out: Path, layout) -> d
     """Markers that stand alone among those of the camera's template (the tracker looks for
     no others), pooled over takes; per camera too."""
     truth_root = Path(config["truth_dir"]) / participant / "takes"
-    per_camera = {}
+    per_camera, touching_all = {}, []
     for camera in config["cameras"]:
         template = np.isin(layout.ids, camera_template(layout, camera).ids)
-        errors, found, wanted, swaps = [], 0, 0, 0
+        errors, found, wanted, swaps, touching = [], 0, 0, 0, []
         for take in takes:
             truth = _truth_pixels(truth_root / take / f"pixels_{camera}.csv", layout.n)
             tracks = read_tracks(out / take / camera / "tracks.csv")
@@ -225,13 +227,20 @@ def figures_2d(config, participant, takes, calibrations, out: Path, layout) -> d
             wanted += int(alone.sum())
             found += int(seen.sum())
             errors.append(np.linalg.norm(raw[seen] - truth["uv"][seen], axis=1))
+            crowded = (status == "seen") & truth["visible"] & template & ~alone
+            touching.append(np.linalg.norm(raw[crowded] - truth["uv"][crowded], axis=1))
             for f, i in zip(*np.nonzero(seen), strict=True):
                 nearest = np.nanargmin(np.linalg.norm(truth["uv"][f] - raw[f, i], axis=1))
                 swaps += int(nearest != i)
         per_camera[camera] = (np.concatenate(errors), found, wanted, swaps)
+        touching_all.append(np.concatenate(touching))
     error = np.concatenate([e for e, *_ in per_camera.values()])
     found, wanted, swaps = (sum(v[k] for v in per_camera.values()) for k in (1, 2, 3))
+    touched = np.concatenate(touching_all)
     return {
+        "touching_rmse_px": float(np.sqrt(np.mean(touched**2))) if len(touched) else np.nan,
+        "touching_p90_px": float(np.percentile(touched, 90)) if len(touched) else np.nan,
+        "touching_seen": len(touched),
         "rmse_px": float(np.sqrt(np.mean(error**2))),
         "found_pct": 100.0 * found / max(wanted, 1),
         "alone": wanted,
@@ -332,6 +341,9 @@ def report(results: dict[str, dict]) -> None:
         ("2D markers alone found (%)", lambda r: f"{r['2d']['found_pct']:.2f}", ">= 99.5"),
         ("2D markers alone (marker-frames)", lambda r: str(r["2d"]["alone"]), ""),
         ("2D identity swaps", lambda r: str(r["2d"]["swaps"]), "0"),
+        ("2D touching markers seen (marker-frames)", lambda r: str(r["2d"]["touching_seen"]), ""),
+        ("2D their RMSE (px)", lambda r: f"{r['2d']['touching_rmse_px']:.3f}", ""),
+        ("2D their p90 (px)", lambda r: f"{r['2d']['touching_p90_px']:.3f}", ""),
     ]
     for mode in MODES:
         rows += [
