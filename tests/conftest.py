@@ -77,6 +77,18 @@ def hd_take(tmp_path_factory):
     return make
 
 
+@pytest.fixture(scope="session")
+def espeak() -> None:
+    """Real speech for the audio tests: espeak-ng, which make test installs as root."""
+    from vtukit.sim.speech import espeak_available
+
+    if espeak_available():
+        return
+    if os.geteuid() == 0:
+        pytest.fail("espeak-ng is missing: run tests/install_test_tools.sh (make test does)")
+    pytest.skip("espeak-ng is not installed and we are not root (tests/install_test_tools.sh)")
+
+
 def snakemake_bin() -> str:
     venv = PROJECT_DIR / ".venv" / "bin" / "snakemake"
     return str(venv) if venv.exists() else "snakemake"

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 import shutil
 from pathlib import Path
 
@@ -14,7 +13,7 @@ from scipy.signal import resample_poly
 
 from vtukit.cli import main
 from vtukit.core.config import ConfigError, load_participant, validate_config
-from vtukit.sim.speech import espeak_available, speak, words_with_pauses
+from vtukit.sim.speech import speak, words_with_pauses
 from vtukit.speech.align import (
     AlignmentError,
     AudioError,
@@ -33,15 +32,6 @@ from vtukit.vtu.segment import SegmentError, audio_aligned_takes, find_alignment
 from .conftest import tiny_config
 from .workflow_runs import snakemake, write_study
 from .workflow_runs import tiny_study as tiny_study_yaml
-
-
-@pytest.fixture(scope="session")
-def espeak() -> None:
-    if espeak_available():
-        return
-    if os.geteuid() == 0:
-        pytest.fail("espeak-ng is missing: run tests/install_test_tools.sh (make test does)")
-    pytest.skip("espeak-ng is not installed and we are not root (tests/install_test_tools.sh)")
 
 
 @pytest.fixture(scope="session")

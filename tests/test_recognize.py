@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +11,7 @@ import soundfile
 from vtukit.cli import main
 from vtukit.core.config import PROJECT_DIR
 from vtukit.core.motionxml import read_motion, safe_parse
-from vtukit.sim.speech import espeak_available, speak
+from vtukit.sim.speech import speak
 from vtukit.speech.align import AlignmentError
 from vtukit.speech.capture_script import arpabet_phones, cmudict_phones
 from vtukit.speech.recognize import (
@@ -34,15 +33,6 @@ KNOWN_TEXT = "school five mouth"
 MAX_VISEME_ERROR = 0.5
 OTHER_TEXTS = ["map wash", "peter piper picked", "open the window", "she sells sea shells"]
 MIN_OTHER_VISEME_ERROR = 0.7
-
-
-@pytest.fixture(scope="module")
-def espeak() -> None:
-    if espeak_available():
-        return
-    if os.geteuid() == 0:
-        pytest.fail("espeak-ng is missing: run tests/install_test_tools.sh (make test does)")
-    pytest.skip("espeak-ng is not installed and we are not root (tests/install_test_tools.sh)")
 
 
 @pytest.fixture(scope="module")
