@@ -24,7 +24,7 @@ import numpy as np
 
 from vtukit.core.config import PROJECT_DIR
 from vtukit.sim.speech import espeak_available, speak, words_with_pauses
-from vtukit.speech.align import SAMPLE_RATE, Aligner, AlignmentError, _padded, _pcm, to_model_rate
+from vtukit.speech.align import SAMPLE_RATE, Aligner, AlignmentError, decode, model_pcm
 from vtukit.speech.capture_script import cmudict_phones
 from vtukit.speech.recognize import (
     PhoneRecognizer,
@@ -121,9 +121,7 @@ class WordsThenAlignment:
     def phones(self, samples: np.ndarray, rate: int) -> list[str]:
         decoder = self.decoder
         decoder.reinit_feat()
-        decoder.start_utt()
-        decoder.process_raw(_pcm(_padded(to_model_rate(samples, rate))), full_utt=True)
-        decoder.end_utt()
+        decode(decoder, model_pcm(samples, rate))
         hyp = decoder.hyp().hypstr if decoder.hyp() else ""
         words = [re.sub(r"\(\d+\)$", "", w) for w in hyp.split() if w[0] not in "<[+"]
         try:

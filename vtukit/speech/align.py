@@ -145,6 +145,18 @@ def _pcm(padded: np.ndarray) -> bytes:
     return np.clip(np.round(signal), -32768, 32767).astype("<i2").tobytes()
 
 
+def model_pcm(samples: np.ndarray, rate: int) -> bytes:
+    """Mono `samples` at `rate` Hz as the decoder takes them: 16 kHz, padded, 16-bit PCM."""
+    return _pcm(_padded(to_model_rate(samples, rate)))
+
+
+def decode(decoder, pcm: bytes) -> None:
+    """One utterance through a PocketSphinx `decoder` (its search set up beforehand)."""
+    decoder.start_utt()
+    decoder.process_raw(pcm, full_utt=True)
+    decoder.end_utt()
+
+
 # ---------------------------------------------------------------- text
 
 
@@ -246,16 +258,12 @@ class Aligner:
         )
         try:
             decoder.set_align_text(" ".join(names))
-            decoder.start_utt()
-            decoder.process_raw(pcm, full_utt=True)
-            decoder.end_utt()
+            decode(decoder, pcm)
             hyp = decoder.hyp()
             if hyp is None or [_VARIANT.sub("", w) for w in hyp.hypstr.split()] != list(names):
                 raise no_fit
             decoder.set_alignment()
-            decoder.start_utt()
-            decoder.process_raw(pcm, full_utt=True)
-            decoder.end_utt()
+            decode(decoder, pcm)
             alignment = decoder.get_alignment()
         except RuntimeError:
             raise no_fit from None

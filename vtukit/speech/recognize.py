@@ -35,13 +35,12 @@ from vtukit.speech.align import (
     AlignmentError,
     AudioError,
     _is_filler,
-    _padded,
-    _pcm,
     _seconds,
     _tile,
+    decode,
     delayed,
+    model_pcm,
     read_audio,
-    to_model_rate,
 )
 from vtukit.speech.visemes import VisemeMap, normalise_phone
 
@@ -79,12 +78,9 @@ class PhoneRecognizer:
         duration = len(samples) / rate
         if duration < 0.1:
             raise AlignmentError(f"{source}: the audio is {duration:.3f} s long, too short")
-        pcm = _pcm(_padded(to_model_rate(samples, rate)))
         decoder = self._decoder
         decoder.reinit_feat()  # live CMN from its prior: the phones never depend on earlier clips
-        decoder.start_utt()
-        decoder.process_raw(pcm, full_utt=True)
-        decoder.end_utt()
+        decode(decoder, model_pcm(samples, rate))
         spans, score, frames = [], 0, 0
         for seg in decoder.seg():
             length = seg.end_frame - seg.start_frame + 1

@@ -451,17 +451,17 @@ def run_stage(
     vmap = map_for_bank(chain.primary.map_name, None, str(bank_paths[0]))
     lexicon = load_lexicon(settings["lexicon"]) if settings["lexicon"] else None
     utterances = {word_slug(word): from_text(word, vmap, lexicon) for word in synth_words(config)}
-    for name, entry in synth_audio(config).items():
+    for track, entry in synth_audio(config).items():
         if entry["text"] is None:
             logging.getLogger("vtukit").warning("%s: no text: %s", entry["file"], RELIABILITY_NOTE)
-        utterances[name] = from_audio(resolve(entry["file"]), entry["text"], vmap, lexicon)
+        utterances[track] = from_audio(resolve(entry["file"]), entry["text"], vmap, lexicon)
     done = []
-    for name, utterance in utterances.items():
+    for track, utterance in utterances.items():
         options = synthesis_options(settings)
         if utterance.centres is not None:
             options["rate"] = 1.0  # the audio sets the timing
         for method in settings["methods"]:
             synth = synthesize(utterance, chain, method, **options)
-            write_synthesis(synth_track(str(out_dir), method, name), synth)
+            write_synthesis(synth_track(str(out_dir), method, track), synth)
             done.append(synth)
     return done
