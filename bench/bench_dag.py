@@ -9,9 +9,10 @@ process (os.wait4: its own rusage): CPU seconds (user + system), peak RSS, wall 
 per-rule job counts of the two dry runs must agree, else the trivial shape is out of date.
 
 Targets (issue 15): project / trivial CPU <= 1.5, project CPU <= 60 s and peak RSS <= 500 MB for
-50 participants. `--shape per-camera` writes the trivial twin of the workflow before issue 15
-(one track job per take and camera, then rule qc_take), to measure an older tree given with
---project.
+50 participants. The default shape is today's: one track job per take (its cameras, QC and
+3D reconstruction). `--shape per-camera` writes the trivial twin of the workflow before issue 15
+(one track job per take and camera, then rules qc_take and reconstruct), to measure an older
+tree given with --project.
 """
 
 from __future__ import annotations
@@ -109,6 +110,9 @@ def trivial_snakefile(config: dict, shape: str) -> str:
         "WORDS": [word_slug(w) for w in synth_words(config)],
         "EVAL": {p: evaluation_takes(config, p) for p in participants},
         "PER_CAMERA": shape == "per-camera",
+        # what rules segment and plots read of tracking: the take's QC folder, or (per-camera
+        # shape) its summary file
+        "QC_DONE": "r/{participant}/qc/{take}" + ("/summary.yaml" if shape == "per-camera" else ""),
     }
     header = "\n".join(f"{name} = {value!r}" for name, value in plan.items())
     track = TRACK_PER_CAMERA if shape == "per-camera" else TRACK_PER_TAKE
@@ -207,23 +211,11 @@ rule stereo:
         "touch {output}"
 
 
-rule reconstruct:
-    input:
-        expand(TRACKS, camera=C, allow_missing=True),
-        expand(CALIB, camera=C, allow_missing=True),
-        "raw/{participant}/participant.yaml",
-        "res/markers.yaml",
-    output:
-        "r/{participant}/motion/{take}.xml",
-    shell:
-        "touch {output}"
-
-
 rule segment:
     input:
         expand("r/{{participant}}/motion/{take}.xml", take=T),
         expand("raw/{{participant}}/takes/{take}", take=T),
-        expand("r/{{participant}}/qc/{take}/summary.yaml", take=T),
+        expand(QC_DONE, take=T, allow_missing=True),
         "res/visemes.yaml",
     output:
         directory("r/{participant}/vtu"),
@@ -293,7 +285,7 @@ rule evaluate:
 rule plots:
     input:
         "r/{participant}/bank.xml",
-        expand("r/{{participant}}/qc/{take}/summary.yaml", take=T),
+        expand(QC_DONE, take=T, allow_missing=True),
         expand(CALIB, camera=C, allow_missing=True),
     output:
         "r/plots/{participant}/qc.png",
@@ -323,10 +315,9 @@ rule track:
         "res/markers.yaml",
     output:
         expand(TRACKS, camera=C, allow_missing=True),
-        directory(expand("r/{participant}/masks/{take}/{camera}", camera=C, allow_missing=True)),
-        directory(expand(QC, camera=C, allow_missing=True)),
-        "r/{participant}/qc/{take}/summary.yaml",
-        "r/{participant}/qc/{take}/summary.csv",
+        directory("r/{participant}/masks/{take}"),
+        directory("r/{participant}/qc/{take}"),
+        "r/{participant}/motion/{take}.xml",
     shell:
         "touch {output}"
 """
@@ -353,6 +344,18 @@ rule qc_take:
     output:
         "r/{participant}/qc/{take}/summary.yaml",
         "r/{participant}/qc/{take}/summary.csv",
+    shell:
+        "touch {output}"
+
+
+rule reconstruct:
+    input:
+        expand(TRACKS, camera=C, allow_missing=True),
+        expand(CALIB, camera=C, allow_missing=True),
+        "raw/{participant}/participant.yaml",
+        "res/markers.yaml",
+    output:
+        "r/{participant}/motion/{take}.xml",
     shell:
         "touch {output}"
 """

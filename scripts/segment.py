@@ -1,6 +1,7 @@
 """Rule segment: thin entry point (logic in vtukit.vtu.segment)."""
 
 from vtukit.core.logs import job_log
+from vtukit.core.paths import qc_summary
 from vtukit.speech.study import viseme_map
 from vtukit.vtu.segment import excluded_takes, segment_participant
 
@@ -12,7 +13,7 @@ with job_log(sm.log[0]) as log:
         viseme_map(sm.config),
         sm.output.vtu,
         list(sm.input.alignments),
-        qc_summaries=list(sm.input.qc),
+        qc_summaries=[qc_summary(qc) for qc in sm.input.qc],
         quality=sm.config.get("quality"),
     )
     log.info("%d VTU files in %s", len(written), sm.output.vtu)

@@ -1,36 +1,49 @@
-"""Rule track: thin entry point (logic in vtukit.capture.track and vtukit.capture.qc)."""
+"""Rule track: thin entry point (logic in vtukit.capture.track, vtukit.capture.qc and
+vtukit.motion3d.reconstruct): a take's cameras tracked one after another, its QC summary, then
+its 3D reconstruction, all logged to the job's one log file."""
 
 from pathlib import Path
 
 from vtukit.capture.qc import summarise_take
 from vtukit.capture.track import CameraJob, track_take
+from vtukit.core import paths
 from vtukit.core.logs import job_log
+from vtukit.motion3d.reconstruct import write_take
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-outputs = zip(
-    sm.params.cameras,
-    sm.input.calibrations,
-    sm.output.tracks,
-    sm.output.masks,
-    sm.output.qc,
-    sm.log.cameras,
-    strict=True,
-)
-cameras, logs = [], {}
-for camera, calibration, tracks, masks, qc, log in outputs:
-    cameras.append(CameraJob(camera, Path(calibration), Path(tracks), Path(masks), Path(qc)))
-    logs[camera] = log
-track_take(  # each camera logs to its own file
-    sm.config,
-    sm.wildcards.participant,
-    Path(sm.input.take),
-    cameras,
-    Path(sm.input.participant[0]) if sm.input.participant else None,
-    camera_log=lambda camera: job_log(logs[camera]),
-)
-with job_log(sm.log.take) as log:  # the take's QC summary over its cameras
-    qc_dirs = {job.camera: job.qc_dir for job in cameras}
-    summary = summarise_take(qc_dirs, Path(sm.output.summary), Path(sm.output.frames))
-    log.info(
-        "QC %s: %s (%d problems)", sm.output.summary, summary["status"], len(summary["problems"])
+participant, take = sm.wildcards.participant, sm.wildcards.take
+participant_yaml = sm.input.participant[0] if sm.input.participant else None
+cameras = [
+    CameraJob(
+        camera,
+        Path(calibration),
+        Path(tracks),
+        Path(paths.MASKS.format(participant=participant, take=take, camera=camera)),
+        Path(paths.QC_CAMERA.format(participant=participant, take=take, camera=camera)),
     )
+    for camera, calibration, tracks in zip(
+        sm.params.cameras, sm.input.calibrations, sm.output.tracks, strict=True
+    )
+]
+with job_log(sm.log[0]) as log:
+    track_take(sm.config, participant, Path(sm.input.take), cameras, participant_yaml)
+    qc = Path(sm.output.qc)
+    summary = summarise_take(
+        {job.camera: job.qc_dir for job in cameras}, qc / "summary.yaml", qc / "summary.csv"
+    )
+    log.info("QC %s: %s (%d problems)", qc, summary["status"], len(summary["problems"]))
+    report = write_take(
+        sm.config,
+        participant,
+        take,
+        list(sm.output.tracks),
+        list(sm.input.calibrations),
+        list(sm.input.stereo),
+        sm.output.motion,
+        participant_yaml,
+    )
+    for line in report.splitlines():
+        if line.startswith("WARNING "):
+            log.warning("%s", line.removeprefix("WARNING "))
+        else:
+            log.info("%s", line)

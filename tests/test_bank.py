@@ -258,30 +258,6 @@ def test_bank_targets_and_inputs_follow_the_participants():
 
 # ---------------------------------------------------------------- workflow: adding a participant
 
-STAGES = ("reconstruct", "segment", "bank")
-
-
-def workflow_snakefile(tmp_path: Path) -> Path:
-    """The project's Snakefile; until the lead includes these stages, a copy that does."""
-    text = (PROJECT_DIR / "Snakefile").read_text()
-    if "bank.smk" in text:
-        return PROJECT_DIR / "Snakefile"
-    text = text.replace('"workflow/rules/', f'"{PROJECT_DIR}/workflow/rules/')
-    text = text.replace('"schemas/', f'"{PROJECT_DIR}/schemas/')
-    includes = "".join(
-        f'include: "{PROJECT_DIR}/workflow/rules/{s}.smk"\n'
-        for s in STAGES
-        if f"rules/{s}.smk" not in text
-    )
-    text = text.replace("\n\nrule all:", f"\n{includes}\n\nrule all:")
-    text = text.replace(
-        "        track_outputs(),", "        track_outputs(),\n        bank_targets(config),"
-    )
-    header = "from vtukit.vtu.bank import bank_targets\n"
-    path = tmp_path / "Snakefile"
-    path.write_text(header + text)
-    return path
-
 
 def run_snakemake(snakefile: Path, workdir: Path, *args: str) -> str:
     cmd = [
@@ -322,7 +298,7 @@ def test_adding_a_participant_reruns_only_its_chain_and_the_merged_banks(tmp_pat
     config["simulate"]["supersample"] = 1
     config["simulate"]["calibration"].update(good_views=6, cut_off_views=0, blurred_views=0)
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
-    snakefile = workflow_snakefile(tmp_path)
+    snakefile = PROJECT_DIR / "Snakefile"
     run_snakemake(snakefile, tmp_path, "--cores", "2")
     first = read_bank(tmp_path / "results/T01/bank.xml")  # validated against bank.xsd
     assert first.attrs["participant"] == "T01"
@@ -340,7 +316,7 @@ def test_adding_a_participant_reruns_only_its_chain_and_the_merged_banks(tmp_pat
     shared.add(("synth", ""))  # synthesis: every bank chain depends on the merged banks
     shared |= {("evaluate", ""), ("word_plots", "")}  # and the evaluation of it
     assert shared <= jobs
-    assert {("segment", "T02"), ("speaker_bank", "T02"), ("reconstruct", "T02")} <= jobs
+    assert {("segment", "T02"), ("speaker_bank", "T02"), ("track", "T02")} <= jobs
     assert all(participant == "T02" for _, participant in jobs - shared), sorted(jobs)
 
 

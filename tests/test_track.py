@@ -797,29 +797,22 @@ def test_an_off_axis_tilted_side_view_seeds_every_marker_on_its_own_blob(camera,
     assert len(info.hidden) <= 2
 
 
-def test_track_take_writes_each_camera_as_track_camera_does_and_logs_it_apart(tiny_study, tmp_path):
-    """Rule track is one job per take: its cameras one after another, each in its own log."""
-    from contextlib import contextmanager
-
+def test_track_take_writes_each_camera_as_track_camera_does(tiny_study, tmp_path):
+    """Rule track is one job per take: its cameras one after another, as each alone."""
     from vtukit.capture.track import CameraJob, track_take
 
     config, root = tiny_study
     take = root / "raw/T01/takes/w_map_1"
     true_cameras = yaml.safe_load((root / "truth/T01/cameras.yaml").read_text())
-    cameras, logged = [], []
+    cameras = []
     for camera in ("front", "left"):
         calibration = truth_calibration(true_cameras[camera], tmp_path / f"{camera}.yaml")
         out = tmp_path / "take" / camera
         cameras.append(CameraJob(camera, calibration, out / "t.csv", out / "m", out / "q"))
         track_copy(config, take, {camera: calibration}, camera, tmp_path / "alone" / camera)
 
-    @contextmanager
-    def camera_log(camera):
-        logged.append(camera)
-        yield
-
-    summaries = track_take(config, "T01", take, cameras, camera_log=camera_log)
-    assert list(summaries) == logged == ["front", "left"]
+    summaries = track_take(config, "T01", take, cameras)
+    assert list(summaries) == ["front", "left"]
     for job in cameras:
         alone = tmp_path / "alone" / job.camera
         assert job.tracks_csv.read_bytes() == (alone / "tracks.csv").read_bytes()

@@ -37,7 +37,8 @@ def test_simulated_study_has_the_raw_layout(workdir):
 
 
 def test_every_job_wrote_its_log_and_benchmark(workdir):
-    """One benchmark per job and a log of the same name (a track job also logs each camera)."""
+    """One benchmark per job and a log of the same name (a track job: one log for its cameras,
+    QC and reconstruction, the cameras named in it)."""
 
     def names(folder: str, suffix: str) -> set[Path]:
         root = workdir / "results" / folder
@@ -45,7 +46,9 @@ def test_every_job_wrote_its_log_and_benchmark(workdir):
 
     benchmarks, logs = names("benchmarks", ".tsv"), names("logs", ".log")
     assert benchmarks and benchmarks <= logs
-    assert {Path("track/T01/w_map_1", camera) for camera in ("front", "left", "right")} <= logs
+    assert Path("track/T01/w_map_1") in benchmarks
+    log = (workdir / "results/logs/track/T01/w_map_1.log").read_text()
+    assert all(f"w_map_1 {camera}: " in log for camera in ("front", "left", "right"))
 
 
 def test_second_run_has_nothing_to_do(workdir):
@@ -309,7 +312,7 @@ def planned_rules(workdir: Path, change=None, edit: Path | None = None) -> dict[
 
 # one participant: its leave-one-out bank holds no speaker bank, so only a resource reruns it
 BANKS = {"speaker_bank": 1, "merged_bank": 1, "all": 1}
-AFTER_TRACK = {"reconstruct": 1, "segment": 1, **BANKS}  # track: one job per take, QC in it
+AFTER_TRACK = {"segment": 1, **BANKS}  # track: one job per take, QC and reconstruction in it
 
 
 def test_a_changed_setting_or_resource_reruns_exactly_the_jobs_it_affects(lab_study):
@@ -326,9 +329,7 @@ def test_a_changed_setting_or_resource_reruns_exactly_the_jobs_it_affects(lab_st
     assert planned_rules(lab_study, edit=layout) == {"track": 1, **AFTER_TRACK}
     assert planned_rules(lab_study, edit=visemes) == {"segment": 1, **BANKS, "loso_bank": 1}
     assert planned_rules(lab_study, tolerance) == {"segment": 1, **BANKS}
-    assert planned_rules(lab_study, lambda c: c.update(fps=25)) == {
-        "reconstruct": 1, "segment": 1, **BANKS,
-    }  # fmt: skip
+    assert planned_rules(lab_study, lambda c: c.update(fps=25)) == {"track": 1, **AFTER_TRACK}
     result = snakemake(lab_study, "--cores", "1", "-n")
     assert "Nothing to be done" in result.stdout + result.stderr
 
@@ -347,7 +348,7 @@ def test_a_bad_take_fails_the_run_or_with_skip_is_left_out_and_listed(tiny_study
     cover_markers(root, take, "front", [1, 2, 3])
     assert main(["init", str(tmp_path / "raw"), "--out", str(tmp_path / "config.yaml")]) == 0
     failed = snakemake(tmp_path, "--cores", "2", check=False)
-    log = (tmp_path / "results/logs/track/T01/w_map_1/front.log").read_text()
+    log = (tmp_path / "results/logs/track/T01/w_map_1.log").read_text()
     assert failed.returncode != 0 and not (tmp_path / "results/T01/bank.xml").exists()
     assert f"take {take}, camera front: bad take" in log and "frame 0 (000000): 14 blobs" in log
     config = yaml.safe_load((tmp_path / "config.yaml").read_text())

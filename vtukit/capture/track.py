@@ -6,7 +6,6 @@ from __future__ import annotations
 import json
 import logging
 from collections.abc import Callable, Iterable
-from contextlib import AbstractContextManager, nullcontext
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -395,24 +394,21 @@ def track_take(
     take_dir: Path,
     cameras: Iterable[CameraJob],
     participant_yaml: Path | None = None,
-    camera_log: Callable[[str], AbstractContextManager] = lambda camera: nullcontext(),
 ) -> dict[str, TrackSummary]:
     """Every camera of a take, one after the other (rule track is one job per take: a job per
-    camera was seconds of work for a scheduler slot and three DAG nodes). Each camera runs
-    inside `camera_log(camera)` (the job gives it its own log file); the outputs are those
-    of track_camera, camera by camera."""
-    summaries = {}
-    for job in cameras:
-        with camera_log(job.camera):
-            summaries[job.camera] = track_camera(
-                config,
-                participant,
-                take_dir,
-                job.camera,
-                job.calibration,
-                job.tracks_csv,
-                job.masks_dir,
-                job.qc_dir,
-                participant_yaml,
-            )
-    return summaries
+    camera was seconds of work for a scheduler slot and three DAG nodes); the outputs are
+    those of track_camera, camera by camera, whose log lines name the camera."""
+    return {
+        job.camera: track_camera(
+            config,
+            participant,
+            take_dir,
+            job.camera,
+            job.calibration,
+            job.tracks_csv,
+            job.masks_dir,
+            job.qc_dir,
+            participant_yaml,
+        )
+        for job in cameras
+    }

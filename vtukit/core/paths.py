@@ -11,10 +11,12 @@ RESULTS = "results"
 CALIBRATION = RESULTS + "/{participant}/calibration/{camera}.yaml"
 STEREO = RESULTS + "/{participant}/calibration/stereo_{a}_{b}.yaml"
 TRACKS = RESULTS + "/{participant}/tracks/{take}/{camera}.csv"
-MASKS = RESULTS + "/{participant}/masks/{take}/{camera}"
-QC_CAMERA = RESULTS + "/{participant}/qc/{take}/{camera}"
-QC_SUMMARY = RESULTS + "/{participant}/qc/{take}/summary.yaml"
-QC_SUMMARY_CSV = RESULTS + "/{participant}/qc/{take}/summary.csv"
+MASKS_TAKE = RESULTS + "/{participant}/masks/{take}"  # one folder per camera below it
+MASKS = MASKS_TAKE + "/{camera}"
+QC_TAKE = RESULTS + "/{participant}/qc/{take}"  # camera folders and the take's summary
+QC_CAMERA = QC_TAKE + "/{camera}"
+QC_SUMMARY = QC_TAKE + "/summary.yaml"
+QC_SUMMARY_CSV = QC_TAKE + "/summary.csv"
 ALIGNMENT = RESULTS + "/{participant}/alignment/{take}.TextGrid"  # from the take's audio
 MOTION = RESULTS + "/{participant}/motion/{take}.xml"
 VTU_DIR = RESULTS + "/{participant}/vtu"
@@ -33,6 +35,11 @@ OVERVIEW_RST = REPORTS + "/overview.rst"  # the HTML report's front page
 REPORT_HTML = RESULTS + "/report.html"
 LOGS = RESULTS + "/logs"
 BENCHMARKS = RESULTS + "/benchmarks"
+
+
+def qc_summary(qc_take: str) -> str:
+    """The QC summary inside a take's QC folder (an input of rules that read the summary)."""
+    return qc_take + QC_SUMMARY.removeprefix(QC_TAKE)
 
 
 def path(pattern: str, **wildcards: str) -> str:

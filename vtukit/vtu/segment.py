@@ -337,13 +337,13 @@ def take_problems(
 
 def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
     """Inputs of rule segment: every take's motion XML, raw take folder (its alignment) and
-    QC summary (a take tracking found bad), and the alignments rule align makes for the takes
-    that bring audio and no alignment file."""
+    QC folder (its summary: a take tracking found bad), and the alignments rule align makes
+    for the takes that bring audio and no alignment file."""
     takes = participant_takes(config, participant)
     return {
         "motion": [paths.MOTION.format(participant=participant, take=take) for take in takes],
         "takes": [f"{config['data_dir']}/{participant}/takes/{take}" for take in takes],
-        "qc": [paths.QC_SUMMARY.format(participant=participant, take=take) for take in takes],
+        "qc": [paths.QC_TAKE.format(participant=participant, take=take) for take in takes],
         "viseme_map": [str(resolve(config["viseme_map"]))],  # its content: a change reruns
         "alignments": [
             paths.ALIGNMENT.format(participant=participant, take=take)

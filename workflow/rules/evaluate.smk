@@ -38,7 +38,7 @@ rule plots:
     input:
         bank=paths.SPEAKER_BANK,
         qc=lambda w: expand(
-            paths.QC_SUMMARY, participant=w.participant, take=TAKES[w.participant]
+            paths.QC_TAKE, participant=w.participant, take=TAKES[w.participant]
         ),
         calibration=lambda w: expand(
             paths.CALIBRATION, participant=w.participant, camera=CAMERAS

@@ -1,24 +1,29 @@
-# Identify and track the markers of a take (vtukit.capture.track), one job per take for all its
-# cameras (a job per camera was seconds of work and three DAG nodes per take): per camera the
-# tracks CSV, masks and QC overlays, as before; then the take's QC summary over its cameras
-# (vtukit.capture.qc: missing / filled per frame, wrong blob counts, unreadable frames).
+# A take's capture chain, one job per take: identify and track the markers in each camera
+# (vtukit.capture.track: tracks CSV, masks, QC overlays per camera), the take's QC summary over
+# its cameras (vtukit.capture.qc), then its 3D reconstruction (vtukit.motion3d.reconstruct, mode
+# from config `reconstruct: {mode: orthogonal | triangulate}`; triangulate needs rule stereo's
+# files). One job instead of a job per camera and one per reconstruction: each was seconds of
+# work for a scheduler slot, and a 50-speaker study planned 27 000 of them. The cost: a changed
+# reconstruct setting re-tracks the takes (try modes on a few takes with `vtu reconstruct`).
+from vtukit.motion3d.reconstruct import reconstruct_options, stereo_inputs
+
+RECONSTRUCT = reconstruct_options(config)
 
 
 rule track:
     input:
         take=f"{DATA}/{{participant}}/takes/{{take}}",
         calibrations=per_camera(paths.CALIBRATION),
+        stereo=stereo_inputs(config, "{participant}"),
         participant=participant_yaml,
         layout=resource(config["layout"]),
     output:
         tracks=per_camera(paths.TRACKS),
-        masks=directory(per_camera(paths.MASKS)),
-        qc=directory(per_camera(paths.QC_CAMERA)),
-        summary=paths.QC_SUMMARY,
-        frames=paths.QC_SUMMARY_CSV,
+        masks=directory(paths.MASKS_TAKE),
+        qc=directory(paths.QC_TAKE),
+        motion=paths.MOTION,
     log:
-        cameras=per_camera(log_path("track", "{participant}", "{take}", "{camera}")),
-        take=log_path("track", "{participant}", "{take}"),
+        log_path("track", "{participant}", "{take}"),
     benchmark:
         bench_path("track", "{participant}", "{take}")
     conda:
@@ -29,7 +34,9 @@ rule track:
         runtime=60,
     params:
         cameras=CAMERAS,
-        # a changed HSV range, blob, track or quality setting reruns these jobs
+        # a changed HSV range, blob, track, quality or reconstruct setting reruns these jobs
         settings=lambda w: TRACK_SETTINGS[w.participant],
+        mode=RECONSTRUCT["mode"],
+        fps=config["fps"],
     script:
         "../../scripts/track.py"

@@ -39,12 +39,12 @@ set-resources:
     runtime: 90
 
 # Job grouping: a participant's setup (calibration render, per-camera and stereo calibration)
-# is one group job; a take's chain (render -> track its cameras + QC -> 3-D reconstruction) is
+# is one group job; a take's chain (render -> track its cameras, QC and 3-D reconstruction) is
 # another; a participant's segmentation, bank and plots a third; the study's banks, synthesis
 # and evaluation the last. group-components packs that many participants or takes into one
 # submission.
 # A study of P participants x T takes then needs about P/4 + P*T/4 + P/4 + 1 submissions
-# instead of one per job (more than 3*P*T).
+# instead of one per job (more than 2*P*T).
 # A group asks for the threads and mem_mb of the jobs that may run at once (summed, capped by
 # `cores:` below, beyond which they run in series) and the runtime summed along the series.
 # Rules named here that a workflow version lacks are ignored.
@@ -54,7 +54,6 @@ groups:
   stereo: participant_setup
   simulate_take: take_chain
   track: take_chain
-  reconstruct: take_chain
   segment: participant_results
   speaker_bank: participant_results
   plots: participant_results
