@@ -741,39 +741,56 @@ class Tracker:
     def _resolve_splits(self, assignment, pred, uv, areas) -> list[tuple[int, list[int]]]:
         """Markers that shared a blob last frame and now take several blobs: share the blobs out
         as runs of neighbours (in order along the blobs' axis) whose summed expected area and
-        weighted centre fit each blob best. A run of one is seen; a longer run stays merged."""
+        weighted centre fit each blob best. A run of one is seen; a longer run stays merged. A
+        blob may be left to no run (_left_out_cost): a sliver of another marker glimpsed at the
+        group's edge (the other half's centre markers past the lips) is nobody's, and the group
+        stays whole on the blob that still holds its area."""
         groups = []
         for members in self.groups:
             blobs = sorted({int(assignment[m]) for m in members if assignment[m] >= 0})
             if len(blobs) < 1 or (len(blobs) == 1 and all(assignment[m] >= 0 for m in members)):
                 continue
-            runs = self._best_partition(members, blobs, pred, uv, areas)
-            if runs is None:
+            shared = self._best_partition(members, blobs, pred, uv, areas)
+            if shared is None:
                 continue
             assignment[members] = -1
-            for j, run in zip(blobs_by_axis(blobs, uv), runs, strict=False):
+            for j, run in shared:
                 if len(run) == 1:
                     assignment[run[0]] = j
                 else:
                     groups.append((j, run))
         return groups
 
-    def _best_partition(self, members, blobs, pred, uv, areas) -> list[list[int]] | None:
-        if len(blobs) > len(members):
-            return None
+    def _best_partition(self, members, blobs, pred, uv, areas) -> list[tuple[int, list]] | None:
+        """(blob, run) pairs of the cheapest way to share `blobs` out among `members`."""
         ordered_blobs = blobs_by_axis(blobs, uv)
         axis = _axis(uv[ordered_blobs]) if len(blobs) > 1 else np.array([1.0, 0.0])
         order = sorted(members, key=lambda m: float(pred[m] @ axis))
+        unit = self._unit_area(members)
         best, best_cost = None, np.inf
-        for cuts in combinations(range(1, len(order)), len(blobs) - 1):
-            runs = [order[a:b] for a, b in zip((0, *cuts), (*cuts, len(order)), strict=False)]
-            cost = sum(
-                self._run_cost(run, j, pred, uv, areas)
-                for run, j in zip(runs, ordered_blobs, strict=False)
-            )
-            if cost < best_cost:
-                best, best_cost = runs, cost
+        for size in range(1, min(len(blobs), len(order)) + 1):
+            for kept in combinations(ordered_blobs, size):
+                left_out = sum(self._left_out_cost(areas[j], unit) for j in blobs if j not in kept)
+                for cuts in combinations(range(1, len(order)), size - 1):
+                    bounds = zip((0, *cuts), (*cuts, len(order)), strict=False)
+                    runs = [order[a:b] for a, b in bounds]
+                    cost = left_out + sum(
+                        self._run_cost(run, j, pred, uv, areas)
+                        for run, j in zip(runs, kept, strict=False)
+                    )
+                    if cost < best_cost:
+                        best, best_cost = list(zip(kept, runs, strict=False)), cost
         return best
+
+    def _unit_area(self, members) -> float:
+        """One marker's expected area among `members` (their median reference area)."""
+        return max(float(np.nanmedian(self.area_ref[members])), 1.0)
+
+    @staticmethod
+    def _left_out_cost(area: float, unit: float) -> float:
+        """A blob no member takes costs its area in markers, squared, as a run's area misfit:
+        a sliver a tenth of a marker costs 0.01, a whole marker's blob 1."""
+        return (area / unit) ** 2
 
     def _run_cost(self, run, j, pred, uv, areas) -> float:
         w = np.nan_to_num(self.area_ref[run], nan=1.0)
