@@ -775,7 +775,7 @@ class Tracker:
                     bounds = zip((0, *cuts), (*cuts, len(order)), strict=False)
                     runs = [order[a:b] for a, b in bounds]
                     cost = left_out + sum(
-                        self._run_cost(run, j, pred, uv, areas)
+                        self._run_cost(run, j, pred, uv, areas, unit)
                         for run, j in zip(runs, kept, strict=False)
                     )
                     if cost < best_cost:
@@ -792,12 +792,15 @@ class Tracker:
         a sliver a tenth of a marker costs 0.01, a whole marker's blob 1."""
         return (area / unit) ** 2
 
-    def _run_cost(self, run, j, pred, uv, areas) -> float:
+    def _run_cost(self, run, j, pred, uv, areas, unit: float) -> float:
+        """Area misfit in markers plus centre misfit in marker radii (of `unit` area), squared:
+        the merged members' estimates are off by a few pixels (a group's centroid is pulled by
+        what it holds), so pixels against the merge margin would let them outweigh the areas."""
         w = np.nan_to_num(self.area_ref[run], nan=1.0)
         centre = (pred[run] * w[:, None]).sum(0) / w.sum()
         held = self._held_area(run)
         area_term = ((areas[j] - held) / max(held / len(run), 1.0)) ** 2
-        return float(area_term + ((centre - uv[j]) ** 2).sum() / self.params.merge_margin_px**2)
+        return float(area_term + ((centre - uv[j]) ** 2).sum() / (unit / np.pi))
 
     def _lock_to_blobs(
         self, pred: np.ndarray, groups, uv: np.ndarray, extent, start: np.ndarray | None = None
