@@ -596,6 +596,7 @@ class Tracker:
         self.pos = np.full((template.k, 2), np.nan)
         self.vel = np.zeros((template.k, 2))
         self.area_ref = np.full(template.k, np.nan)
+        self.seen_last = np.zeros(template.k, bool)  # markers seen (own blob) last frame
         self.groups: list[list[int]] = []  # markers sharing a blob in the previous frame
         self.group_area: dict[tuple[int, ...], float] = {}  # their blob's area (sorted ids)
         # offsets from the group blob's centroid, per member set (sorted tuple) ever merged
@@ -648,6 +649,7 @@ class Tracker:
         refined = pred + self._smoothed_displacement(pred, first, uv)
         assignment = assign(refined, uv, gate / 2)
         split_groups = self._resolve_splits(assignment, refined, uv, areas)
+        self._keep_occluders(assignment, refined, pred, uv, extent)
         locked = {m for _, members in split_groups for m in members}
         groups = split_groups + self._merges(
             assignment,
@@ -662,6 +664,24 @@ class Tracker:
         )
         estimate = self._lock_to_blobs(refined, groups, uv, extent, start=pred)
         return self._commit(frame, assignment, uv, areas, groups, estimate)
+
+    def _keep_occluders(self, assignment, pred, raw_pred, uv, extent) -> None:
+        """A marker that was not seen last frame (hidden behind a neighbour, or merged) does not
+        take the blob of a marker that was seen and is now left without one although its
+        prediction lies on that blob: the hidden marker's estimate drifts with the neighbours'
+        motion and may come nearer the blob than its owner's prediction, but the blob is still
+        the owner's (the swap would call the hidden marker seen on its neighbour)."""
+        for k in np.flatnonzero((assignment >= 0) & ~self.seen_last):
+            j = int(assignment[k])
+            for o in np.flatnonzero((assignment < 0) & self.seen_last):
+                gap = min(
+                    _box_gap(uv[j : j + 1], extent[j : j + 1], p[o])[0]
+                    for p in (pred, raw_pred)
+                    if np.isfinite(p[o]).all()
+                )
+                if gap <= self.params.merge_margin_px:
+                    assignment[o], assignment[k] = j, -1
+                    break
 
     def _smoothed_displacement(
         self, pred: np.ndarray, assignment: np.ndarray, uv: np.ndarray
@@ -853,6 +873,7 @@ class Tracker:
                 seen, 0.7 * self.area_ref + 0.3 * np.nan_to_num(out_area), self.area_ref
             )
         self.groups = [list(members) for _, members in groups]
+        self.seen_last = seen
         self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
         filled = in_group & (self.params.merged == "estimate")
         status = [
