@@ -597,6 +597,9 @@ class Tracker:
         self.vel = np.zeros((template.k, 2))
         self.area_ref = np.full(template.k, np.nan)
         self.seen_last = np.zeros(template.k, bool)  # markers seen (own blob) last frame
+        # hidden marker -> the marker whose blob it lies on, last frame and this one
+        self.veils: dict[int, int] = {}
+        self.new_veils: dict[int, int] = {}
         self.groups: list[list[int]] = []  # markers sharing a blob in the previous frame
         self.group_area: dict[tuple[int, ...], float] = {}  # their blob's area (sorted ids)
         # offsets from the group blob's centroid, per member set (sorted tuple) ever merged
@@ -640,10 +643,17 @@ class Tracker:
             self.area_ref[members] = min(areas[j] / len(members), single)
         self.area_ref[np.isnan(self.area_ref)] = single
         estimate = self._lock_to_blobs(info.aligned, groups, uv, extent)
+        self.new_veils = {}
+        for h in info.hidden:
+            gap = _box_gap(uv, extent, info.aligned[h])
+            owners = np.flatnonzero(assignment == int(np.argmin(gap)))
+            if gap.min() <= margin and len(owners):
+                self.new_veils[int(h)] = int(owners[0])
         return self._commit(frame, assignment, uv, areas, groups, estimate, first=True)
 
     def _track(self, frame, uv, areas, extent) -> FrameResult:
         gate = self.params.gate_px
+        self.new_veils = {}
         pred = self.pos + self.params.damping * self.vel
         first = assign(pred, uv, gate)
         refined = pred + self._smoothed_displacement(pred, first, uv)
@@ -737,6 +747,7 @@ class Tracker:
             if owners and not neutral:
                 expected = self.area_ref[owners[0]] + 0.5 * min(self.area_ref[k] for k in others)
                 if not areas[j] > expected:
+                    self._veil(others, owners[0])
                     continue
             members = owners + others
             if len(members) < 2:
@@ -744,6 +755,18 @@ class Tracker:
             assignment[owners] = -1
             groups.append((j, members))
         return groups
+
+    def _veil(self, hidden: list[int], owner: int) -> None:
+        """`hidden` lie on `owner`'s blob, which is too small to hold them too: they are hidden,
+        but may be in part visible beside the owner and pull the blob's centroid (a third of a
+        marker peeking out moves it by ~2.5 px at 640x480), so the owner is then not `seen`. Only
+        for a marker that has just gone behind the owner (seen or merged last frame) or was
+        behind it already: a marker hidden for long has an estimate that drifts with its
+        neighbours onto blobs it is not on."""
+        was_merged = {m for members in self.groups for m in members}
+        for k in hidden:
+            if self.veils.get(k) == owner or self.seen_last[k] or k in was_merged:
+                self.new_veils[k] = owner
 
     def _join_taken(self, members: list[int], others: list[int], area: float) -> None:
         """Markers whose prediction lies in a blob a shared group already holds join the group
@@ -876,8 +899,14 @@ class Tracker:
         self.seen_last = seen
         self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
         filled = in_group & (self.params.merged == "estimate")
+        veiled = np.zeros(self.template.k, bool)
+        veiled[[o for h, o in self.new_veils.items() if not seen[h]]] = True
+        veiled &= seen
+        filled |= veiled
+        self.veils = self.new_veils
         status = [
-            SEEN if s else FILLED if f else MISSING for s, f in zip(seen, filled, strict=True)
+            SEEN if s and not v else FILLED if f else MISSING
+            for s, f, v in zip(seen, filled, veiled, strict=True)
         ]
         merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
