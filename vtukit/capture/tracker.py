@@ -597,9 +597,10 @@ class Tracker:
         self.vel = np.zeros((template.k, 2))
         self.area_ref = np.full(template.k, np.nan)
         self.seen_last = np.zeros(template.k, bool)  # markers seen (own blob) last frame
-        # hidden marker -> the marker whose blob it lies on, last frame and this one
-        self.veils: dict[int, int] = {}
-        self.new_veils: dict[int, int] = {}
+        # hidden marker -> (the marker whose blob it lies on, its offset from that blob's
+        # centroid), last frame and this one
+        self.veils: dict[int, tuple[int, np.ndarray]] = {}
+        self.new_veils: dict[int, tuple[int, np.ndarray]] = {}
         self.groups: list[list[int]] = []  # markers sharing a blob in the previous frame
         self.group_area: dict[tuple[int, ...], float] = {}  # their blob's area (sorted ids)
         # offsets from the group blob's centroid, per member set (sorted tuple) ever merged
@@ -648,7 +649,8 @@ class Tracker:
             gap = _box_gap(uv, extent, info.aligned[h])
             owners = np.flatnonzero(assignment == int(np.argmin(gap)))
             if gap.min() <= margin and len(owners):
-                self.new_veils[int(h)] = int(owners[0])
+                o = int(owners[0])
+                self.new_veils[int(h)] = (o, info.aligned[h] - uv[assignment[o]])
         return self._commit(frame, assignment, uv, areas, groups, estimate, first=True)
 
     def _track(self, frame, uv, areas, extent) -> FrameResult:
@@ -747,7 +749,7 @@ class Tracker:
             if owners and not neutral:
                 expected = self.area_ref[owners[0]] + 0.5 * min(self.area_ref[k] for k in others)
                 if not areas[j] > expected:
-                    self._veil(others, owners[0])
+                    self._veil(others, owners[0], pred, uv[j])
                     continue
             members = owners + others
             if len(members) < 2:
@@ -756,17 +758,21 @@ class Tracker:
             groups.append((j, members))
         return groups
 
-    def _veil(self, hidden: list[int], owner: int) -> None:
+    def _veil(self, hidden: list[int], owner: int, pred: np.ndarray, centroid) -> None:
         """`hidden` lie on `owner`'s blob, which is too small to hold them too: they are hidden,
         but may be in part visible beside the owner and pull the blob's centroid (a third of a
         marker peeking out moves it by ~2.5 px at 640x480), so the owner is then not `seen`. Only
         for a marker that has just gone behind the owner (seen or merged last frame) or was
         behind it already: a marker hidden for long has an estimate that drifts with its
-        neighbours onto blobs it is not on."""
+        neighbours onto blobs it is not on. While hidden behind the owner, the marker keeps its
+        offset from the owner's blob (its estimate moves with it, as a merged group's)."""
         was_merged = {m for members in self.groups for m in members}
         for k in hidden:
-            if self.veils.get(k) == owner or self.seen_last[k] or k in was_merged:
-                self.new_veils[k] = owner
+            before = self.veils.get(k)
+            if before is not None and before[0] == owner:
+                self.new_veils[k] = before
+            elif self.seen_last[k] or k in was_merged:
+                self.new_veils[k] = (owner, pred[k] - centroid)
 
     def _join_taken(self, members: list[int], others: list[int], area: float) -> None:
         """Markers whose prediction lies in a blob a shared group already holds join the group
@@ -879,6 +885,7 @@ class Tracker:
         out_uv[seen] = uv[assignment[seen]]
         out_area[seen] = areas[assignment[seen]]
         new_pos = np.where(seen[:, None], out_uv, estimate)
+        veiled, behind = self._behind_owners(seen, out_uv, new_pos)
         in_group = np.zeros(self.template.k, bool)
         for _, members in groups:
             in_group[members] = True
@@ -886,7 +893,7 @@ class Tracker:
         if first:
             self.vel[:] = 0.0
         else:
-            moved = seen | kept
+            moved = seen | kept | behind
             self.vel = np.where(moved[:, None], new_pos - self.pos, self.vel * self.params.damping)
         self.pos = new_pos
         if self.params.merged == "estimate":
@@ -898,18 +905,27 @@ class Tracker:
         self.groups = [list(members) for _, members in groups]
         self.seen_last = seen
         self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
-        filled = in_group & (self.params.merged == "estimate")
-        veiled = np.zeros(self.template.k, bool)
-        veiled[[o for h, o in self.new_veils.items() if not seen[h]]] = True
-        veiled &= seen
-        filled |= veiled
-        self.veils = self.new_veils
+        filled = in_group & (self.params.merged == "estimate") | veiled
         status = [
             SEEN if s and not v else FILLED if f else MISSING
             for s, f, v in zip(seen, filled, veiled, strict=True)
         ]
         merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
+
+    def _behind_owners(self, seen, out_uv, new_pos) -> tuple[np.ndarray, np.ndarray]:
+        """The owners of a blob a hidden marker lies on (`_veil`: reported filled, at their
+        blob's centroid) and the hidden markers, placed at their offset from it (new_pos)."""
+        veiled = np.zeros(self.template.k, bool)
+        behind = np.zeros(self.template.k, bool)
+        self.veils = {}
+        for h, (o, offset) in self.new_veils.items():
+            if seen[h] or not seen[o]:
+                continue
+            veiled[o] = behind[h] = True
+            new_pos[h] = out_uv[o] + offset
+            self.veils[h] = (o, offset)
+        return veiled, behind
 
     def _same_groups(self, groups) -> np.ndarray:
         """Markers whose group is the same as in the previous frame (their estimate moved with
