@@ -837,9 +837,11 @@ class Tracker:
 
     @staticmethod
     def _left_out_cost(area: float, unit: float) -> float:
-        """A blob no member takes costs its area in markers, squared, as a run's area misfit:
-        a sliver a tenth of a marker costs 0.01, a whole marker's blob 1."""
-        return (area / unit) ** 2
+        """A blob no member takes costs its area in markers, squared, as a run's area misfit
+        (a sliver a tenth of a marker costs 0.01). Only a fragment (FRAGMENT_AREA) may be left:
+        a blob of a marker's size beside a group that parts is one of its members, even when
+        their estimates are off (a group whose blob also held the other half's markers)."""
+        return (area / unit) ** 2 if area < FRAGMENT_AREA * unit else np.inf
 
     def _run_cost(self, run, j, pred, uv, areas, unit: float) -> float:
         """Area misfit in markers plus centre misfit in marker radii (of `unit` area), squared:
