@@ -451,6 +451,12 @@ def _merged_groups(
 FRAGMENT_AREA = 1 / 3
 
 
+# A blob under this share of a marker's area that a parting group leaves to none of its members:
+# the other half's centre markers, merged into the group's blob at the lips' edge in a side
+# view, come out of it as such parts (a tenth to two fifths of a marker at 800x600 to 1280x960).
+LEFT_OUT_AREA = 1 / 2
+
+
 def seed(template: Template, uv: np.ndarray, areas=None, extent=None) -> Seed:
     """Identify the neutral frame's blobs. With fewer blobs than markers and the blobs' areas
     and half box sizes given, merged groups are identified against the template. Fragments
@@ -838,10 +844,11 @@ class Tracker:
     @staticmethod
     def _left_out_cost(area: float, unit: float) -> float:
         """A blob no member takes costs its area in markers, squared, as a run's area misfit
-        (a sliver a tenth of a marker costs 0.01). Only a fragment (FRAGMENT_AREA) may be left:
-        a blob of a marker's size beside a group that parts is one of its members, even when
-        their estimates are off (a group whose blob also held the other half's markers)."""
-        return (area / unit) ** 2 if area < FRAGMENT_AREA * unit else np.inf
+        (a sliver a tenth of a marker costs 0.01). Only a part of a marker (LEFT_OUT_AREA) may
+        be left: a blob of a marker's size beside a group that parts is one of its members,
+        even when their estimates are off (a group whose blob also held the other half's
+        markers)."""
+        return (area / unit) ** 2 if area < LEFT_OUT_AREA * unit else np.inf
 
     def _run_cost(self, run, j, pred, uv, areas, unit: float) -> float:
         """Area misfit in markers plus centre misfit in marker radii (of `unit` area), squared:
