@@ -851,14 +851,16 @@ class Tracker:
         return (area / unit) ** 2 if area < LEFT_OUT_AREA * unit else np.inf
 
     def _run_cost(self, run, j, pred, uv, areas, unit: float) -> float:
-        """Area misfit in markers plus centre misfit in marker radii (of `unit` area), squared:
-        the merged members' estimates are off by a few pixels (a group's centroid is pulled by
-        what it holds), so pixels against the merge margin would let them outweigh the areas."""
+        """Area misfit in markers plus centre misfit in marker diameters (of `unit` area),
+        squared. Merged members' estimates are off by up to about a marker radius (a group's
+        blob centroid is pulled by what it holds, the other half's markers too, and the offsets
+        fitted to it with it), their areas are measured: in pixels against the merge margin
+        the centres outweighed the areas and shared a group out wrongly."""
         w = np.nan_to_num(self.area_ref[run], nan=1.0)
         centre = (pred[run] * w[:, None]).sum(0) / w.sum()
         held = self._held_area(run)
         area_term = ((areas[j] - held) / max(held / len(run), 1.0)) ** 2
-        return float(area_term + ((centre - uv[j]) ** 2).sum() / (unit / np.pi))
+        return float(area_term + ((centre - uv[j]) ** 2).sum() / (4 * unit / np.pi))
 
     def _lock_to_blobs(
         self, pred: np.ndarray, groups, uv: np.ndarray, extent, start: np.ndarray | None = None
