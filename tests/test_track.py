@@ -466,7 +466,8 @@ def test_assignment_is_the_optimal_one_whether_obvious_or_not(gate):
 
 def lower_lip_blobs(tpl, uv, groups, p5, touching):
     """Left view: 4+6+8 one blob; 7 with 9 hidden behind it (a blob too small for two at
-    neutral, so 7 is seen on it and 9 missing); 5 alone, or one blob with 7+9 when touching."""
+    neutral, so 9 is missing and 7, whose centroid 9 pulls, filled on it); 5 alone, or one
+    blob with 7+9 when touching."""
     i5, i7, i9 = (tpl.ids.index(m) for m in (5, 7, 9))
     c79 = 0.75 * uv[i7] + 0.25 * uv[i9]
     points = [uv[m] for m in range(tpl.k) if m not in groups[0] + [i5, i7, i9]]
@@ -512,6 +513,117 @@ def test_a_neighbour_touching_a_merged_pair_joins_it_and_parts_without_a_swap():
             assert m in own[f], f"frame {f}: marker {tpl.ids[m]} seen on another's blob"
             np.testing.assert_allclose(r.uv[m], own[f][m], err_msg=f"frame {f}")
         assert r.status[i9] != SEEN
+
+
+# ----------------------------------------------------------------------------- touching markers
+# A marker is `seen` only on a blob that is its own: never on a sliver of another marker, never
+# on its neighbour's blob, and not where a hidden neighbour may pull its centroid.
+
+
+def test_a_sliver_coming_out_of_a_group_is_nobodys():
+    """The other half's centre marker, merged into the left view's lower group at the lips'
+    edge (a side camera short of 90 deg), comes out of it as a sliver (a fifth of a marker)
+    while the group's blob keeps its area: it is no marker of this view, no member takes it
+    (it did: 7 was called seen on the other half's marker, 57 px off, realistic preset), and
+    the group stays merged."""
+    tpl, uv, groups = side_neutral()
+    lower = groups[1]
+    sliver = uv[lower].mean(0) + np.array([3.0, -9.0])  # above the group's blob
+    frames = []
+    for f in range(12):
+        b = side_blobs(tpl, uv, groups)
+        frames.append(with_blob(b, sliver, 10.0) if f >= 4 else b)
+    for r in run(tpl, frames):
+        assert [r.status[m] for m in lower] == [FILLED] * 3, f"frame {r.frame}"
+        assert not np.isclose(r.uv, sliver).all(1).any(), f"frame {r.frame}"
+
+
+def lower_group_blobs(tpl, cur, groups, visible, parts):
+    """Left view: 4+6+8 one blob; the lower group 5+7+9 as one blob per run in `parts`, at
+    the area-weighted centre of what each member shows (`visible`: area per member)."""
+    points = [cur[m] for m in range(tpl.k) if m not in groups[0] + groups[1]]
+    areas, half = [50.0] * len(points), [4.0] * len(points)
+    points.append(cur[groups[0]].mean(0))
+    areas.append(150.0)
+    half.append(8.0)
+    for part in parts:
+        w = np.array([visible[m] for m in part])
+        points.append((cur[part] * w[:, None]).sum(0) / w.sum())
+        areas.append(float(w.sum()))
+        half.append(4.0 * min(len(part), 2))
+    points, half = np.array(points), np.array(half)[:, None]
+    boxes = np.column_stack([points - half, 2 * half, 2 * half])
+    return SimpleNamespace(undistorted=points, areas=np.array(areas), bboxes=boxes)
+
+
+@pytest.mark.parametrize("shift", [-4.0, 4.0, 5.0])
+def test_a_group_whose_estimates_are_off_parts_by_its_blobs_areas(shift):
+    """The lower group's members lie `shift` px off where the layout fitted to the face puts
+    them (a face deeper than the layout), 9 a third visible behind 7, so their estimates are
+    all off by about a marker radius. When 5 parts from 7+9, 5 is seen on its own blob and 7,
+    9 stay merged: not 5+7 merged and 9 called seen on the pair's blob (5 px off its own
+    centre: demo preset, left view)."""
+    tpl, uv, groups = side_neutral()
+    i5, i7, i9 = groups[1]
+    cur = uv.copy()
+    cur[groups[1], 0] += shift
+    visible = {i5: 50.0, i7: 41.0, i9: 18.0}
+    parted = [[i5], [i7, i9]]
+    frames = [lower_group_blobs(tpl, cur, groups, visible, [groups[1]])] * 5
+    frames += [lower_group_blobs(tpl, cur, groups, visible, parted)] * 6
+    for r in run(tpl, frames):
+        assert r.status[i5] == (SEEN if r.frame >= 5 else FILLED), f"frame {r.frame}"
+        assert r.status[i7] == r.status[i9] == FILLED, f"frame {r.frame}"
+    np.testing.assert_allclose(r.uv[i5], cur[i5])
+
+
+def test_a_hidden_marker_does_not_take_the_blob_it_is_hidden_behind():
+    """9 hidden behind 7 at neutral (their blob too small for two); the lower lip goes down and
+    comes back up twice as fast. 9's estimate moves with 7's blob, so when the motion reverses
+    9 does not take the blob and leave 7 missing (its estimate lagged the lip with a decaying
+    velocity, and 9 was called seen on 7's blob: demo preset, right view, 9 and 11)."""
+    tpl, uv, groups = side_neutral()
+    i5, i7, i9 = (tpl.ids.index(m) for m in (5, 7, 9))
+    lower = [i5, i7, i9, tpl.ids.index(17)]
+    frames, pairs = [], []
+    for f in range(14):
+        cur = uv.copy()
+        cur[lower, 1] += 4.0 * (min(f, 8) - 2 * max(f - 8, 0))
+        b, c79 = lower_lip_blobs(tpl, cur, groups, cur[i5], False)
+        frames.append(b)
+        pairs.append(c79)
+    for r, c79 in zip(run(tpl, frames), pairs, strict=True):
+        assert r.status[i9] == MISSING and r.status[i7] != MISSING, f"frame {r.frame}"
+        np.testing.assert_allclose(r.uv[i7], c79, err_msg=f"frame {r.frame}")
+
+
+def test_a_marker_a_hidden_neighbour_may_pull_is_filled_until_they_part():
+    """7 and 9 share a blob too small for two at neutral: 9 is hidden, but a part of it may
+    show beside 7 and pull the blob's centroid (here by a quarter of their spacing), so 7 is
+    filled at the blob, not seen. Once 9 comes out beside 7 as a blob of its own, both are
+    seen, each on its own blob."""
+    tpl, uv, groups = side_neutral()
+    i5, i7, i9 = (tpl.ids.index(m) for m in (5, 7, 9))
+    frames, own = [], []
+    for f in range(12):
+        cur = uv.copy()
+        b, c79 = lower_lip_blobs(tpl, cur, groups, cur[i5], False)
+        if f >= 6:  # 9 moves out, image right, and is seen apart from 7
+            cur[i9, 0] += 6.0
+            pair = len(b.areas) - 1  # lower_lip_blobs puts the 7+9 blob last
+            b.undistorted = np.vstack([b.undistorted[:pair], cur[i7], cur[i9]])
+            b.areas = np.append(b.areas[:pair], [50.0, 50.0])
+            box = np.column_stack([cur[[i7, i9]] - 4.0, np.full((2, 2), 8.0)])
+            b.bboxes = np.vstack([b.bboxes[:pair], box])
+        frames.append(b)
+        own.append({i7: cur[i7], i9: cur[i9]} if f >= 6 else {i7: c79})
+    for r, where in zip(run(tpl, frames), own, strict=True):
+        if r.frame < 6:
+            assert r.status[i7] == FILLED and r.status[i9] == MISSING, f"frame {r.frame}"
+        else:
+            assert r.status[i7] == r.status[i9] == SEEN, f"frame {r.frame}"
+        for m, point in where.items():
+            np.testing.assert_allclose(r.uv[m], point, err_msg=f"frame {r.frame}")
 
 
 def test_cli_track_writes_the_tracks_the_library_writes(tiny_study, tmp_path):
