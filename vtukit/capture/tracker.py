@@ -26,9 +26,23 @@ its offset from the group blob's centroid - the fitted template's offset for a g
 neutral, else the member's prediction from where it was last seen alone - so the members share
 the group's displacement; the status is "filled" (never "seen") and the QC summary counts such
 frames per marker ("merged"). With `track.merged: missing` they are missing. When a group
-splits, the blobs are shared out along the group's axis, so ids are never swapped. Short gaps
-may be filled by linear interpolation after the pass (config `track.fill_gaps`), flagged
-"filled".
+splits, the blobs are shared out along the group's axis, so ids are never swapped: as runs of
+neighbours whose summed areas and centres (in marker diameters: merged members' estimates are
+off by up to a radius) fit the blobs best, and a blob under half a marker (LEFT_OUT_AREA) may
+be left to no member: the other half's centre markers, merged into a side view's centre group
+at the lips' edge, come out of it as such slivers and are no marker of this view.
+
+A marker is `seen` only on a blob of its own. A marker hidden behind another's blob (the
+seed's hidden markers, or one whose prediction lies in a blob that has not grown enough to
+hold it, just after it was seen or merged) keeps its offset from that blob, and the blob's
+owner is reported "filled" at its centroid while it lasts: part of the hidden marker may show
+beside it and pull the centroid (demo preset, side views: 2.4 px). A marker not seen last
+frame never takes the blob of a marker that was seen and whose prediction still lies on it.
+On bench/bench_presets.py's markers that touch another visible one and are reported seen, this
+took the RMSE from 3.3 px (demo) and 17.4 px (realistic preset, 1280x960) to 0.10 and 0.60 px;
+what is left is the other half's marker merged into a blob the view's template does not know
+it holds (realistic right view, 9 with 7 behind it: ~0.9 px). Short gaps may be filled by
+linear interpolation after the pass (config `track.fill_gaps`), flagged "filled".
 
 Coordinates are pixels of the undistorted image with K as the new camera matrix. Frames are
 streamed: the tracker keeps one frame of state and the gap filler `fill_gaps` + 1 frames.
