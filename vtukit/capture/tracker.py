@@ -930,7 +930,7 @@ class Tracker:
         self.groups = [list(members) for _, members in groups]
         self.seen_last = seen
         self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
-        filled = in_group & (self.params.merged == "estimate") | veiled
+        filled = (in_group & (self.params.merged == "estimate")) | veiled
         status = [
             SEEN if s and not v else FILLED if f else MISSING
             for s, f, v in zip(seen, filled, veiled, strict=True)
