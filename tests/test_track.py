@@ -626,6 +626,40 @@ def test_a_marker_a_hidden_neighbour_may_pull_is_filled_until_they_part():
             np.testing.assert_allclose(r.uv[m], point, err_msg=f"frame {r.frame}")
 
 
+def test_a_marker_going_behind_its_neighbour_and_out_again_keeps_its_id():
+    """3 closes in on 2 and goes behind it for 8 frames (their blob a sixth larger than 2's,
+    its centroid pulled towards 3), while the face drifts down, then comes out again. Behind,
+    3 is missing, its estimate moves with 2's blob, and 2 is filled at the blob; out again,
+    both are seen on their own blobs (3's estimate lagged, took 2's blob, and once the two
+    parted they stayed swapped, 39 px off)."""
+    tpl, uv = front_points()
+    i2, i3 = tpl.ids.index(2), tpl.ids.index(3)
+    frames, truth, behind = [], [], []
+    for f in range(22):
+        cur = uv.copy()
+        cur[:, 1] += 1.0 * f
+        closing = min(f, 21 - f, 7) / 7  # 0 -> 1 (behind) -> 0
+        cur[i3] = cur[i2] + (uv[i3] - uv[i2]) * (1 - closing) + np.array([0.0, 1.5]) * closing
+        b = blobs(cur)
+        if closing >= 1:
+            keep = [m for m in range(tpl.k) if m != i3]
+            points, areas = cur[keep], np.full(len(keep), 50.0)
+            points[keep.index(i2)] = (50 * cur[i2] + 8 * cur[i3]) / 58
+            areas[keep.index(i2)] = 58.0
+            b = blobs(points, areas, half=4.5)
+            behind.append(f)
+        frames.append(b)
+        truth.append(cur)
+    assert behind == list(range(7, 15))
+    for r in run(tpl, frames):
+        if r.frame in behind:
+            assert (r.status[i2], r.status[i3]) == (FILLED, MISSING), f"frame {r.frame}"
+            assert abs(r.estimate[i3, 1] - truth[r.frame][i3, 1]) < 3.0, f"frame {r.frame}"
+        else:
+            assert r.status[i2] == r.status[i3] == SEEN, f"frame {r.frame}"
+            np.testing.assert_allclose(r.uv[[i2, i3]], truth[r.frame][[i2, i3]], atol=1e-9)
+
+
 def test_cli_track_writes_the_tracks_the_library_writes(tiny_study, tmp_path):
     """`vtu track TAKE --camera C --calibration CAL --out DIR` is the stage outside Snakemake."""
     from vtukit.capture.track import track_camera
