@@ -113,10 +113,25 @@ def trivial_snakefile(config: dict, shape: str) -> str:
         # what rules segment and plots read of tracking: the take's QC folder, or (per-camera
         # shape) its summary file
         "QC_DONE": "r/{participant}/qc/{take}" + ("/summary.yaml" if shape == "per-camera" else ""),
+        # what rules track and segment read of the raw study: a simulated take's folder (per-camera
+        # shape), or the participant's takes folder that one render job writes
+        "RAW_TAKE": "raw/{participant}/takes" + ("/{take}" if shape == "per-camera" else ""),
     }
     header = "\n".join(f"{name} = {value!r}" for name, value in plan.items())
     track = TRACK_PER_CAMERA if shape == "per-camera" else TRACK_PER_TAKE
-    return f"{header}\n{TRIVIAL_RULES}\n{track}"
+    return f"{header}\n{TRIVIAL_RULES}\n{track}\n{SIMULATE.format(**PER_TAKE[shape])}"
+
+
+# rule simulate_take(s): a job per take (per-camera shape) or per participant
+PER_TAKE = {"per-camera": {"s": "", "take": "/{take}"}, "per-take": {"s": "s", "take": ""}}
+SIMULATE = """
+rule simulate_take{s}:
+    output:
+        directory("raw/{{participant}}/takes{take}"),
+        directory("truth/{{participant}}/takes{take}"),
+    shell:
+        "touch {{output}}"
+"""
 
 
 TRIVIAL_RULES = r"""
@@ -180,14 +195,6 @@ rule simulate_calibration:
         "touch {output}"
 
 
-rule simulate_take:
-    output:
-        directory("raw/{participant}/takes/{take}"),
-        directory("truth/{participant}/takes/{take}"),
-    shell:
-        "touch {output}"
-
-
 rule calibrate:
     input:
         "raw/{participant}/calibration",
@@ -214,7 +221,7 @@ rule stereo:
 rule segment:
     input:
         expand("r/{{participant}}/motion/{take}.xml", take=T),
-        expand("raw/{{participant}}/takes/{take}", take=T),
+        sorted(set(expand(RAW_TAKE, take=T, allow_missing=True))),
         expand(QC_DONE, take=T, allow_missing=True),
         "res/visemes.yaml",
     output:
@@ -309,7 +316,7 @@ rule word_plots:
 TRACK_PER_TAKE = r"""
 rule track:
     input:
-        "raw/{participant}/takes/{take}",
+        RAW_TAKE,
         expand(CALIB, camera=C, allow_missing=True),
         "raw/{participant}/participant.yaml",
         "res/markers.yaml",
@@ -325,7 +332,7 @@ rule track:
 TRACK_PER_CAMERA = r"""
 rule track:
     input:
-        "raw/{participant}/takes/{take}",
+        RAW_TAKE,
         CALIB,
         "raw/{participant}/participant.yaml",
         "res/markers.yaml",

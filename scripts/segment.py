@@ -1,15 +1,19 @@
 """Rule segment: thin entry point (logic in vtukit.vtu.segment)."""
 
+from pathlib import Path
+
 from vtukit.core.logs import job_log
 from vtukit.core.paths import qc_summary
-from vtukit.speech.study import viseme_map
+from vtukit.speech.study import raw_take_dir, viseme_map
 from vtukit.vtu.segment import excluded_takes, segment_participant
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
+participant = sm.wildcards.participant
+take_dirs = [raw_take_dir(sm.config, participant, Path(m).stem) for m in sm.input.motion]
 with job_log(sm.log[0]) as log:
     written = segment_participant(
         list(sm.input.motion),
-        list(sm.input.takes),
+        take_dirs,
         viseme_map(sm.config),
         sm.output.vtu,
         list(sm.input.alignments),

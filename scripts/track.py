@@ -9,6 +9,7 @@ from vtukit.capture.track import CameraJob, track_take
 from vtukit.core import paths
 from vtukit.core.logs import job_log
 from vtukit.motion3d.reconstruct import write_take
+from vtukit.speech.study import raw_take_dir
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 participant, take = sm.wildcards.participant, sm.wildcards.take
@@ -26,7 +27,8 @@ cameras = [
     )
 ]
 with job_log(sm.log[0]) as log:
-    track_take(sm.config, participant, Path(sm.input.take), cameras, participant_yaml)
+    take_dir = raw_take_dir(sm.config, participant, take)  # input: it, or its participant's
+    track_take(sm.config, participant, take_dir, cameras, participant_yaml)
     qc = Path(sm.output.qc)
     summary = summarise_take(
         {job.camera: job.qc_dir for job in cameras}, qc / "summary.yaml", qc / "summary.csv"

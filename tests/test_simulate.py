@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import filecmp
+from dataclasses import replace
 from pathlib import Path
 
 import cv2
@@ -12,7 +13,7 @@ import pytest
 import yaml
 
 from vtukit.core.layout import load_layout
-from vtukit.sim.simulate import MIN_WRITTEN_PHONE_FRAMES, rng_for, simulate_take
+from vtukit.sim.simulate import MIN_WRITTEN_PHONE_FRAMES, rng_for, simulate_take, simulate_takes
 from vtukit.speech.study import planned_takes, take_spec
 from vtukit.speech.textgrid import read_textgrid
 from vtukit.speech.visemes import load_map
@@ -63,6 +64,34 @@ def test_rerun_is_byte_identical(tiny_study, tmp_path):
             ours, theirs, [str(n) for n in names], shallow=False
         )
         assert not mismatch and not errors
+
+
+def _same_tree(ours: Path, theirs: Path) -> None:
+    names = sorted(str(p.relative_to(ours)) for p in ours.rglob("*") if p.is_file())
+    assert names == sorted(str(p.relative_to(theirs)) for p in theirs.rglob("*") if p.is_file())
+    match, mismatch, errors = filecmp.cmpfiles(ours, theirs, names, shallow=False)
+    assert names and not mismatch and not errors
+
+
+def test_a_participants_takes_side_by_side_are_the_takes_rendered_alone(tiny_study, tmp_path):
+    """Rule simulate_takes renders a participant's takes in one job, `workers` at a time."""
+    config, root = tiny_study
+    specs = [take_spec(config, "w_map_1"), replace(take_spec(config, "w_map_1"), take="w_map_2")]
+    simulate_takes(config, "T01", specs, tmp_path / "raw", tmp_path / "truth", workers=2)
+    assert sorted(p.name for p in (tmp_path / "raw").iterdir()) == ["w_map_1", "w_map_2"]
+    _same_tree(tmp_path / "raw/w_map_1", root / "raw/T01/takes/w_map_1")
+    _same_tree(tmp_path / "truth/w_map_1", root / "truth/T01/takes/w_map_1")
+    simulate_take(config, "T01", specs[1], tmp_path / "alone/raw", tmp_path / "alone/truth")
+    _same_tree(tmp_path / "raw/w_map_2", tmp_path / "alone/raw")
+    assert not list(tmp_path.glob(".*")), "no temporary folder left behind"
+
+
+def test_a_failed_render_leaves_no_takes_folder(tiny_study, tmp_path):
+    config, _ = tiny_study
+    specs = [take_spec(config, "w_map_1"), replace(take_spec(config, "w_map_1"), words=(("QQ",),))]
+    with pytest.raises(ValueError, match="QQ"):
+        simulate_takes(config, "T01", specs, tmp_path / "raw", tmp_path / "truth", workers=2)
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_projection_of_3d_truth_reproduces_pixel_truth(tiny_study):

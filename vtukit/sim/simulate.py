@@ -29,6 +29,8 @@ output is byte for byte what it was before they existed.
 from __future__ import annotations
 
 import hashlib
+import logging
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -63,6 +65,8 @@ from vtukit.sim.render import (
 )
 from vtukit.speech.study import TakeSpec
 from vtukit.speech.textgrid import write_textgrid
+
+_log = logging.getLogger("vtukit.sim.simulate")
 
 EXTRINSIC_PAIRS = (("front", "left"), ("front", "right"))
 MIN_WRITTEN_PHONE_FRAMES = 0.5  # a jittered alignment keeps every phone at least this long
@@ -318,6 +322,36 @@ def simulate_take(
         write_textgrid(raw / "alignment.TextGrid", _tiers(written, spec), 0.0, written[-1].end)
         _write_motion_truth(truth / "markers.csv", positions, ses.layout)
         write_yaml(truth / "phones.yaml", _phone_truth(segments, fps, spec, len(positions)))
+
+
+def simulate_takes(
+    config: dict,
+    participant: str,
+    specs: list[TakeSpec],
+    raw_takes: Path,
+    truth_takes: Path,
+    workers: int = 1,
+) -> None:
+    """Render a participant's takes into raw_takes/<take> and truth_takes/<take>, `workers`
+    takes side by side; both folders appear whole or not at all. Each take is drawn from its
+    own seeded generators, so the result does not depend on `workers`."""
+    with atomic_dir(raw_takes) as raw, atomic_dir(truth_takes) as truth:
+        jobs = [(config, participant, s, raw / s.take, truth / s.take) for s in specs]
+        workers = min(workers, len(jobs))
+        pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
+        try:
+            rendered = pool.map(_render_take, jobs) if pool else map(_render_take, jobs)
+            for done, take in enumerate(rendered, 1):
+                _log.info("%s: take %s rendered (%d of %d)", participant, take, done, len(jobs))
+        finally:
+            if pool is not None:
+                pool.shutdown(cancel_futures=True)
+
+
+def _render_take(job: tuple) -> str:
+    config, participant, spec, raw_dir, truth_dir = job
+    simulate_take(config, participant, spec, raw_dir, truth_dir)
+    return spec.take
 
 
 def _subframe_positions(positions: np.ndarray, subframes: int) -> np.ndarray:

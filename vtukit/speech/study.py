@@ -51,17 +51,29 @@ def direct_takes(config: dict) -> list[TakeSpec]:
     return specs
 
 
-def script_takes(config: dict) -> list[TakeSpec]:
+def direct_take_ids(config: dict) -> list[str]:
+    """direct_takes' ids, without looking up a pronunciation (the DAG needs only the ids)."""
+    return [
+        direct_take_id(item["word"], k)
+        for item in config["simulate"]["direct_words"]
+        for k in range(1, item.get("repeats", 1) + 1)
+    ]
+
+
+def script_take_ids(config: dict) -> list[str]:
+    """The capture-script takes the simulator records: all, or those covering the direct words."""
     entries = script_entries(config)
     if config["simulate"]["script_takes"] == "all":
-        chosen = [e.take for e in entries]
-    else:
-        words = [item["word"] for item in config["simulate"]["direct_words"]]
-        chosen = covering_takes(words, entries, viseme_map(config)).takes
-    by_id = {e.take: e for e in entries}
+        return [e.take for e in entries]
+    words = [item["word"] for item in config["simulate"]["direct_words"]]
+    return covering_takes(words, entries, viseme_map(config)).takes
+
+
+def script_takes(config: dict) -> list[TakeSpec]:
+    by_id = {e.take: e for e in script_entries(config)}
     return [
         TakeSpec(t, by_id[t].text, tuple(tuple(w) for w in by_id[t].words), "script")
-        for t in chosen
+        for t in script_take_ids(config)
     ]
 
 
@@ -99,8 +111,8 @@ def study_takes(config: dict) -> list[str]:
     """Take ids every participant has: config `takes`, or the simulator's plan when empty."""
     if config["takes"]:
         return list(config["takes"])
-    if config["simulate"]["enabled"]:
-        return [spec.take for spec in planned_takes(config)]
+    if config["simulate"]["enabled"]:  # planned_takes' ids (no pronunciation dictionary)
+        return script_take_ids(config) + direct_take_ids(config)
     raise ConfigError("config key 'takes' is empty and simulate.enabled is false: list the takes")
 
 
@@ -111,3 +123,16 @@ def participant_takes(config: dict, participant: str) -> list[str]:
 
 def participant_dir(config: dict, participant: str) -> Path:
     return Path(config["data_dir"]) / participant
+
+
+def raw_take_dir(config: dict, participant: str, take: str) -> Path:
+    """A take's folder in the raw study: data_dir/<participant>/takes/<take>."""
+    return participant_dir(config, participant) / "takes" / take
+
+
+def raw_take_inputs(config: dict, participant: str, takes: list[str]) -> list[str]:
+    """What a rule reading these raw takes depends on: each take's folder; with the simulator
+    on, the participant's takes folder (one render job per participant writes it whole)."""
+    if config["simulate"]["enabled"]:
+        return [str(participant_dir(config, participant) / "takes")]
+    return [str(raw_take_dir(config, participant, take)) for take in takes]

@@ -36,7 +36,7 @@ from vtukit.core.motionxml import Motion, read_motion, write_motion
 from vtukit.core.yamlio import StrictLoader, parse_yaml, read_yaml
 from vtukit.speech import textgrid
 from vtukit.speech.align import AUDIO_NAMES, find_audio
-from vtukit.speech.study import participant_takes
+from vtukit.speech.study import participant_takes, raw_take_dir, raw_take_inputs
 from vtukit.speech.visemes import UnknownPhoneError, VisemeMap, normalise_phone
 
 PHONE_TIER = "phones"
@@ -336,13 +336,14 @@ def take_problems(
 
 
 def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
-    """Inputs of rule segment: every take's motion XML, raw take folder (its alignment) and
-    QC folder (its summary: a take tracking found bad), and the alignments rule align makes
-    for the takes that bring audio and no alignment file."""
+    """Inputs of rule segment: every take's motion XML, raw take folder (its alignment; with
+    the simulator on, the participant's takes folder), QC folder (its summary: a take tracking
+    found bad), and the alignments rule align makes for the takes that bring audio and no
+    alignment file."""
     takes = participant_takes(config, participant)
     return {
         "motion": [paths.MOTION.format(participant=participant, take=take) for take in takes],
-        "takes": [f"{config['data_dir']}/{participant}/takes/{take}" for take in takes],
+        "takes": raw_take_inputs(config, participant, takes),
         "qc": [paths.QC_TAKE.format(participant=participant, take=take) for take in takes],
         "viseme_map": [str(resolve(config["viseme_map"]))],  # its content: a change reruns
         "alignments": [
@@ -359,7 +360,7 @@ def audio_aligned_takes(config: dict, participant: str) -> list[str]:
         return []
     out = []
     for take in participant_takes(config, participant):
-        take_dir = Path(config["data_dir"]) / participant / "takes" / take
+        take_dir = raw_take_dir(config, participant, take)
         own = any((take_dir / name).is_file() for name in ALIGNMENT_NAMES)
         if not own and find_audio(take_dir) is not None:
             out.append(take)

@@ -7,7 +7,7 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 from vtukit.core import paths
 from vtukit.core.paths import path
 from vtukit.core.config import ID_PATTERN, camera_folders, resolve
-from vtukit.speech.study import participant_takes, take_spec
+from vtukit.speech.study import participant_takes
 from vtukit.intake import check as raw_check  # not `report`: Snakemake's report()
 from vtukit.capture.track import track_settings
 from vtukit.motion3d.reconstruct import motion_targets
@@ -53,13 +53,21 @@ def bench_path(rule_name, *parts):
     return str(Path(paths.BENCHMARKS, rule_name, *parts)) + ".tsv"
 
 
+# a rule's input for the take it reads: the take's folder; with the simulator on, the
+# participant's takes folder (rule simulate_takes renders a participant's takes in one job)
+if config["simulate"]["enabled"]:
+    RAW_TAKE = f"{DATA}/{{participant}}/takes"
+else:
+    RAW_TAKE = f"{DATA}/{{participant}}/takes/{{take}}"
+
+
 def simulated_outputs():
     if not config["simulate"]["enabled"]:
         return []
     outputs = []
     for p in PARTICIPANTS:
         outputs += [f"{DATA}/{p}/calibration", f"{DATA}/{p}/participant.yaml"]
-        outputs += [f"{DATA}/{p}/takes/{t}" for t in TAKES[p]]
+        outputs += [f"{DATA}/{p}/takes"]
     return outputs
 
 

@@ -26,29 +26,29 @@ if config["simulate"]["enabled"]:
         script:
             "../../scripts/simulate_calibration.py"
 
-    # each take's text and phones, looked up once per take id (not searched per job)
-    TAKE_SPECS = {
-        t: take_spec(config, t) for t in {t for ts in TAKES.values() for t in ts}
-    }
-
-    rule simulate_take:
+    # a participant's takes in one job (threads: takes rendered side by side): a job per take
+    # was a DAG node and a submission per take; adding a take re-renders its participant
+    rule simulate_takes:
+        input:
+            # each take's text and phones (the job looks them up: the DAG needs only take ids)
+            script=resource(config["capture_script"]),
         output:
-            raw=directory(f"{DATA}/{{participant}}/takes/{{take}}"),
-            truth=directory(f"{TRUTH}/{{participant}}/takes/{{take}}"),
+            raw=directory(f"{DATA}/{{participant}}/takes"),
+            truth=directory(f"{TRUTH}/{{participant}}/takes"),
         log:
-            log_path("simulate_take", "{participant}", "{take}"),
+            log_path("simulate_takes", "{participant}"),
         benchmark:
-            bench_path("simulate_take", "{participant}", "{take}")
+            bench_path("simulate_takes", "{participant}")
         conda:
             ENV
-        threads: 1
+        threads: 4
         resources:
-            mem_mb=1000,
-            runtime=30,
+            mem_mb=lambda w, threads: 500 + 500 * threads,
+            runtime=lambda w: 2 + len(TAKES[w.participant]),
         params:
-            spec=lambda w: TAKE_SPECS[w.take],
+            takes=lambda w: TAKES[w.participant],
         script:
-            "../../scripts/simulate_take.py"
+            "../../scripts/simulate_takes.py"
 
     rule simulate:
         input:

@@ -12,7 +12,7 @@ RECONSTRUCT = reconstruct_options(config)
 
 rule track:
     input:
-        take=f"{DATA}/{{participant}}/takes/{{take}}",
+        take=RAW_TAKE,
         calibrations=per_camera(paths.CALIBRATION),
         stereo=stereo_inputs(config, "{participant}"),
         participant=participant_yaml,

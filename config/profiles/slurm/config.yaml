@@ -24,13 +24,13 @@ default-resources:
 # Sizes for the demo-scale study (320-640 px frames, a few hundred frames per take).
 # Raise them here, not in the rules, when a site's takes are longer or frames larger.
 set-threads:
-  simulate_take: 1
+  simulate_takes: 4             # a simulated participant's takes, rendered 4 side by side
   calibrate: 1
   track: 1
 set-resources:
-  simulate_take:
-    mem_mb: 1500
-    runtime: 30
+  simulate_takes:
+    mem_mb: 2500
+    runtime: 120
   calibrate:
     mem_mb: 800
     runtime: 15
@@ -39,12 +39,12 @@ set-resources:
     runtime: 90
 
 # Job grouping: a participant's setup (calibration render, per-camera and stereo calibration)
-# is one group job; a take's chain (render -> track its cameras, QC and 3-D reconstruction) is
-# another; a participant's segmentation, bank and plots a third; the study's banks, synthesis
-# and evaluation the last. group-components packs that many participants or takes into one
-# submission.
-# A study of P participants x T takes then needs about P/4 + P*T/4 + P/4 + 1 submissions
-# instead of one per job (more than 2*P*T).
+# is one group job; a batch of takes (each tracked, QC'd and reconstructed in one job) another;
+# a participant's segmentation, bank and plots a third; the study's banks, synthesis and
+# evaluation the last. group-components packs that many participants or takes into one
+# submission. A study of P participants x T takes then needs about P/4 + T*P/4 + P/4 + 1
+# submissions instead of one per job (more than P*T). A simulated participant's render
+# (simulate_takes) goes on its own: its takes' track jobs start as soon as it ends.
 # A group asks for the threads and mem_mb of the jobs that may run at once (summed, capped by
 # `cores:` below, beyond which they run in series) and the runtime summed along the series.
 # Rules named here that a workflow version lacks are ignored.
@@ -52,7 +52,6 @@ groups:
   simulate_calibration: participant_setup
   calibrate: participant_setup
   stereo: participant_setup
-  simulate_take: take_chain
   track: take_chain
   segment: participant_results
   speaker_bank: participant_results
