@@ -321,7 +321,7 @@ rule track:
         "raw/{participant}/participant.yaml",
         "res/markers.yaml",
     output:
-        expand(TRACKS, camera=C, allow_missing=True),
+        directory("r/{participant}/tracks/{take}"),
         directory("r/{participant}/masks/{take}"),
         directory("r/{participant}/qc/{take}"),
         "r/{participant}/motion/{take}.xml",

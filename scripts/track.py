@@ -14,17 +14,21 @@ from vtukit.speech.study import raw_take_dir
 sm = snakemake  # noqa: F821 - injected by Snakemake
 participant, take = sm.wildcards.participant, sm.wildcards.take
 participant_yaml = sm.input.participant[0] if sm.input.participant else None
+
+
+def camera_output(pattern: str, camera: str) -> Path:
+    return Path(pattern.format(participant=participant, take=take, camera=camera))
+
+
 cameras = [
     CameraJob(
         camera,
         Path(calibration),
-        Path(tracks),
-        Path(paths.MASKS.format(participant=participant, take=take, camera=camera)),
-        Path(paths.QC_CAMERA.format(participant=participant, take=take, camera=camera)),
+        camera_output(paths.TRACKS, camera),
+        camera_output(paths.MASKS, camera),
+        camera_output(paths.QC_CAMERA, camera),
     )
-    for camera, calibration, tracks in zip(
-        sm.params.cameras, sm.input.calibrations, sm.output.tracks, strict=True
-    )
+    for camera, calibration in zip(sm.params.cameras, sm.input.calibrations, strict=True)
 ]
 with job_log(sm.log[0]) as log:
     take_dir = raw_take_dir(sm.config, participant, take)  # input: it, or its participant's
@@ -38,7 +42,7 @@ with job_log(sm.log[0]) as log:
         sm.config,
         participant,
         take,
-        list(sm.output.tracks),
+        [str(job.tracks_csv) for job in cameras],
         list(sm.input.calibrations),
         list(sm.input.stereo),
         sm.output.motion,

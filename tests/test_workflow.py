@@ -28,7 +28,7 @@ def test_simulated_study_has_the_raw_layout(workdir):
     config = yaml.safe_load((workdir / "config.yaml").read_text())
     participant = workdir / "raw" / "T01"
     assert (participant / "participant.yaml").is_file()
-    takes = sorted(p.name for p in (participant / "takes").iterdir())
+    takes = sorted(p.name for p in (participant / "takes").iterdir() if p.is_dir())
     assert "w_map_1" in takes and len(takes) >= 2
     for take in takes:
         for camera in config["cameras"]:

@@ -10,7 +10,8 @@ RESULTS = "results"
 
 CALIBRATION = RESULTS + "/{participant}/calibration/{camera}.yaml"
 STEREO = RESULTS + "/{participant}/calibration/stereo_{a}_{b}.yaml"
-TRACKS = RESULTS + "/{participant}/tracks/{take}/{camera}.csv"
+TRACKS_TAKE = RESULTS + "/{participant}/tracks/{take}"  # <camera>.csv below it
+TRACKS = TRACKS_TAKE + "/{camera}.csv"
 MASKS_TAKE = RESULTS + "/{participant}/masks/{take}"  # one folder per camera below it
 MASKS = MASKS_TAKE + "/{camera}"
 QC_TAKE = RESULTS + "/{participant}/qc/{take}"  # camera folders and the take's summary

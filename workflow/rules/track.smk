@@ -2,7 +2,8 @@
 # (vtukit.capture.track: tracks CSV, masks, QC overlays per camera), the take's QC summary over
 # its cameras (vtukit.capture.qc), then its 3D reconstruction (vtukit.motion3d.reconstruct, mode
 # from config `reconstruct: {mode: orthogonal | triangulate}`; triangulate needs rule stereo's
-# files). One job instead of a job per camera and one per reconstruction: each was seconds of
+# files). Tracks, masks and QC are declared as one folder per take (fewer files in the DAG).
+# One job instead of a job per camera and one per reconstruction: each was seconds of
 # work for a scheduler slot, and a 50-speaker study planned 27 000 of them. The cost: a changed
 # reconstruct setting re-tracks the takes (try modes on a few takes with `vtu reconstruct`).
 from vtukit.motion3d.reconstruct import reconstruct_options, stereo_inputs
@@ -18,7 +19,7 @@ rule track:
         participant=participant_yaml,
         layout=resource(config["layout"]),
     output:
-        tracks=per_camera(paths.TRACKS),
+        tracks=directory(paths.TRACKS_TAKE),
         masks=directory(paths.MASKS_TAKE),
         qc=directory(paths.QC_TAKE),
         motion=paths.MOTION,
