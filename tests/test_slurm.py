@@ -92,6 +92,8 @@ def test_slurm_run_matches_local_run_byte_for_byte(cluster, tmp_path):
         str(PROFILE),
         "--cores",
         str(os.cpu_count()),  # a group job may not ask for more CPUs than the node has
+        "--max-threads",
+        str(os.cpu_count()),  # nor a job (simulate_takes asks for 4)
         "--slurm-init-seconds-before-status-checks",
         "1",
         "--seconds-between-status-checks",

@@ -24,7 +24,8 @@ default-resources:
 # Sizes for the demo-scale study (320-640 px frames, a few hundred frames per take).
 # Raise them here, not in the rules, when a site's takes are longer or frames larger.
 set-threads:
-  simulate_takes: 4             # a simulated participant's takes, rendered 4 side by side
+  simulate_takes: 4             # a simulated participant's takes, 4 side by side (nodes with
+                                # fewer CPUs: --max-threads N)
   calibrate: 1
   track: 1
 set-resources:
