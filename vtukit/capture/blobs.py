@@ -8,7 +8,10 @@ grown by one pixel, so edge pixels the morphological open removed still count. `
 weights with the HSV mask before the open: measured on the demo study that is closer to the
 simulator's visible-region centroids than the opened mask's own centroid (front 0.11 vs 0.13 px,
 side views 0.17 vs 0.20 px RMSE) and closer than a soft saturation membership (0.15 / 0.21 px).
-`detect_opened_blobs` computes that case without growing the whole label image.
+`detect_opened_blobs` computes that case without growing the whole label image, from
+cv2.connectedComponentsWithStats' areas, boxes and (exact) coordinate sums; `process_frame` opens
+and labels only the box of the thresholded pixels (grown by the open's reach), where the
+threshold ran on the whole region of interest.
 
 `FrameChain` runs the whole per-frame chain over a take and keeps the region of interest: the
 box around the previous frame's blobs plus a margin; the full frame on the first frame, whenever
@@ -83,11 +86,25 @@ class Blobs:
     areas: np.ndarray  # (m,) pixels of the component
     bboxes: np.ndarray  # (m, 4) int x, y, width, height
     undistorted: np.ndarray  # (m, 2) centroids in the undistorted image (new matrix K)
-    mask: np.ndarray | None = field(default=None, repr=False)  # the frame's threshold mask
     roi: Roi | None = None  # where the chain looked
+    # the opened mask where it can be non-zero, its top-left corner (x, y) and the frame's
+    # (height, width): `mask` makes the full-size mask from them only when it is asked for
+    patch: tuple[np.ndarray, tuple[int, int], tuple[int, int]] | None = field(
+        default=None, repr=False
+    )
+    _mask: np.ndarray | None = field(default=None, init=False, repr=False)
 
     def __len__(self) -> int:
         return len(self.centroids)
+
+    @property
+    def mask(self) -> np.ndarray | None:
+        """The frame's threshold mask (0/255, the frame's size, zeros outside the roi)."""
+        if self._mask is None and self.patch is not None:
+            opened, (x, y), shape = self.patch
+            self._mask = np.zeros(shape, np.uint8)
+            self._mask[y : y + opened.shape[0], x : x + opened.shape[1]] = opened
+        return self._mask
 
     @classmethod
     def empty(cls) -> Blobs:
@@ -135,53 +152,96 @@ def detect_opened_blobs(
     pixel and a grown label equals the label on its own blob's pixels, so the weighted pixels
     are the blob's own plus the few raw pixels the open removed around it, and equal weights
     give the same quotient as the plain mean."""
-    ltype = cv2.CV_16U if opened.size < 9 * 65535 else cv2.CV_32S
-    count, labels = cv2.connectedComponents(opened, connectivity=8, ltype=ltype)
-    if count <= 1:
+    centres, areas, bboxes = _opened_stats(opened, raw, (0, 0))
+    if len(areas) <= 1:
         return Blobs.empty()
-    xy, owner = _foreground(opened, labels)
-    sums = _sums(xy, owner, count)
-    ring = _sums(*_ring(raw, opened, labels), count)
+    return _kept_blobs(centres, areas, bboxes, (min_area, max_area), min_distance, origin)
+
+
+def _opened_stats(
+    opened: np.ndarray, raw: np.ndarray, offset: tuple[int, int], framed: bool = False
+):
+    """Per label of `opened` (0: the background): weighted centroid (detect_opened_blobs), area
+    and box, in the coordinates of an image in which `opened` starts at `offset` (x, y).
+    `framed`: raw is zero along its border (no removed pixel there)."""
+    ltype = cv2.CV_16U if opened.size < 9 * 65535 else cv2.CV_32S
+    count, labels, stats, centroids = cv2.connectedComponentsWithStats(
+        opened, connectivity=8, ltype=ltype
+    )
+    if count <= 1:
+        return np.empty((0, 2)), np.empty(0), np.empty((0, 4), np.int64)
+    areas = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
+    # OpenCV's centroid is the label's integer sum of x (of y) over its area: rint gives the
+    # sum back exactly (sums stay far below 2**52), the offset moves it in whole pixels
+    sums = np.rint(centroids * areas[:, None])
+    sums += np.multiply.outer(areas, offset)
+    ring = _ring_sums(raw, opened, labels, count, clip=not framed)
     with np.errstate(invalid="ignore", divide="ignore"):
-        centres = (sums[:, 1:] + ring[:, 1:]) / (sums[:, :1] + ring[:, :1])
-    return _kept_blobs(centres, sums[:, 0], _bboxes(xy, owner, count), (min_area, max_area),
-                       min_distance, origin)  # fmt: skip
+        if ring is None:
+            centres = sums / areas[:, None]
+        else:
+            sums += ring[:, 1:] + np.multiply.outer(ring[:, 0], offset)
+            centres = sums / (areas + ring[:, 0])[:, None]
+    bboxes = stats[:, :4].astype(np.int64)
+    bboxes[:, :2] += offset
+    return centres, areas, bboxes
 
 
-_NEIGHBOURS = np.array([(dx, dy) for dy in (-1, 0, 1) for dx in (-1, 0, 1)], np.int64)
+def _opened_blobs(raw: np.ndarray, params: BlobParams, origin: tuple[int, int]):
+    """detect_opened_blobs of the open of `raw`, the open and labelling done only on the box of
+    raw's pixels grown by the open's reach (outside it both masks are zero, and inside it the
+    open sees the same pixels). Returns the blobs and Blobs.patch's opened part and corner."""
+    bx, by, bw, bh = cv2.boundingRect(raw)
+    reach = params.open_px
+    height, width = raw.shape
+    x0, y0 = max(bx - reach, 0), max(by - reach, 0)
+    x1, y1 = min(bx + bw + reach, width), min(by + bh + reach, height)
+    crop = raw[y0:y1, x0:x1] if bw else raw[:0, :0]
+    corner = (origin[0] + x0, origin[1] + y0)
+    if not bw:
+        return Blobs.empty(), crop, corner
+    opened = cv2.morphologyEx(crop, cv2.MORPH_OPEN, OPEN_KERNEL, iterations=reach)
+    framed = x0 > 0 and y0 > 0 and x1 < width and y1 < height
+    centres, areas, bboxes = _opened_stats(opened, crop, (x0, y0), framed)
+    if len(areas) <= 1:
+        return Blobs.empty(), opened, corner
+    limits = (params.min_area, params.max_area)
+    return _kept_blobs(centres, areas, bboxes, limits, params.min_distance, origin), opened, corner
 
 
-def _ring(raw: np.ndarray, opened: np.ndarray, labels: np.ndarray):
-    """x, y and grown label (_grow_labels: the largest label of the 3x3 neighbourhood) of the
-    raw mask's pixels the open removed that touch a blob, without growing the whole image."""
+_DX = np.array([[-1, 0, 1, -1, 0, 1, -1, 0, 1]], np.int32)  # the 3x3 neighbourhood
+_DY = np.array([[-1, -1, -1, 0, 0, 0, 1, 1, 1]], np.int32)
+
+
+def _ring_sums(raw: np.ndarray, opened: np.ndarray, labels: np.ndarray, count: int, clip=True):
+    """(count, 3) pixels, sum of x, sum of y per grown label (_grow_labels: the largest label
+    of the 3x3 neighbourhood) of the raw mask's pixels the open removed, without growing the
+    whole image; None when the open removed nothing. Row 0 gathers those touching no blob.
+    clip=False: no such pixel lies on the image's border."""
     found = cv2.findNonZero(cv2.subtract(raw, opened))
     if found is None:
-        return np.empty((0, 2), np.int64), np.empty(0, np.int64)
-    xy = found.reshape(-1, 2).astype(np.int64)
-    height, width = labels.shape[:2]
-    around = xy[:, None, :] + _NEIGHBOURS[None]
-    x = np.clip(around[..., 0], 0, width - 1)  # outside the image: the pixel's own neighbours
-    y = np.clip(around[..., 1], 0, height - 1)
-    owner = labels[y, x].max(axis=1).astype(np.int64)
-    inside = owner > 0
-    return xy[inside], owner[inside]
-
-
-def _sums(xy: np.ndarray, owner: np.ndarray, count: int) -> np.ndarray:
-    """(count, 3) pixels, sum of x, sum of y per label (exact: integers below 2**53)."""
-    return np.column_stack(
-        [np.bincount(owner, minlength=count), np.bincount(owner, xy[:, 0], minlength=count),
-         np.bincount(owner, xy[:, 1], minlength=count)]
-    ).astype(np.float64)  # fmt: skip
+        return None
+    xy = found.reshape(-1, 2)
+    x, y = xy[:, :1] + _DX, xy[:, 1:] + _DY
+    if clip:  # outside the image: the pixel's own neighbours
+        height, width = labels.shape[:2]
+        x, y = np.clip(x, 0, width - 1), np.clip(y, 0, height - 1)
+    owner = labels[y, x].max(axis=1)
+    sums = np.empty((count, 3))
+    sums[:, 0] = np.bincount(owner, minlength=count)
+    sums[:, 1] = np.bincount(owner, xy[:, 0], minlength=count)
+    sums[:, 2] = np.bincount(owner, xy[:, 1], minlength=count)
+    return sums
 
 
 def _kept_blobs(centres, areas, bboxes, area_range, min_distance, origin) -> Blobs:
     """The blobs within the area range that the double-detection rule keeps, by position."""
-    keep = np.flatnonzero((areas >= area_range[0]) & (areas <= area_range[1]))
-    keep = keep[keep > 0]
-    keep = _drop_doubles(centres[keep], areas[keep], min_distance, keep)
-    # label numbers depend on the crop (block-based labelling), so order the blobs by position
+    labelled = areas[1:]  # label 0 is the background
+    keep = np.flatnonzero((labelled >= area_range[0]) & (labelled <= area_range[1])) + 1
+    # label numbers depend on the crop and OpenCV's threads (block-based labelling in
+    # stripes), so the blobs go by position, also into the double-detection rule
     keep = keep[np.lexsort((centres[keep, 0], centres[keep, 1]))]
+    keep = _drop_doubles(centres[keep], areas[keep], min_distance, keep)
     bboxes = bboxes[keep]
     bboxes[:, :2] += np.array(origin, dtype=np.int64)
     points = centres[keep] + np.array(origin, dtype=np.float64)
@@ -249,10 +309,12 @@ def _bboxes(xy: np.ndarray, owner: np.ndarray, count: int) -> np.ndarray:
 def _drop_doubles(
     points: np.ndarray, areas: np.ndarray, min_distance: float, labels: np.ndarray
 ) -> np.ndarray:
-    """Labels kept by the double-detection rule, in label order: larger blobs first."""
+    """Labels kept by the double-detection rule, in the order given: larger blobs first (of
+    equal areas, the one given first)."""
     if len(points) < 2 or min_distance <= 0:
         return labels
-    close = np.linalg.norm(points[:, None] - points[None], axis=2) < min_distance
+    gaps = points[:, None] - points[None]
+    close = np.sqrt((gaps * gaps).sum(axis=2)) < min_distance  # np.linalg.norm's arithmetic
     np.fill_diagonal(close, False)
     if not close.any():
         return labels
@@ -271,27 +333,20 @@ def process_frame(
     roi: Roi | None = None,
 ) -> Blobs:
     """The per-frame chain on the raw image: threshold (inside `roi`), blobs, undistorted
-    centroids. The returned Blobs carries the full-size mask (zeros outside the roi)."""
+    centroids. The returned Blobs gives the full-size mask (zeros outside the roi)."""
     h, w = bgr.shape[:2]
     x0, y0, x1, y1 = clip_roi(roi, w, h)
     raw = hsv_patch_mask(bgr[y0:y1, x0:x1], hsv)
-    opened, weights = raw, None
     if params.open_px > 0:
-        opened = cv2.morphologyEx(raw, cv2.MORPH_OPEN, OPEN_KERNEL, iterations=params.open_px)
-        weights = raw
-    if weights is None:
-        blobs = detect_blobs(
-            opened, params.min_area, params.max_area, params.min_distance, origin=(x0, y0)
-        )
+        blobs, opened, corner = _opened_blobs(raw, params, (x0, y0))
     else:
-        blobs = detect_opened_blobs(
-            opened, raw, params.min_area, params.max_area, params.min_distance, origin=(x0, y0)
+        blobs = detect_blobs(
+            raw, params.min_area, params.max_area, params.min_distance, origin=(x0, y0)
         )
-    if undistorter is not None:
+        opened, corner = raw, (x0, y0)
+    if undistorter is not None and len(blobs):
         blobs.undistorted = undistorter.points(blobs.centroids)
-    mask = np.zeros((h, w), np.uint8)
-    mask[y0:y1, x0:x1] = opened
-    blobs.mask, blobs.roi = mask, (x0, y0, x1, y1)
+    blobs.roi, blobs.patch = (x0, y0, x1, y1), (opened, corner, (h, w))
     return blobs
 
 

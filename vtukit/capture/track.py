@@ -292,7 +292,8 @@ def track_camera(
 
     def detect(bgr: np.ndarray) -> BlobSet:
         blobs = chain(bgr)
-        writer.add(frame_index[0], blobs.mask)
+        if writer.wants(frame_index[0]):  # the full-size mask is made only for frames kept
+            writer.add(frame_index[0], blobs.mask)
         return blobs
 
     total = len(listed or [])
