@@ -3,7 +3,8 @@
     .venv/bin/python bench/bench_chain.py TAKE_DIR [--cameras front,left,right] [--repeats 3]
         [--calibration DIR_OR_CAMERAS_YAML] [--config config/config.yaml --participant P01]
 
-    .venv/bin/python bench/bench_chain.py --sizes 640x480,1280x960,1920x1080 [--cameras ...]
+    .venv/bin/python bench/bench_chain.py --sizes 640x480,1280x960,1920x1080 [--format png,jpeg]
+        [--cameras ...] [--repeats 3] [--scratch DIR]
 
 TAKE_DIR holds <camera>/ frame folders (or <camera>.mp4|avi|mkv). Prints ms/frame of bare
 cv2.imread and of the chain (read + undistort + threshold + blobs + undistorted centroids + the
@@ -11,9 +12,12 @@ tracker's identification, a fresh tracker per repeat), their ratio, and the peak
 Each repeat times decode and chain back to back, frame by frame, so both see the same cache state.
 
 --sizes: instead of TAKE_DIR, the simulator renders the config's take of "map" (participant
---participant, same field of view: focal length scaled with the height) at each size into a
-scratch folder, and the chain / decode ratios are printed side by side, pixel keys scaled for
-each width as the track stage scales them (blobs.reference_width).
+--participant, same field of view: focal length scaled with the height) at each size and in each
+--format (png; jpeg = the config's simulate.jpeg_quality and jpeg_chroma) into a scratch folder
+(--scratch: kept there and reused by the next run), and the chain / decode ratios are printed side
+by side, pixel keys scaled for each width as the track stage scales them (blobs.reference_width).
+The repeats go round every size, format and camera in turn (a busy machine slows all alike);
+the table gives the medians over the repeats of decode and chain ms per frame and their ratio.
 """
 
 from __future__ import annotations
@@ -64,40 +68,50 @@ def identify_step(camera: str, config: dict, params: TrackParams):
 def time_camera(
     source: Path, chain: FrameChain, new_identify, repeats: int
 ) -> tuple[float, float, int]:
+    """Mean decode and chain ms per frame over `repeats` and the frame count."""
+    runs = np.array([time_once(source, chain, new_identify) for _ in range(repeats)])
+    decode, chain_ms, frames = runs.mean(axis=0)
+    return float(decode), float(chain_ms), int(frames)
+
+
+def time_once(source: Path, chain: FrameChain, new_identify) -> tuple[float, float, int]:
+    """One repeat: bare decode, then the chain, over the camera's frames (ms per frame)."""
     files = list_frames(source) if source.is_dir() else []
-    decode = chain_t = 0.0
-    for _ in range(repeats):
-        chain.lost()
-        identify = new_identify()
-        t0 = time.perf_counter()
-        for path in files:
-            cv2.imread(str(path))
-        t1 = time.perf_counter()
-        for _index, _name, bgr, _error in iter_frames(source):
-            if bgr is None:
-                chain.lost()
-                continue
-            blobs = chain(bgr)
-            identify(blobs)
-        t2 = time.perf_counter()
-        decode += t1 - t0
-        chain_t += t2 - t1
-    n = max(len(files), 1) * repeats
-    return decode / n * 1e3, chain_t / n * 1e3, len(files)
+    chain.lost()
+    identify = new_identify()
+    t0 = time.perf_counter()
+    for path in files:
+        cv2.imread(str(path))
+    t1 = time.perf_counter()
+    for _index, _name, bgr, _error in iter_frames(source):
+        if bgr is None:
+            chain.lost()
+            continue
+        blobs = chain(bgr)
+        identify(blobs)
+    t2 = time.perf_counter()
+    n = max(len(files), 1)
+    return (t1 - t0) / n * 1e3, (t2 - t1) / n * 1e3, len(files)
+
+
+def camera_chain(camera: str, config: dict, participant: str, calibration):
+    """The track stage's chain for one camera and a factory of fresh identification steps."""
+    und = undistorter_for(camera, calibration, config, participant)
+    chain = FrameChain(
+        hsv_range(config, participant), und, BlobParams.from_config(config, und.size[0])
+    )
+    track = TrackParams.from_config(config).scaled(pixel_factor(config, und.size[0]))
+    return chain, lambda: identify_step(camera, config, track)
 
 
 def time_take(
     take_dir: Path, cameras: list[str], config: dict, participant: str, calibration, repeats: int
 ) -> dict[str, tuple[float, float, int, int]]:
     """camera -> (decode ms, chain ms, frames, full-frame searches) over a take's frames."""
-    hsv = hsv_range(config, participant)
     out = {}
     for camera in cameras:
         source = camera_source(take_dir, camera)
-        und = undistorter_for(camera, calibration, config, participant)
-        chain = FrameChain(hsv, und, BlobParams.from_config(config, und.size[0]))
-        track = TrackParams.from_config(config).scaled(pixel_factor(config, und.size[0]))
-        new_identify = lambda camera=camera, track=track: identify_step(camera, config, track)  # noqa: E731
+        chain, new_identify = camera_chain(camera, config, participant, calibration)
         decode, full, frames = time_camera(source, chain, new_identify, repeats)
         out[camera] = (decode, full, frames, chain.full_frames)
     return out
@@ -120,30 +134,65 @@ def sized_config(config: dict, width: int, height: int, cameras: list[str]) -> d
     return config
 
 
-def by_size(args, config: dict, cameras: list[str]) -> int:
-    """--sizes: render the take of "map" at each size, then time the chain on each."""
+FORMATS = {"png": "png", "jpeg": "jpg", "jpg": "jpg"}  # --format name -> simulate.image_format
+
+
+def render(args, config: dict, cameras: list[str], sizes, formats, scratch: Path) -> dict:
+    """(size, format) -> (take folder, its config): the take of "map" rendered once each."""
     from vtukit.sim.simulate import simulate_take
     from vtukit.speech.study import take_spec
 
-    sizes = [tuple(int(v) for v in s.split("x")) for s in args.sizes.split(",")]
-    rows = {}
-    with tempfile.TemporaryDirectory(prefix="bench_chain_") as scratch:
-        for width, height in sizes:
+    takes = {}
+    for width, height in sizes:
+        for fmt in formats:
             sized = sized_config(config, width, height, cameras)
-            take = Path(scratch) / f"{width}x{height}"
-            spec = take_spec(sized, "w_map_1")
-            simulate_take(sized, args.participant, spec, take, Path(scratch) / "truth")
-            rows[width, height] = time_take(
-                take, cameras, sized, args.participant, None, args.repeats
-            )
-    print(f"take of 'map' per size (cv2 {cv2.__version__}, 1 cv2 thread, {args.repeats} repeats)")
-    print(f"{'camera':8} " + " ".join(f"{f'{w}x{h}':>22}" for w, h in sizes))
-    print(f"{'':8} " + " ".join(f"{'decode/chain ms  ratio':>22}" for _ in sizes))
-    for camera in cameras:
-        cells = [rows[s][camera] for s in sizes]
-        print(f"{camera:8} " + " ".join(f"{d:7.2f}/{c:7.2f} {c / d:6.3f}" for d, c, _, _ in cells))
-    means = [np.mean([c / d for d, c, _, _ in rows[s].values()]) for s in sizes]
-    print(f"{'mean':8} " + " ".join(f"{m:22.3f}" for m in means) + "  (target <= 1.3)")
+            sized["simulate"]["image_format"] = FORMATS[fmt]
+            take = scratch / f"{width}x{height}_{FORMATS[fmt]}"
+            if not all((take / c).is_dir() for c in cameras):
+                spec = take_spec(sized, "w_map_1")
+                simulate_take(sized, args.participant, spec, take, scratch / "truth")
+            takes[(width, height), fmt] = take, sized
+    return takes
+
+
+def by_size(args, config: dict, cameras: list[str]) -> int:
+    """--sizes: render the take of "map" at each size and format, then time the chain on each,
+    the repeats going round all of them in turn."""
+    sizes = [tuple(int(v) for v in s.split("x")) for s in args.sizes.split(",")]
+    formats = [f.strip().lower() for f in args.format.split(",")]
+    unknown = [f for f in formats if f not in FORMATS]
+    if unknown:
+        raise SystemExit(f"--format: unknown {unknown} (png, jpeg)")
+    with tempfile.TemporaryDirectory(prefix="bench_chain_") as tmp:
+        scratch = Path(args.scratch) if args.scratch else Path(tmp)
+        takes = render(args, config, cameras, sizes, formats, scratch)
+        chains = {
+            (key, camera): camera_chain(camera, sized, args.participant, None)
+            for key, (_take, sized) in takes.items()
+            for camera in cameras
+        }
+        runs: dict = {key: [] for key in chains}
+        for _ in range(args.repeats):
+            for (key, camera), (chain, new_identify) in chains.items():
+                source = camera_source(takes[key][0], camera)
+                runs[key, camera].append(time_once(source, chain, new_identify)[:2])
+    print(
+        f"take of 'map' per size and format (cv2 {cv2.__version__}, 1 cv2 thread, "
+        f"medians of {args.repeats} repeats)"
+    )
+    print(f"{'format':6} {'camera':8} " + " ".join(f"{f'{w}x{h}':>22}" for w, h in sizes))
+    print(f"{'':15} " + " ".join(f"{'decode/chain ms  ratio':>22}" for _ in sizes))
+    for fmt in formats:
+        ratios = {size: [] for size in sizes}
+        for camera in cameras:
+            cells = []
+            for size in sizes:
+                decode, chain_ms = np.median(runs[(size, fmt), camera], axis=0)
+                ratios[size].append(chain_ms / decode)
+                cells.append(f"{decode:7.2f}/{chain_ms:7.2f} {chain_ms / decode:6.3f}")
+            print(f"{fmt:6} {camera:8} " + " ".join(cells))
+        means = " ".join(f"{np.mean(ratios[size]):22.3f}" for size in sizes)
+        print(f"{fmt:6} {'mean':8} " + means + "  (target <= 1.3)")
     return 0
 
 
@@ -151,6 +200,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("take_dir", type=Path, nargs="?")
     parser.add_argument("--sizes", help="WxH,... : simulate the take at each size instead")
+    parser.add_argument("--format", default="png,jpeg", help="with --sizes: png, jpeg or both")
+    parser.add_argument("--scratch", help="with --sizes: render into (and reuse) this folder")
     parser.add_argument("--cameras", default="front,left,right")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--calibration", type=Path)

@@ -37,6 +37,8 @@ streamed: the tracker keeps one frame of state and the gap filler `fill_gaps` + 
 from __future__ import annotations
 
 import logging
+import math
+import sys
 from collections import deque
 from dataclasses import dataclass, field, replace
 from itertools import combinations
@@ -270,21 +272,23 @@ def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
     With a finite gate, leaving a marker unassigned costs gate**2: two far matches never win
     over one near match (a merged group's member must not push a neighbour onto a stray blob
     just so that more markers are matched)."""
-    result = np.full(len(pred), -1)
     if len(pred) == 0 or len(uv) == 0:
-        return result
-    d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
+        return np.full(len(pred), -1)
+    diff = pred[:, None, :] - uv[None, :, :]
+    d2 = (diff * diff).sum(-1)
     cost = np.where(d2 <= gate * gate, d2, _FAR)
-    unassigned = gate * gate if np.isfinite(gate) else None
-    obvious = _obvious_assignment(cost, unassigned)
-    if obvious is not None:
-        return obvious
+    unassigned = gate * gate if math.isfinite(gate) else None
+    if "scipy.optimize" not in sys.modules:  # the test only spares the import: the same result
+        obvious = _obvious_assignment(cost, unassigned)
+        if obvious is not None:
+            return obvious
     if unassigned is not None:
         cost = np.hstack([cost, np.full((len(pred), len(pred)), unassigned)])
     from scipy.optimize import linear_sum_assignment  # 0.3-0.7 s to import: only when needed
 
     rows, cols = linear_sum_assignment(cost)
     keep = (cols < len(uv)) & (cost[rows, cols] < _FAR)
+    result = np.full(len(pred), -1)
     result[rows[keep]] = cols[keep]
     return result
 
@@ -293,9 +297,10 @@ def _obvious_assignment(cost: np.ndarray, unassigned: float | None) -> np.ndarra
     """The optimal assignment when it is the obvious one, else None. Obvious: every marker's
     cheapest option (its nearest blob, or staying unassigned at cost `unassigned`) is strictly
     cheaper than its others, and no two markers want the same blob; that choice meets the lower
-    bound of any assignment, the sum of the row minima. Without `unassigned` every marker is
-    matched while blobs last (more markers than blobs: the same test by blob). Most frames
-    are obvious; front-camera jobs (no merged markers) never import scipy.optimize."""
+    bound of any assignment, the sum of the row minima, and is the only one that does. Without
+    `unassigned` every marker is matched while blobs last (more markers than blobs: the same
+    test by blob). Most frames are obvious; front-camera jobs (no merged markers) never import
+    scipy.optimize."""
     markers, blobs = cost.shape
     if unassigned is None and markers > blobs:
         by_blob = _obvious_assignment(cost.T, None)
@@ -304,15 +309,24 @@ def _obvious_assignment(cost: np.ndarray, unassigned: float | None) -> np.ndarra
         result = np.full(markers, -1)
         result[by_blob] = np.arange(blobs)
         return result
-    options = cost if unassigned is None else np.hstack([cost, np.full((markers, 1), unassigned)])
-    if options.shape[1] > 1:
-        lowest, runner_up = np.partition(options, 1, axis=1)[:, :2].T
-        if not (lowest < runner_up).all():
-            return None
-    best = np.argmin(options, axis=1)
-    matched = best < blobs
-    shared = len(np.unique(best[matched])) < matched.sum()
-    if shared or (cost[matched, best[matched]] >= _FAR).any():
+    best = np.argmin(cost, axis=1)
+    if blobs > 1:
+        lowest, runner_up = np.partition(cost, 1, axis=1)[:, :2].T
+    else:
+        lowest, runner_up = cost[:, 0], None
+    if unassigned is None:
+        matched = np.ones(markers, bool)
+        strict = True if runner_up is None else (lowest < runner_up).all()
+    else:  # the options are the row and `unassigned`: strict either way, never a tie
+        matched = lowest < unassigned
+        alone = matched if runner_up is None else matched & (lowest < runner_up)
+        strict = (alone | (lowest > unassigned)).all()
+    if not strict:
+        return None
+    picked = best[matched].tolist()
+    if len(set(picked)) < len(picked):  # two markers want one blob
+        return None
+    if (unassigned is None or unassigned >= _FAR) and (lowest[matched] >= _FAR).any():
         return None
     return np.where(matched, best, -1)
 
@@ -371,15 +385,34 @@ def blob_extent(blobs: BlobSet) -> np.ndarray:
     if raw is None:
         raw = boxes[:, :2] + boxes[:, 2:] / 2
     raw = np.asarray(raw, float).reshape(-1, 2)
-    low = raw - boxes[:, :2] + 0.5
-    high = boxes[:, :2] + boxes[:, 2:] - 0.5 - raw
-    return np.column_stack([np.maximum(low, 0.5), np.maximum(high, 0.5)])
+    extent = np.empty((len(boxes), 4))
+    low, high = extent[:, :2], extent[:, 2:]
+    np.subtract(raw, boxes[:, :2], out=low)
+    low += 0.5
+    np.add(boxes[:, :2], boxes[:, 2:], out=high)
+    high -= 0.5
+    high -= raw
+    return np.maximum(extent, 0.5, out=extent)
 
 
 def _box_gap(uv: np.ndarray, extent: np.ndarray, point: np.ndarray) -> np.ndarray:
-    """Per blob: how far `point` lies outside the blob's box (0 inside), Chebyshev pixels."""
-    outside = np.maximum(uv - extent[:, :2] - point, point - uv - extent[:, 2:])
-    return np.maximum(outside, 0.0).max(1)
+    """Per blob: how far `point` lies outside the blob's box (0 inside), Chebyshev pixels.
+    `point` (k, 2): a (k, m) array, one row per point."""
+    if point.ndim == 2:
+        uv, extent, point = uv[None], extent[None], point[:, None]
+    outside = np.maximum(uv - extent[..., :2] - point, point - uv - extent[..., 2:])
+    return np.maximum(outside, 0.0).max(-1)
+
+
+def _nans(shape) -> np.ndarray:
+    array = np.empty(shape)
+    array.fill(np.nan)
+    return array
+
+
+def _nan_to_one(values: np.ndarray) -> np.ndarray:
+    """NaN -> 1 (np.nan_to_num(values, nan=1.0) for values that are never infinite: areas)."""
+    return np.where(np.isnan(values), 1.0, values)
 
 
 def _memberships(
@@ -613,10 +646,9 @@ class Tracker:
             return self._blind(frame, error)
         uv = np.asarray(blobs.undistorted, float).reshape(-1, 2)
         areas = np.asarray(blobs.areas, float).ravel()
-        extent = blob_extent(blobs)
         if not self.seeded:
-            return self._seed(frame, uv, areas, extent)
-        return self._track(frame, uv, areas, extent)
+            return self._seed(frame, uv, areas, blob_extent(blobs))
+        return self._track(frame, uv, areas, blobs)
 
     def _seed(self, frame, uv, areas, extent) -> FrameResult:
         info = seed(self.template, uv, areas, extent)
@@ -641,12 +673,14 @@ class Tracker:
         estimate = self._lock_to_blobs(info.aligned, groups, uv, extent)
         return self._commit(frame, assignment, uv, areas, groups, estimate, first=True)
 
-    def _track(self, frame, uv, areas, extent) -> FrameResult:
+    def _track(self, frame, uv, areas, blobs: BlobSet) -> FrameResult:
         gate = self.params.gate_px
         pred = self.pos + self.params.damping * self.vel
         first = assign(pred, uv, gate)
         refined = pred + self._smoothed_displacement(pred, first, uv)
         assignment = assign(refined, uv, gate / 2)
+        # the blobs' boxes matter only to markers left without a blob or sharing one
+        extent = blob_extent(blobs) if self.groups or (assignment < 0).any() else None
         split_groups = self._resolve_splits(assignment, refined, uv, areas)
         locked = {m for _, members in split_groups for m in members}
         groups = split_groups + self._merges(
@@ -699,15 +733,18 @@ class Tracker:
         the other marker is hidden, not merged). Members lose the blob."""
         joined: dict[int, list[int]] = {}
         taken = taken or {}
-        for k in np.flatnonzero(assignment < 0):
-            if k in skip or not np.isfinite(pred[k]).all() or len(uv) == 0:
-                continue
-            gap = _box_gap(uv, extent, pred[k])
-            if raw_pred is not None and np.isfinite(raw_pred[k]).all():
-                gap = np.minimum(gap, _box_gap(uv, extent, raw_pred[k]))
-            j = int(np.argmin(gap))
-            if gap[j] <= margin:
-                joined.setdefault(j, []).append(int(k))
+        free = [k for k in np.flatnonzero(assignment < 0).tolist() if k not in skip]
+        if free and len(uv):
+            free = [k for k, ok in zip(free, np.isfinite(pred[free]).all(1), strict=True) if ok]
+        if free and len(uv):
+            gap = _box_gap(uv, extent, pred[free])  # (markers, blobs)
+            if raw_pred is not None:
+                known = np.isfinite(raw_pred[free]).all(1)
+                gap[known] = np.minimum(gap[known], _box_gap(uv, extent, raw_pred[free][known]))
+            nearest = np.argmin(gap, axis=1)
+            for k, j, g in zip(free, nearest, gap[np.arange(len(free)), nearest], strict=True):
+                if g <= margin:
+                    joined.setdefault(int(j), []).append(k)
         groups = []
         for j, others in sorted(joined.items()):
             if j in taken:
@@ -736,7 +773,8 @@ class Tracker:
         the sum of their reference areas. The sum can count a hidden marker twice (a marker seen
         at neutral on the blob it shares with a hidden one has the pair's area as reference, the
         hidden one a single blob's) and so refuse a neighbour that joins the pair's blob."""
-        return self.group_area.get(tuple(sorted(members)), float(sum(self.area_ref[members])))
+        area = self.group_area.get(tuple(sorted(members)))
+        return float(sum(self.area_ref[members])) if area is None else area
 
     def _resolve_splits(self, assignment, pred, uv, areas) -> list[tuple[int, list[int]]]:
         """Markers that shared a blob last frame and now take several blobs: share the blobs out
@@ -776,7 +814,7 @@ class Tracker:
         return best
 
     def _run_cost(self, run, j, pred, uv, areas) -> float:
-        w = np.nan_to_num(self.area_ref[run], nan=1.0)
+        w = _nan_to_one(self.area_ref[run])
         centre = (pred[run] * w[:, None]).sum(0) / w.sum()
         held = self._held_area(run)
         area_term = ((areas[j] - held) / max(held / len(run), 1.0)) ** 2
@@ -801,7 +839,7 @@ class Tracker:
             offset = self.offsets.get(tuple(key))
             if offset is None:
                 offset = start[key] - uv[j]
-                w = np.nan_to_num(self.area_ref[key], nan=1.0)[:, None]
+                w = _nan_to_one(self.area_ref[key])[:, None]
                 centre = (offset * w).sum(0) / w.sum()
                 if _box_gap(uv[j : j + 1], extent[j : j + 1], uv[j] + centre)[0] > 0:
                     offset = offset - centre
@@ -811,10 +849,10 @@ class Tracker:
 
     def _commit(self, frame, assignment, uv, areas, groups, estimate, first=False) -> FrameResult:
         seen = assignment >= 0
-        out_uv = np.full((self.template.k, 2), np.nan)
-        out_area = np.full(self.template.k, np.nan)
-        out_uv[seen] = uv[assignment[seen]]
-        out_area[seen] = areas[assignment[seen]]
+        out_uv, out_area = _nans((self.template.k, 2)), _nans(self.template.k)
+        picked = assignment[seen]
+        out_uv[seen] = uv[picked]
+        out_area[seen] = areas[picked]
         new_pos = np.where(seen[:, None], out_uv, estimate)
         in_group = np.zeros(self.template.k, bool)
         for _, members in groups:
@@ -829,14 +867,15 @@ class Tracker:
         if self.params.merged == "estimate":
             out_uv[in_group] = estimate[in_group]
         if not first:
-            self.area_ref = np.where(
-                seen, 0.7 * self.area_ref + 0.3 * np.nan_to_num(out_area), self.area_ref
-            )
+            area_ref = self.area_ref.copy()
+            area_ref[seen] = 0.7 * area_ref[seen] + 0.3 * out_area[seen]
+            self.area_ref = area_ref
         self.groups = [list(members) for _, members in groups]
         self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
         filled = in_group & (self.params.merged == "estimate")
         status = [
-            SEEN if s else FILLED if f else MISSING for s, f in zip(seen, filled, strict=True)
+            SEEN if s else FILLED if f else MISSING
+            for s, f in zip(seen.tolist(), filled.tolist(), strict=True)
         ]
         merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
