@@ -9,7 +9,8 @@
 TAKE_DIR holds <camera>/ frame folders (or <camera>.mp4|avi|mkv). Prints ms/frame of bare
 cv2.imread and of the chain (read + undistort + threshold + blobs + undistorted centroids + the
 tracker's identification, a fresh tracker per repeat), their ratio, and the peak RSS.
-Each repeat times decode and chain back to back, frame by frame, so both see the same cache state.
+Each repeat times decode and chain back to back, frame by frame (alternating which goes first),
+so both see the same load and cache state.
 
 --sizes: instead of TAKE_DIR, the simulator renders the config's take of "map" (participant
 --participant, same field of view: focal length scaled with the height) at each size and in each
@@ -75,23 +76,35 @@ def time_camera(
 
 
 def time_once(source: Path, chain: FrameChain, new_identify) -> tuple[float, float, int]:
-    """One repeat: bare decode, then the chain, over the camera's frames (ms per frame)."""
+    """One repeat over the camera's frames, ms per frame of the bare decode and of the chain.
+    The two alternate frame by frame (a load burst on a shared machine hits both alike), the
+    decode first on even frames and second on odd ones (neither gains from the other having
+    just read the file)."""
     files = list_frames(source) if source.is_dir() else []
     chain.lost()
     identify = new_identify()
-    t0 = time.perf_counter()
-    for path in files:
-        cv2.imread(str(path))
-    t1 = time.perf_counter()
-    for _index, _name, bgr, _error in iter_frames(source):
+    frames = iter_frames(source)
+    decode = chained = 0.0
+    for i, path in enumerate(files):
+        if i % 2 == 0:
+            decode += timed(cv2.imread, str(path))
+        t0 = time.perf_counter()
+        _index, _name, bgr, _error = next(frames)
         if bgr is None:
             chain.lost()
-            continue
-        blobs = chain(bgr)
-        identify(blobs)
-    t2 = time.perf_counter()
+        else:
+            identify(chain(bgr))
+        chained += time.perf_counter() - t0
+        if i % 2 == 1:
+            decode += timed(cv2.imread, str(path))
     n = max(len(files), 1)
-    return (t1 - t0) / n * 1e3, (t2 - t1) / n * 1e3, len(files)
+    return decode / n * 1e3, chained / n * 1e3, len(files)
+
+
+def timed(function, *args) -> float:
+    t0 = time.perf_counter()
+    function(*args)
+    return time.perf_counter() - t0
 
 
 def camera_chain(camera: str, config: dict, participant: str, calibration):

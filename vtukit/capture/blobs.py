@@ -354,21 +354,30 @@ def roi_around(blobs: Blobs, margin: int, width: int, height: int) -> Roi | None
     """The blobs' bounding box plus `margin`; None (the full frame) when there are none."""
     if len(blobs) == 0:
         return None
-    x0 = int(blobs.bboxes[:, 0].min()) - margin
-    y0 = int(blobs.bboxes[:, 1].min()) - margin
-    x1 = int((blobs.bboxes[:, 0] + blobs.bboxes[:, 2]).max()) + margin
-    y1 = int((blobs.bboxes[:, 1] + blobs.bboxes[:, 3]).max()) + margin
-    return clip_roi((x0, y0, x1, y1), width, height)
+    return _grown(_extent(blobs), margin, width, height)
 
 
-def _touches_edge(blobs: Blobs, roi: Roi, width: int, height: int) -> bool:
-    x0, y0, x1, y1 = roi
+def _extent(blobs: Blobs) -> Roi:
+    """x0, y0, x1, y1 (exclusive) of the blobs' boxes together."""
     b = blobs.bboxes
-    left = (b[:, 0] <= x0) & (x0 > 0)
-    top = (b[:, 1] <= y0) & (y0 > 0)
-    right = (b[:, 0] + b[:, 2] >= x1) & (x1 < width)
-    bottom = (b[:, 1] + b[:, 3] >= y1) & (y1 < height)
-    return bool(np.any(left | top | right | bottom))
+    x0, y0 = b[:, :2].min(axis=0).tolist()
+    x1, y1 = (b[:, :2] + b[:, 2:]).max(axis=0).tolist()
+    return x0, y0, x1, y1
+
+
+def _grown(extent: Roi, margin: int, width: int, height: int) -> Roi:
+    x0, y0, x1, y1 = extent
+    return clip_roi((x0 - margin, y0 - margin, x1 + margin, y1 + margin), width, height)
+
+
+def _touches_edge(extent: Roi, roi: Roi, width: int, height: int) -> bool:
+    """Whether a blob of the boxes' `extent` reaches the roi's edge (not the frame's)."""
+    x0, y0, x1, y1 = roi
+    left = extent[0] <= x0 and x0 > 0
+    top = extent[1] <= y0 and y0 > 0
+    right = extent[2] >= x1 and x1 < width
+    bottom = extent[3] >= y1 and y1 < height
+    return left or top or right or bottom
 
 
 class FrameChain:
@@ -385,13 +394,17 @@ class FrameChain:
         blobs = None
         if self._roi is not None:
             blobs = process_frame(bgr, self.hsv, self.undistorter, self.params, self._roi)
-            if len(blobs) < self._last_count or _touches_edge(blobs, self._roi, w, h):
+            extent = _extent(blobs) if len(blobs) else None
+            if len(blobs) < self._last_count or (
+                extent is not None and _touches_edge(extent, self._roi, w, h)
+            ):
                 blobs = None
         if blobs is None:
             blobs = process_frame(bgr, self.hsv, self.undistorter, self.params)
+            extent = _extent(blobs) if len(blobs) else None
             self.full_frames += 1
         self._last_count = len(blobs)
-        self._roi = roi_around(blobs, self.params.roi_margin, w, h)
+        self._roi = None if extent is None else _grown(extent, self.params.roi_margin, w, h)
         return blobs
 
     def lost(self) -> None:

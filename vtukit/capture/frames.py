@@ -280,7 +280,7 @@ def read_frame(path: Path) -> np.ndarray:
 
 def _read_opencv(path: Path, suffix: str) -> np.ndarray:
     try:
-        data = np.fromfile(path, dtype=np.uint8)
+        data = np.frombuffer(path.read_bytes(), dtype=np.uint8)
     except OSError as exc:
         raise FrameError(f"{path}: {exc.strerror or exc}") from exc
     _check_complete(path, suffix, data)

@@ -282,13 +282,17 @@ def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
         obvious = _obvious_assignment(cost, unassigned)
         if obvious is not None:
             return obvious
-    if unassigned is not None:
-        cost = np.hstack([cost, np.full((len(pred), len(pred)), unassigned)])
+    markers, blobs = cost.shape
+    if unassigned is not None:  # one "unassigned" column per marker
+        padded = np.empty((markers, blobs + markers))
+        padded[:, :blobs], padded[:, blobs:] = cost, unassigned
+        cost = padded
     from scipy.optimize import linear_sum_assignment  # 0.3-0.7 s to import: only when needed
 
     rows, cols = linear_sum_assignment(cost)
-    keep = (cols < len(uv)) & (cost[rows, cols] < _FAR)
-    result = np.full(len(pred), -1)
+    keep = (cols < blobs) & (cost[rows, cols] < _FAR)
+    result = np.empty(markers, np.int64)
+    result.fill(-1)
     result[rows[keep]] = cols[keep]
     return result
 
@@ -708,10 +712,13 @@ class Tracker:
             matched[members] = False
         if not matched.any():
             return np.zeros_like(pred)
-        disp = uv[assignment[matched]] - pred[matched]
-        d2 = ((pred[:, None] - pred[None, matched]) ** 2).sum(-1)
+        anchors = pred[matched]
+        disp = uv[assignment[matched]] - anchors
+        gaps = pred[:, None] - anchors[None]
+        d2 = (gaps * gaps).sum(-1)
         sigma = self.params.gate_px / 2
-        weights = np.exp(-d2 / (2 * sigma * sigma)) + 1e-12
+        weights = np.exp(d2 / (-2 * sigma * sigma))  # = exp(-d2 / (2 sigma^2)), exactly
+        weights += 1e-12
         return weights @ disp / weights.sum(1, keepdims=True)
 
     def _merges(
@@ -735,16 +742,20 @@ class Tracker:
         taken = taken or {}
         free = [k for k in np.flatnonzero(assignment < 0).tolist() if k not in skip]
         if free and len(uv):
-            free = [k for k, ok in zip(free, np.isfinite(pred[free]).all(1), strict=True) if ok]
+            finite = np.isfinite(pred[free]).all(1).tolist()
+            free = [k for k, ok in zip(free, finite, strict=True) if ok]
         if free and len(uv):
             gap = _box_gap(uv, extent, pred[free])  # (markers, blobs)
             if raw_pred is not None:
                 known = np.isfinite(raw_pred[free]).all(1)
-                gap[known] = np.minimum(gap[known], _box_gap(uv, extent, raw_pred[free][known]))
-            nearest = np.argmin(gap, axis=1)
-            for k, j, g in zip(free, nearest, gap[np.arange(len(free)), nearest], strict=True):
+                if known.all():
+                    np.minimum(gap, _box_gap(uv, extent, raw_pred[free]), out=gap)
+                else:
+                    gap[known] = np.minimum(gap[known], _box_gap(uv, extent, raw_pred[free][known]))
+            nearest = np.argmin(gap, axis=1).tolist()
+            for k, j, g in zip(free, nearest, gap.min(axis=1).tolist(), strict=True):
                 if g <= margin:
-                    joined.setdefault(int(j), []).append(k)
+                    joined.setdefault(j, []).append(k)
         groups = []
         for j, others in sorted(joined.items()):
             if j in taken:
