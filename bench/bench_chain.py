@@ -4,13 +4,14 @@
         [--calibration DIR_OR_CAMERAS_YAML] [--config config/config.yaml --participant P01]
 
     .venv/bin/python bench/bench_chain.py --sizes 640x480,1280x960,1920x1080 [--format png,jpeg]
-        [--cameras ...] [--repeats 3] [--scratch DIR]
+        [--cameras ...] [--repeats 3] [--scratch DIR] [--clock wall|cpu]
 
 TAKE_DIR holds <camera>/ frame folders (or <camera>.mp4|avi|mkv). Prints ms/frame of bare
 cv2.imread and of the chain (read + undistort + threshold + blobs + undistorted centroids + the
 tracker's identification, a fresh tracker per repeat), their ratio, and the peak RSS.
 Each repeat times decode and chain back to back, frame by frame (alternating which goes first),
-so both see the same load and cache state.
+so both see the same load and cache state. --clock cpu times this process's CPU time instead of
+the wall clock (steadier on a machine shared with other jobs).
 
 --sizes: instead of TAKE_DIR, the simulator renders the config's take of "map" (participant
 --participant, same field of view: focal length scaled with the height) at each size and in each
@@ -67,15 +68,17 @@ def identify_step(camera: str, config: dict, params: TrackParams):
 
 
 def time_camera(
-    source: Path, chain: FrameChain, new_identify, repeats: int
+    source: Path, chain: FrameChain, new_identify, repeats: int, clock=time.perf_counter
 ) -> tuple[float, float, int]:
     """Mean decode and chain ms per frame over `repeats` and the frame count."""
-    runs = np.array([time_once(source, chain, new_identify) for _ in range(repeats)])
+    runs = np.array([time_once(source, chain, new_identify, clock) for _ in range(repeats)])
     decode, chain_ms, frames = runs.mean(axis=0)
     return float(decode), float(chain_ms), int(frames)
 
 
-def time_once(source: Path, chain: FrameChain, new_identify) -> tuple[float, float, int]:
+def time_once(
+    source: Path, chain: FrameChain, new_identify, clock=time.perf_counter
+) -> tuple[float, float, int]:
     """One repeat over the camera's frames, ms per frame of the bare decode and of the chain.
     The two alternate frame by frame (a load burst on a shared machine hits both alike), the
     decode first on even frames and second on odd ones (neither gains from the other having
@@ -87,24 +90,29 @@ def time_once(source: Path, chain: FrameChain, new_identify) -> tuple[float, flo
     decode = chained = 0.0
     for i, path in enumerate(files):
         if i % 2 == 0:
-            decode += timed(cv2.imread, str(path))
-        t0 = time.perf_counter()
+            decode += timed(clock, cv2.imread, str(path))
+        t0 = clock()
         _index, _name, bgr, _error = next(frames)
         if bgr is None:
             chain.lost()
         else:
             identify(chain(bgr))
-        chained += time.perf_counter() - t0
+        chained += clock() - t0
         if i % 2 == 1:
-            decode += timed(cv2.imread, str(path))
+            decode += timed(clock, cv2.imread, str(path))
     n = max(len(files), 1)
     return decode / n * 1e3, chained / n * 1e3, len(files)
 
 
-def timed(function, *args) -> float:
-    t0 = time.perf_counter()
+def timed(clock, function, *args) -> float:
+    t0 = clock()
     function(*args)
-    return time.perf_counter() - t0
+    return clock() - t0
+
+
+# --clock wall, or cpu: this process's CPU time, which a machine shared with other jobs inflates
+# far less than the wall clock (cv2 runs on 1 thread, the frames are in the page cache)
+CLOCKS = {"wall": time.perf_counter, "cpu": time.process_time}
 
 
 def camera_chain(camera: str, config: dict, participant: str, calibration):
@@ -118,14 +126,20 @@ def camera_chain(camera: str, config: dict, participant: str, calibration):
 
 
 def time_take(
-    take_dir: Path, cameras: list[str], config: dict, participant: str, calibration, repeats: int
+    take_dir: Path,
+    cameras: list[str],
+    config: dict,
+    participant: str,
+    calibration,
+    repeats: int,
+    clock=time.perf_counter,
 ) -> dict[str, tuple[float, float, int, int]]:
     """camera -> (decode ms, chain ms, frames, full-frame searches) over a take's frames."""
     out = {}
     for camera in cameras:
         source = camera_source(take_dir, camera)
         chain, new_identify = camera_chain(camera, config, participant, calibration)
-        decode, full, frames = time_camera(source, chain, new_identify, repeats)
+        decode, full, frames = time_camera(source, chain, new_identify, repeats, clock)
         out[camera] = (decode, full, frames, chain.full_frames)
     return out
 
@@ -188,10 +202,11 @@ def by_size(args, config: dict, cameras: list[str]) -> int:
         for _ in range(args.repeats):
             for (key, camera), (chain, new_identify) in chains.items():
                 source = camera_source(takes[key][0], camera)
-                runs[key, camera].append(time_once(source, chain, new_identify)[:2])
+                timing = time_once(source, chain, new_identify, CLOCKS[args.clock])
+                runs[key, camera].append(timing[:2])
     print(
         f"take of 'map' per size and format (cv2 {cv2.__version__}, 1 cv2 thread, "
-        f"medians of {args.repeats} repeats)"
+        f"{args.clock} clock, medians of {args.repeats} repeats)"
     )
     print(f"{'format':6} {'camera':8} " + " ".join(f"{f'{w}x{h}':>22}" for w, h in sizes))
     print(f"{'':15} " + " ".join(f"{'decode/chain ms  ratio':>22}" for _ in sizes))
@@ -215,6 +230,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--sizes", help="WxH,... : simulate the take at each size instead")
     parser.add_argument("--format", default="png,jpeg", help="with --sizes: png, jpeg or both")
     parser.add_argument("--scratch", help="with --sizes: render into (and reuse) this folder")
+    parser.add_argument("--clock", choices=tuple(CLOCKS), default="wall")
     parser.add_argument("--cameras", default="front,left,right")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--calibration", type=Path)
@@ -228,13 +244,17 @@ def main(argv: list[str] | None = None) -> int:
     cv2.setNumThreads(1)
     if args.sizes:
         return by_size(args, config, cameras)
-    print(f"take {args.take_dir}  (cv2 {cv2.__version__}, 1 cv2 thread, {args.repeats} repeats)")
+    print(
+        f"take {args.take_dir}  (cv2 {cv2.__version__}, 1 cv2 thread, {args.clock} clock, "
+        f"{args.repeats} repeats)"
+    )
     print(
         f"{'camera':8} {'frames':>6} {'decode ms':>10} {'chain ms':>9} {'ratio':>6}"
         f" {'full-frame':>10}"
     )
+    clock = CLOCKS[args.clock]
     times = time_take(
-        args.take_dir, cameras, config, args.participant, args.calibration, args.repeats
+        args.take_dir, cameras, config, args.participant, args.calibration, args.repeats, clock
     )
     for camera, (decode, full, frames, full_frames) in times.items():
         print(

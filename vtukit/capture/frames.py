@@ -13,6 +13,7 @@ Frames are decoded one at a time, so memory does not grow with the take's length
 
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Iterator
 from pathlib import Path
@@ -99,11 +100,14 @@ def is_hidden(path: Path) -> bool:
 def list_frames(folder: Path) -> list[Path]:
     """A folder's image files (hidden files left out) in natural order (frame_2 before
     frame_10); see `take_frames` for the checks a take's frames get on top."""
-    images = (
-        p
-        for p in Path(folder).iterdir()
-        if p.suffix.lower() in IMAGE_SUFFIXES and not is_hidden(p) and p.is_file()
-    )
+    with os.scandir(folder) as entries:  # the entries know whether they are files: no stat
+        images = [
+            Path(entry.path)
+            for entry in entries
+            if os.path.splitext(entry.name)[1].lower() in IMAGE_SUFFIXES
+            and not entry.name.startswith(".")  # is_hidden
+            and entry.is_file()
+        ]
     return sorted(images, key=lambda p: natural_key(p.name))
 
 
