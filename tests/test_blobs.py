@@ -18,7 +18,14 @@ from vtukit.capture.blobs import (
     process_frame,
 )
 from vtukit.capture.frames import iter_frames
-from vtukit.capture.threshold import HsvRange, Undistorter, hsv_range
+from vtukit.capture.threshold import (
+    OPEN_KERNEL,
+    HsvRange,
+    Undistorter,
+    clip_roi,
+    hsv_patch_mask,
+    hsv_range,
+)
 
 HSV = HsvRange((89, 90, 40), (160, 255, 255))
 
@@ -73,6 +80,48 @@ def test_opened_blobs_equal_the_weighted_detection_bit_for_bit(shape):
         b = detect_opened_blobs(opened, raw, 6, 5000, 4, origin=(7, 3))
         for key in ("centroids", "areas", "bboxes", "undistorted"):
             assert getattr(a, key).tobytes() == getattr(b, key).tobytes(), key
+
+
+@pytest.mark.parametrize("open_px", [1, 2, 3])
+def test_the_open_on_the_thresholded_box_changes_no_blob(open_px):
+    """process_frame opens and labels only the box of the thresholded pixels: the same blobs,
+    bit for bit, as detect_opened_blobs on the open of the whole region of interest, for
+    blobs and speckle on the frame's and the region's borders."""
+    rng = np.random.default_rng(open_px)
+    params = BlobParams(min_area=1, open_px=open_px)
+    for trial in range(60):
+        h, w = (int(v) for v in rng.integers(8, 120, 2))
+        bgr = np.zeros((h, w, 3), np.uint8)
+        for _ in range(int(rng.integers(0, 12))):
+            centre = tuple(int(v) for v in rng.uniform((-3, -3), (w + 3, h + 3)))
+            cv2.circle(bgr, centre, int(rng.integers(1, 8)), (255, 40, 20), -1)
+        bgr[rng.random((h, w)) < 0.03] = (255, 40, 20)
+        roi = None if trial % 3 == 0 else (
+            int(rng.integers(-4, w // 2)), int(rng.integers(-4, h // 2)),
+            int(rng.integers(w // 2 + 1, w + 4)), int(rng.integers(h // 2 + 1, h + 4)),
+        )  # fmt: skip
+        x0, y0, x1, y1 = clip_roi(roi, w, h)
+        raw = hsv_patch_mask(bgr[y0:y1, x0:x1], HSV)
+        opened = cv2.morphologyEx(raw, cv2.MORPH_OPEN, OPEN_KERNEL, iterations=open_px)
+        whole = detect_opened_blobs(opened, raw, 1, params.max_area, 4, origin=(x0, y0))
+        found = process_frame(bgr, HSV, None, params, roi)
+        for key in ("centroids", "areas", "bboxes", "undistorted"):
+            assert getattr(found, key).tobytes() == getattr(whole, key).tobytes(), (trial, key)
+        full = np.zeros((h, w), np.uint8)
+        full[y0:y1, x0:x1] = opened
+        assert np.array_equal(found.mask, full)
+
+
+def test_double_detection_keeps_the_first_by_position_whatever_the_labelling():
+    """Of two close blobs of equal area the one whose centroid comes first (by row, then
+    column) stays, whatever their label numbers: those follow the labelling's 2x2 blocks (and,
+    with several threads, its stripes), so they depend on the crop."""
+    mask = np.zeros((40, 40), np.uint8)
+    mask[10:21, 20] = 255  # a bar labelled first (it starts higher), centroid (20, 15)
+    mask[14, 23:34] = 255  # the same area, centroid (28, 14): higher, 8.06 px away
+    for dx, dy in [(0, 0), (1, 0), (0, 1), (1, 1), (3, 5)]:
+        blobs = detect_blobs(mask[dy:, dx:], 1, 100, 9.0, origin=(dx, dy))
+        assert blobs.centroids.tolist() == [[28.0, 14.0]]
 
 
 def _truth(path: Path) -> dict[int, np.ndarray]:

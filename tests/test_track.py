@@ -452,16 +452,23 @@ def test_assignment_is_the_optimal_one_whether_obvious_or_not(gate):
 
     rng = np.random.default_rng(11)
     obvious = 0
-    for _ in range(3000):
+    for trial in range(4000):
         pred = rng.random((rng.integers(1, 9), 2)) * 40.0
         pred[rng.random(len(pred)) < 0.1] = np.nan
         uv = rng.random((rng.integers(1, 9), 2)) * 40.0
-        np.testing.assert_array_equal(assign(pred, uv, gate), by_lsap(pred, uv))
+        if trial % 4 == 0:  # whole pixels: ties between options, which are never obvious
+            pred, uv = np.round(pred / 5.0), np.round(uv / 5.0)
+        expected = by_lsap(pred, uv)
+        np.testing.assert_array_equal(assign(pred, uv, gate), expected)
+        # assign skips the short cut once scipy.optimize is loaded (as here): test it alone
         d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
         cost = np.where(d2 <= gate * gate, d2, _FAR)
         unassigned = gate * gate if np.isfinite(gate) else None
-        obvious += _obvious_assignment(cost, unassigned) is not None
-    assert 100 < obvious < 2900  # both paths were exercised
+        found = _obvious_assignment(cost, unassigned)
+        if found is not None:
+            obvious += 1
+            np.testing.assert_array_equal(found, expected)
+    assert 100 < obvious < 3900  # both paths were exercised
 
 
 def lower_lip_blobs(tpl, uv, groups, p5, touching):

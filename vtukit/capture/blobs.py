@@ -176,12 +176,15 @@ def _opened_stats(
     sums = np.rint(centroids * areas[:, None])
     sums += np.multiply.outer(areas, offset)
     ring = _ring_sums(raw, opened, labels, count, clip=not framed)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        if ring is None:
-            centres = sums / areas[:, None]
-        else:
-            sums += ring[:, 1:] + np.multiply.outer(ring[:, 0], offset)
-            centres = sums / (areas + ring[:, 0])[:, None]
+    pixels = areas
+    if ring is not None:
+        sums += ring[:, 1:] + np.multiply.outer(ring[:, 0], offset)
+        pixels = areas + ring[:, 0]
+    if pixels[0] > 0:  # only label 0, the background, can have no pixel
+        centres = sums / pixels[:, None]
+    else:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            centres = sums / pixels[:, None]
     bboxes = stats[:, :4].astype(np.int64)
     bboxes[:, :2] += offset
     return centres, areas, bboxes
