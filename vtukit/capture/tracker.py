@@ -742,20 +742,17 @@ class Tracker:
         taken = taken or {}
         free = [k for k in np.flatnonzero(assignment < 0).tolist() if k not in skip]
         if free and len(uv):
-            finite = np.isfinite(pred[free]).all(1).tolist()
-            free = [k for k, ok in zip(free, finite, strict=True) if ok]
-        if free and len(uv):
-            gap = _box_gap(uv, extent, pred[free])  # (markers, blobs)
-            if raw_pred is not None:
-                known = np.isfinite(raw_pred[free]).all(1)
-                if known.all():
-                    np.minimum(gap, _box_gap(uv, extent, raw_pred[free]), out=gap)
-                else:
-                    gap[known] = np.minimum(gap[known], _box_gap(uv, extent, raw_pred[free][known]))
-            nearest = np.argmin(gap, axis=1).tolist()
-            for k, j, g in zip(free, nearest, gap.min(axis=1).tolist(), strict=True):
-                if g <= margin:
-                    joined.setdefault(j, []).append(k)
+            finite = np.isfinite(pred).all(1).tolist()
+            known = None if raw_pred is None else np.isfinite(raw_pred).all(1).tolist()
+        for k in free if len(uv) else ():
+            if not finite[k]:
+                continue
+            gap = _box_gap(uv, extent, pred[k])
+            if known is not None and known[k]:
+                gap = np.minimum(gap, _box_gap(uv, extent, raw_pred[k]))
+            j = int(np.argmin(gap))
+            if gap[j] <= margin:
+                joined.setdefault(j, []).append(k)
         groups = []
         for j, others in sorted(joined.items()):
             if j in taken:
