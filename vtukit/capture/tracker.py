@@ -26,9 +26,23 @@ its offset from the group blob's centroid - the fitted template's offset for a g
 neutral, else the member's prediction from where it was last seen alone - so the members share
 the group's displacement; the status is "filled" (never "seen") and the QC summary counts such
 frames per marker ("merged"). With `track.merged: missing` they are missing. When a group
-splits, the blobs are shared out along the group's axis, so ids are never swapped. Short gaps
-may be filled by linear interpolation after the pass (config `track.fill_gaps`), flagged
-"filled".
+splits, the blobs are shared out along the group's axis, so ids are never swapped: as runs of
+neighbours whose summed areas and centres (in marker diameters: merged members' estimates are
+off by up to a radius) fit the blobs best, and a blob under half a marker (LEFT_OUT_AREA) may
+be left to no member: the other half's centre markers, merged into a side view's centre group
+at the lips' edge, come out of it as such slivers and are no marker of this view.
+
+A marker is `seen` only on a blob of its own. A marker hidden behind another's blob (the
+seed's hidden markers, or one whose prediction lies in a blob that has not grown enough to
+hold it, just after it was seen or merged) keeps its offset from that blob, and the blob's
+owner is reported "filled" at its centroid while it lasts: part of the hidden marker may show
+beside it and pull the centroid (demo preset, side views: 2.4 px). A marker not seen last
+frame never takes the blob of a marker that was seen and whose prediction still lies on it.
+On bench/bench_presets.py's markers that touch another visible one and are reported seen, this
+took the RMSE from 3.3 px (demo) and 17.4 px (realistic preset, 1280x960) to 0.10 and 0.60 px;
+what is left is the other half's marker merged into a blob the view's template does not know
+it holds (realistic right view, 9 with 7 behind it: ~0.9 px). Short gaps may be filled by
+linear interpolation after the pass (config `track.fill_gaps`), flagged "filled".
 
 Coordinates are pixels of the undistorted image with K as the new camera matrix. Frames are
 streamed: the tracker keeps one frame of state and the gap filler `fill_gaps` + 1 frames.
@@ -488,6 +502,12 @@ def _merged_groups(
 FRAGMENT_AREA = 1 / 3
 
 
+# A blob under this share of a marker's area that a parting group leaves to none of its members:
+# the other half's centre markers, merged into the group's blob at the lips' edge in a side
+# view, come out of it as such parts (a tenth to two fifths of a marker at 800x600 to 1280x960).
+LEFT_OUT_AREA = 1 / 2
+
+
 def seed(template: Template, uv: np.ndarray, areas=None, extent=None) -> Seed:
     """Identify the neutral frame's blobs. With fewer blobs than markers and the blobs' areas
     and half box sizes given, merged groups are identified against the template. Fragments
@@ -633,6 +653,11 @@ class Tracker:
         self.pos = np.full((template.k, 2), np.nan)
         self.vel = np.zeros((template.k, 2))
         self.area_ref = np.full(template.k, np.nan)
+        self.seen_last = np.zeros(template.k, bool)  # markers seen (own blob) last frame
+        # hidden marker -> (the marker whose blob it lies on, its offset from that blob's
+        # centroid), last frame and this one
+        self.veils: dict[int, tuple[int, np.ndarray]] = {}
+        self.new_veils: dict[int, tuple[int, np.ndarray]] = {}
         self.groups: list[list[int]] = []  # markers sharing a blob in the previous frame
         self.group_area: dict[tuple[int, ...], float] = {}  # their blob's area (sorted ids)
         # offsets from the group blob's centroid, per member set (sorted tuple) ever merged
@@ -675,10 +700,18 @@ class Tracker:
             self.area_ref[members] = min(areas[j] / len(members), single)
         self.area_ref[np.isnan(self.area_ref)] = single
         estimate = self._lock_to_blobs(info.aligned, groups, uv, extent)
+        self.new_veils = {}
+        for h in info.hidden:
+            gap = _box_gap(uv, extent, info.aligned[h])
+            owners = np.flatnonzero(assignment == int(np.argmin(gap)))
+            if gap.min() <= margin and len(owners):
+                o = int(owners[0])
+                self.new_veils[int(h)] = (o, info.aligned[h] - uv[assignment[o]])
         return self._commit(frame, assignment, uv, areas, groups, estimate, first=True)
 
     def _track(self, frame, uv, areas, blobs: BlobSet) -> FrameResult:
         gate = self.params.gate_px
+        self.new_veils = {}
         pred = self.pos + self.params.damping * self.vel
         first = assign(pred, uv, gate)
         refined = pred + self._smoothed_displacement(pred, first, uv)
@@ -686,6 +719,7 @@ class Tracker:
         # the blobs' boxes matter only to markers left without a blob or sharing one
         extent = blob_extent(blobs) if self.groups or (assignment < 0).any() else None
         split_groups = self._resolve_splits(assignment, refined, uv, areas)
+        self._keep_occluders(assignment, refined, pred, uv, extent)
         locked = {m for _, members in split_groups for m in members}
         groups = split_groups + self._merges(
             assignment,
@@ -700,6 +734,24 @@ class Tracker:
         )
         estimate = self._lock_to_blobs(refined, groups, uv, extent, start=pred)
         return self._commit(frame, assignment, uv, areas, groups, estimate)
+
+    def _keep_occluders(self, assignment, pred, raw_pred, uv, extent) -> None:
+        """A marker that was not seen last frame (hidden behind a neighbour, or merged) does not
+        take the blob of a marker that was seen and is now left without one although its
+        prediction lies on that blob: the hidden marker's estimate drifts with the neighbours'
+        motion and may come nearer the blob than its owner's prediction, but the blob is still
+        the owner's (the swap would call the hidden marker seen on its neighbour)."""
+        for k in np.flatnonzero((assignment >= 0) & ~self.seen_last):
+            j = int(assignment[k])
+            for o in np.flatnonzero((assignment < 0) & self.seen_last):
+                gap = min(
+                    _box_gap(uv[j : j + 1], extent[j : j + 1], p[o])[0]
+                    for p in (pred, raw_pred)
+                    if np.isfinite(p[o]).all()
+                )
+                if gap <= self.params.merge_margin_px:
+                    assignment[o], assignment[k] = j, -1
+                    break
 
     def _smoothed_displacement(
         self, pred: np.ndarray, assignment: np.ndarray, uv: np.ndarray
@@ -762,6 +814,7 @@ class Tracker:
             if owners and not neutral:
                 expected = self.area_ref[owners[0]] + 0.5 * min(self.area_ref[k] for k in others)
                 if not areas[j] > expected:
+                    self._veil(others, owners[0], pred, uv[j])
                     continue
             members = owners + others
             if len(members) < 2:
@@ -769,6 +822,22 @@ class Tracker:
             assignment[owners] = -1
             groups.append((j, members))
         return groups
+
+    def _veil(self, hidden: list[int], owner: int, pred: np.ndarray, centroid) -> None:
+        """`hidden` lie on `owner`'s blob, which is too small to hold them too: they are hidden,
+        but may be in part visible beside the owner and pull the blob's centroid (a third of a
+        marker peeking out moves it by ~2.5 px at 640x480), so the owner is then not `seen`. Only
+        for a marker that has just gone behind the owner (seen or merged last frame) or was
+        behind it already: a marker hidden for long has an estimate that drifts with its
+        neighbours onto blobs it is not on. While hidden behind the owner, the marker keeps its
+        offset from the owner's blob (its estimate moves with it, as a merged group's)."""
+        was_merged = {m for members in self.groups for m in members}
+        for k in hidden:
+            before = self.veils.get(k)
+            if before is not None and before[0] == owner:
+                self.new_veils[k] = before
+            elif self.seen_last[k] or k in was_merged:
+                self.new_veils[k] = (owner, pred[k] - centroid)
 
     def _join_taken(self, members: list[int], others: list[int], area: float) -> None:
         """Markers whose prediction lies in a blob a shared group already holds join the group
@@ -787,46 +856,71 @@ class Tracker:
     def _resolve_splits(self, assignment, pred, uv, areas) -> list[tuple[int, list[int]]]:
         """Markers that shared a blob last frame and now take several blobs: share the blobs out
         as runs of neighbours (in order along the blobs' axis) whose summed expected area and
-        weighted centre fit each blob best. A run of one is seen; a longer run stays merged."""
+        weighted centre fit each blob best. A run of one is seen; a longer run stays merged. A
+        blob may be left to no run (_left_out_cost): a sliver of another marker glimpsed at the
+        group's edge (the other half's centre markers past the lips) is nobody's, and the group
+        stays whole on the blob that still holds its area."""
         groups = []
         for members in self.groups:
             blobs = sorted({int(assignment[m]) for m in members if assignment[m] >= 0})
             if len(blobs) < 1 or (len(blobs) == 1 and all(assignment[m] >= 0 for m in members)):
                 continue
-            runs = self._best_partition(members, blobs, pred, uv, areas)
-            if runs is None:
+            shared = self._best_partition(members, blobs, pred, uv, areas)
+            if shared is None:
                 continue
             assignment[members] = -1
-            for j, run in zip(blobs_by_axis(blobs, uv), runs, strict=False):
+            for j, run in shared:
                 if len(run) == 1:
                     assignment[run[0]] = j
                 else:
                     groups.append((j, run))
         return groups
 
-    def _best_partition(self, members, blobs, pred, uv, areas) -> list[list[int]] | None:
-        if len(blobs) > len(members):
-            return None
+    def _best_partition(self, members, blobs, pred, uv, areas) -> list[tuple[int, list]] | None:
+        """(blob, run) pairs of the cheapest way to share `blobs` out among `members`."""
         ordered_blobs = blobs_by_axis(blobs, uv)
         axis = _axis(uv[ordered_blobs]) if len(blobs) > 1 else np.array([1.0, 0.0])
         order = sorted(members, key=lambda m: float(pred[m] @ axis))
+        unit = self._unit_area(members)
         best, best_cost = None, np.inf
-        for cuts in combinations(range(1, len(order)), len(blobs) - 1):
-            runs = [order[a:b] for a, b in zip((0, *cuts), (*cuts, len(order)), strict=False)]
-            cost = sum(
-                self._run_cost(run, j, pred, uv, areas)
-                for run, j in zip(runs, ordered_blobs, strict=False)
-            )
-            if cost < best_cost:
-                best, best_cost = runs, cost
+        for size in range(1, min(len(blobs), len(order)) + 1):
+            for kept in combinations(ordered_blobs, size):
+                left_out = sum(self._left_out_cost(areas[j], unit) for j in blobs if j not in kept)
+                for cuts in combinations(range(1, len(order)), size - 1):
+                    bounds = zip((0, *cuts), (*cuts, len(order)), strict=False)
+                    runs = [order[a:b] for a, b in bounds]
+                    cost = left_out + sum(
+                        self._run_cost(run, j, pred, uv, areas, unit)
+                        for run, j in zip(runs, kept, strict=False)
+                    )
+                    if cost < best_cost:
+                        best, best_cost = list(zip(kept, runs, strict=False)), cost
         return best
 
-    def _run_cost(self, run, j, pred, uv, areas) -> float:
+    def _unit_area(self, members) -> float:
+        """One marker's expected area among `members` (their median reference area)."""
+        return max(float(np.nanmedian(self.area_ref[members])), 1.0)
+
+    @staticmethod
+    def _left_out_cost(area: float, unit: float) -> float:
+        """A blob no member takes costs its area in markers, squared, as a run's area misfit
+        (a sliver a tenth of a marker costs 0.01). Only a part of a marker (LEFT_OUT_AREA) may
+        be left: a blob of a marker's size beside a group that parts is one of its members,
+        even when their estimates are off (a group whose blob also held the other half's
+        markers)."""
+        return (area / unit) ** 2 if area < LEFT_OUT_AREA * unit else np.inf
+
+    def _run_cost(self, run, j, pred, uv, areas, unit: float) -> float:
+        """Area misfit in markers plus centre misfit in marker diameters (of `unit` area),
+        squared. Merged members' estimates are off by up to about a marker radius (a group's
+        blob centroid is pulled by what it holds, the other half's markers too, and the offsets
+        fitted to it with it), their areas are measured: in pixels against the merge margin
+        the centres outweighed the areas and shared a group out wrongly."""
         w = _nan_to_one(self.area_ref[run])
         centre = (pred[run] * w[:, None]).sum(0) / w.sum()
         held = self._held_area(run)
         area_term = ((areas[j] - held) / max(held / len(run), 1.0)) ** 2
-        return float(area_term + ((centre - uv[j]) ** 2).sum() / self.params.merge_margin_px**2)
+        return float(area_term + ((centre - uv[j]) ** 2).sum() / (4 * unit / np.pi))
 
     def _lock_to_blobs(
         self, pred: np.ndarray, groups, uv: np.ndarray, extent, start: np.ndarray | None = None
@@ -862,6 +956,7 @@ class Tracker:
         out_uv[seen] = uv[picked]
         out_area[seen] = areas[picked]
         new_pos = np.where(seen[:, None], out_uv, estimate)
+        veiled, behind = self._behind_owners(seen, out_uv, new_pos)
         in_group = np.zeros(self.template.k, bool)
         for _, members in groups:
             in_group[members] = True
@@ -869,7 +964,7 @@ class Tracker:
         if first:
             self.vel[:] = 0.0
         else:
-            moved = seen | kept
+            moved = seen | kept | behind
             self.vel = np.where(moved[:, None], new_pos - self.pos, self.vel * self.params.damping)
         self.pos = new_pos
         if self.params.merged == "estimate":
@@ -879,14 +974,29 @@ class Tracker:
             area_ref[seen] = 0.7 * area_ref[seen] + 0.3 * out_area[seen]
             self.area_ref = area_ref
         self.groups = [list(members) for _, members in groups]
+        self.seen_last = seen
         self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
-        filled = in_group & (self.params.merged == "estimate")
+        filled = (in_group & (self.params.merged == "estimate")) | veiled
         status = [
-            SEEN if s else FILLED if f else MISSING
-            for s, f in zip(seen.tolist(), filled.tolist(), strict=True)
+            SEEN if s and not v else FILLED if f else MISSING
+            for s, f, v in zip(seen.tolist(), filled.tolist(), veiled.tolist(), strict=True)
         ]
         merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
+
+    def _behind_owners(self, seen, out_uv, new_pos) -> tuple[np.ndarray, np.ndarray]:
+        """The owners of a blob a hidden marker lies on (`_veil`: reported filled, at their
+        blob's centroid) and the hidden markers, placed at their offset from it (new_pos)."""
+        veiled = np.zeros(self.template.k, bool)
+        behind = np.zeros(self.template.k, bool)
+        self.veils = {}
+        for h, (o, offset) in self.new_veils.items():
+            if seen[h] or not seen[o]:
+                continue
+            veiled[o] = behind[h] = True
+            new_pos[h] = out_uv[o] + offset
+            self.veils[h] = (o, offset)
+        return veiled, behind
 
     def _same_groups(self, groups) -> np.ndarray:
         """Markers whose group is the same as in the previous frame (their estimate moved with
