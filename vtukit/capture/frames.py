@@ -101,13 +101,8 @@ def list_frames(folder: Path) -> list[Path]:
     """A folder's image files (hidden files left out) in natural order (frame_2 before
     frame_10); see `take_frames` for the checks a take's frames get on top."""
     with os.scandir(folder) as entries:  # the entries know whether they are files: no stat
-        images = [
-            Path(entry.path)
-            for entry in entries
-            if os.path.splitext(entry.name)[1].lower() in IMAGE_SUFFIXES
-            and not entry.name.startswith(".")  # is_hidden
-            and entry.is_file()
-        ]
+        files = [Path(entry.path) for entry in entries if entry.is_file()]
+    images = [p for p in files if p.suffix.lower() in IMAGE_SUFFIXES and not is_hidden(p)]
     return sorted(images, key=lambda p: natural_key(p.name))
 
 
