@@ -16,7 +16,7 @@ participant, take = sm.wildcards.participant, sm.wildcards.take
 participant_yaml = sm.input.participant[0] if sm.input.participant else None
 
 
-def camera_output(pattern: str, camera: str) -> Path:
+def take_output(pattern: str, camera: str = "") -> Path:
     return Path(pattern.format(participant=participant, take=take, camera=camera))
 
 
@@ -24,20 +24,20 @@ cameras = [
     CameraJob(
         camera,
         Path(calibration),
-        camera_output(paths.TRACKS, camera),
-        camera_output(paths.MASKS, camera),
-        camera_output(paths.QC_CAMERA, camera),
+        take_output(paths.TRACKS, camera),
+        take_output(paths.MASKS, camera),
+        take_output(paths.QC_CAMERA, camera),
     )
     for camera, calibration in zip(sm.params.cameras, sm.input.calibrations, strict=True)
 ]
 with job_log(sm.log[0]) as log:
     take_dir = raw_take_dir(sm.config, participant, take)  # input: it, or its participant's
     track_take(sm.config, participant, take_dir, cameras, participant_yaml)
-    qc = Path(sm.output.qc)
+    summary_yaml = take_output(paths.QC_SUMMARY)
     summary = summarise_take(
-        {job.camera: job.qc_dir for job in cameras}, qc / "summary.yaml", qc / "summary.csv"
+        {job.camera: job.qc_dir for job in cameras}, summary_yaml, take_output(paths.QC_SUMMARY_CSV)
     )
-    log.info("QC %s: %s (%d problems)", qc, summary["status"], len(summary["problems"]))
+    log.info("QC %s: %s (%d problems)", summary_yaml, summary["status"], len(summary["problems"]))
     report = write_take(
         sm.config,
         participant,
