@@ -353,13 +353,6 @@ def process_frame(
     return blobs
 
 
-def roi_around(blobs: Blobs, margin: int, width: int, height: int) -> Roi | None:
-    """The blobs' bounding box plus `margin`; None (the full frame) when there are none."""
-    if len(blobs) == 0:
-        return None
-    return _grown(_extent(blobs), margin, width, height)
-
-
 def _extent(blobs: Blobs) -> Roi:
     """x0, y0, x1, y1 (exclusive) of the blobs' boxes together."""
     b = blobs.bboxes
