@@ -305,8 +305,7 @@ def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
 
     rows, cols = linear_sum_assignment(cost)
     keep = (cols < blobs) & (cost[rows, cols] < _FAR)
-    result = np.empty(markers, np.int64)
-    result.fill(-1)
+    result = np.full(markers, -1, np.int64)
     result[rows[keep]] = cols[keep]
     return result
 
@@ -420,12 +419,6 @@ def _box_gap(uv: np.ndarray, extent: np.ndarray, point: np.ndarray) -> np.ndarra
         uv, extent, point = uv[None], extent[None], point[:, None]
     outside = np.maximum(uv - extent[..., :2] - point, point - uv - extent[..., 2:])
     return np.maximum(outside, 0.0).max(-1)
-
-
-def _nans(shape) -> np.ndarray:
-    array = np.empty(shape)
-    array.fill(np.nan)
-    return array
 
 
 def _nan_to_one(values: np.ndarray) -> np.ndarray:
@@ -951,7 +944,7 @@ class Tracker:
 
     def _commit(self, frame, assignment, uv, areas, groups, estimate, first=False) -> FrameResult:
         seen = assignment >= 0
-        out_uv, out_area = _nans((self.template.k, 2)), _nans(self.template.k)
+        out_uv, out_area = np.full((self.template.k, 2), np.nan), np.full(self.template.k, np.nan)
         picked = assignment[seen]
         out_uv[seen] = uv[picked]
         out_area[seen] = areas[picked]

@@ -130,9 +130,15 @@ def raw_take_dir(config: dict, participant: str, take: str) -> Path:
     return participant_dir(config, participant) / "takes" / take
 
 
+def raw_take_pattern(config: dict) -> str:
+    """A rule's input for the raw take it reads ({participant}, {take}): the take's folder; with
+    the simulator on, the participant's takes folder (one render job per participant writes it
+    whole)."""
+    takes = f"{config['data_dir']}/{{participant}}/takes"
+    return takes if config["simulate"]["enabled"] else takes + "/{take}"
+
+
 def raw_take_inputs(config: dict, participant: str, takes: list[str]) -> list[str]:
-    """What a rule reading these raw takes depends on: each take's folder; with the simulator
-    on, the participant's takes folder (one render job per participant writes it whole)."""
-    if config["simulate"]["enabled"]:
-        return [str(participant_dir(config, participant) / "takes")]
-    return [str(raw_take_dir(config, participant, take)) for take in takes]
+    """raw_take_pattern for these takes of `participant`, each input once."""
+    pattern = raw_take_pattern(config)
+    return list(dict.fromkeys(pattern.format(participant=participant, take=t) for t in takes))

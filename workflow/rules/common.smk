@@ -7,7 +7,7 @@ sys.path.insert(0, str(Path(workflow.basedir)))
 from vtukit.core import paths
 from vtukit.core.paths import path
 from vtukit.core.config import ID_PATTERN, camera_folders, resolve
-from vtukit.speech.study import participant_takes
+from vtukit.speech.study import participant_takes, raw_take_pattern
 from vtukit.intake import check as raw_check  # not `report`: Snakemake's report()
 from vtukit.capture.track import track_settings
 from vtukit.motion3d.reconstruct import motion_targets
@@ -53,12 +53,8 @@ def bench_path(rule_name, *parts):
     return str(Path(paths.BENCHMARKS, rule_name, *parts)) + ".tsv"
 
 
-# a rule's input for the take it reads: the take's folder; with the simulator on, the
-# participant's takes folder (rule simulate_takes renders a participant's takes in one job)
-if config["simulate"]["enabled"]:
-    RAW_TAKE = f"{DATA}/{{participant}}/takes"
-else:
-    RAW_TAKE = f"{DATA}/{{participant}}/takes/{{take}}"
+# a rule's input for the take it reads (simulated: the participant's takes folder)
+RAW_TAKE = raw_take_pattern(config)
 
 
 def simulated_outputs():
