@@ -41,8 +41,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from vtukit.capture.blobs import BlobParams, FrameChain, pixel_factor  # noqa: E402
 from vtukit.capture.calibrate import load_calibration  # noqa: E402
-from vtukit.capture.frames import camera_source, iter_frames, list_frames  # noqa: E402
-from vtukit.capture.threshold import Undistorter, hsv_range  # noqa: E402
+from vtukit.capture.framefiles import camera_source, list_frames  # noqa: E402
+from vtukit.capture.frames import iter_frames  # noqa: E402
+from vtukit.capture.hsvrange import hsv_range  # noqa: E402
+from vtukit.capture.threshold import Undistorter  # noqa: E402
 from vtukit.capture.tracker import Tracker, TrackParams, camera_template  # noqa: E402
 from vtukit.core.config import load_config, resolve  # noqa: E402
 from vtukit.core.layout import load_layout  # noqa: E402

@@ -33,10 +33,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_presets as presets  # noqa: E402
 
-from vtukit.capture import frames as frames_mod  # noqa: E402
 from vtukit.capture.blobs import BlobParams, FrameChain, pixel_factor  # noqa: E402
 from vtukit.capture.calibrate import load_calibration  # noqa: E402
-from vtukit.capture.threshold import Undistorter, hsv_range  # noqa: E402
+from vtukit.capture.framefiles import camera_source  # noqa: E402
+from vtukit.capture.frames import iter_frames  # noqa: E402
+from vtukit.capture.hsvrange import hsv_range  # noqa: E402
+from vtukit.capture.threshold import Undistorter  # noqa: E402
 from vtukit.capture.tracker import Tracker, TrackParams, camera_template  # noqa: E402
 from vtukit.core.config import PROJECT_DIR, camera_role, resolve  # noqa: E402
 from vtukit.core.layout import load_layout  # noqa: E402
@@ -83,8 +85,8 @@ def classify(config, participant, take, camera, calibration: Path, errors, examp
     alone = presets._alone(truth)
     rows = [layout.index_of(m) for m in template.ids]
     before = None
-    source = frames_mod.camera_source(raw / "takes" / take, camera)
-    for f, _, bgr, _ in frames_mod.iter_frames(source):
+    source = camera_source(raw / "takes" / take, camera)
+    for f, _, bgr, _ in iter_frames(source):
         blobs = chain(bgr)
         result = tracker.step(f, blobs)
         truth_frame = {key: value[f] for key, value in truth.items()}

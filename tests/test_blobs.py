@@ -18,13 +18,13 @@ from vtukit.capture.blobs import (
     process_frame,
 )
 from vtukit.capture.frames import iter_frames
+from vtukit.capture.hsvrange import hsv_range
 from vtukit.capture.threshold import (
     OPEN_KERNEL,
     HsvRange,
     Undistorter,
     clip_roi,
     hsv_patch_mask,
-    hsv_range,
 )
 
 HSV = HsvRange((89, 90, 40), (160, 255, 255))

@@ -19,7 +19,8 @@ from vtukit.capture.calibrate import (
     read_gray,
     write_calibration,
 )
-from vtukit.capture.frames import list_frames, write_frame
+from vtukit.capture.framefiles import list_frames
+from vtukit.capture.frames import write_frame
 
 CAMERAS = ("front", "left", "right")
 

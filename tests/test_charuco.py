@@ -23,7 +23,7 @@ from vtukit.capture.calibrate import (
     read_gray,
     write_calibration,
 )
-from vtukit.capture.frames import list_frames
+from vtukit.capture.framefiles import list_frames
 from vtukit.capture.stereo import Intrinsics, StereoError, stereo_calibrate, stereo_options
 from vtukit.core.config import ConfigError, load_config, validate_config
 from vtukit.sim.render import board_corners_px

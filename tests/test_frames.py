@@ -2,22 +2,24 @@
 
 from __future__ import annotations
 
+import re
+import subprocess
+import sys
 from pathlib import Path
 
 import cv2
 import numpy as np
 import pytest
 
-from vtukit.capture.frames import (
+from vtukit.capture.framefiles import (
     FrameError,
     camera_source,
-    iter_frames,
     list_frames,
     numbering_problem,
-    read_frame,
     take_frames,
-    write_frame,
 )
+from vtukit.capture.frames import iter_frames, read_frame, write_frame
+from vtukit.core.config import PROJECT_DIR
 
 
 def _image(rng: np.random.Generator, h: int = 24, w: int = 32) -> np.ndarray:
@@ -182,3 +184,23 @@ def test_consistent_numbering_is_accepted():
     assert numbering_problem([f"f{k:03d}" for k in range(1001)]) is None  # f999 then f1000
     assert numbering_problem([f"cam1_frame_{k}" for k in range(20)]) is None
     assert numbering_problem(["000000", "000001"]) is None
+
+
+def test_the_workflow_imports_no_opencv_at_dag_time():
+    """Every Snakemake process (each cluster job too) runs the rule files' vtukit imports:
+    OpenCV (~0.14 s, ~19 MB) waits for the jobs that decode or triangulate."""
+    rule_files = [PROJECT_DIR / "Snakefile", *(PROJECT_DIR / "workflow/rules").glob("*.smk")]
+    pattern = re.compile(r"^from (vtukit[\w.]*) import \(?\s*(\w+)", re.M)
+    imports = sorted(
+        {
+            f"from {m} import {name}"
+            for f in rule_files
+            for m, name in pattern.findall(f.read_text())
+        }
+    )
+    assert "from vtukit.intake import check" in imports and len(imports) > 10
+    probe = "import sys\n" + "\n".join(imports) + "\nprint('cv2' in sys.modules)"
+    result = subprocess.run(
+        [sys.executable, "-c", probe], cwd=PROJECT_DIR, capture_output=True, text=True, check=True
+    )
+    assert result.stdout.strip() == "False"

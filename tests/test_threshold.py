@@ -6,11 +6,11 @@ import cv2
 import numpy as np
 import pytest
 
+from vtukit.capture.hsvrange import hsv_range
 from vtukit.capture.threshold import (
     HsvRange,
     MaskWriter,
     Undistorter,
-    hsv_range,
     mask_images,
     parse_mask_mode,
     read_masks,

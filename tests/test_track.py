@@ -907,7 +907,7 @@ def realistic_neutral(camera: str, participant: str):
     and rolled; lips taller and wider than the layout's, asymmetric, a big cupid's bow), at
     640x480 to stay fast: its blobs and the simulator's visible-region centroids (raw px)."""
     from vtukit.capture.blobs import BlobParams, process_frame
-    from vtukit.capture.threshold import hsv_range
+    from vtukit.capture.hsvrange import hsv_range
     from vtukit.core.config import load_config
     from vtukit.sim.render import FaceScene
     from vtukit.sim.simulate import session

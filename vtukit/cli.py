@@ -106,7 +106,7 @@ def _init(args: argparse.Namespace) -> int:
 
 
 def _hsv(args: argparse.Namespace) -> int:
-    from vtukit.capture.threshold import hsv_range
+    from vtukit.capture.hsvrange import hsv_range
     from vtukit.core.config import resolve
     from vtukit.intake.hsv import report, suggest_hsv, write_mask_picture
 

@@ -50,7 +50,8 @@ from typing import Any
 import cv2
 import numpy as np
 
-from vtukit.capture.frames import FrameError, list_frames, read_frame
+from vtukit.capture.framefiles import FrameError, list_frames
+from vtukit.capture.frames import read_frame
 from vtukit.core.config import section_defaults
 from vtukit.core.fsutil import write_yaml
 from vtukit.core.yamlio import read_yaml

@@ -1,4 +1,5 @@
-"""Frame files: write simulated frames, list a camera's frames, and stream a take's frames.
+"""Frame files: write simulated frames, read them, and stream a take's frames (listing them and
+reading their headers: `vtukit.capture.framefiles`).
 
 Reading (`iter_frames`) turns every supported input into 8-bit BGR for the threshold:
 - PNG / JPEG through OpenCV (`cv2.imdecode` of the file's bytes, which also lets a truncated file
@@ -13,18 +14,16 @@ Frames are decoded one at a time, so memory does not grow with the take's length
 
 from __future__ import annotations
 
-import os
-import re
 from collections.abc import Iterator
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from vtukit.capture.framefiles import IMAGE_SUFFIXES, VIDEO_SUFFIXES, FrameError, take_frames
+
 EXTENSIONS = {"png": ".png", "jpg": ".jpg", "tiff16": ".tif"}
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".dpx")
 OPENCV_SUFFIXES = (".png", ".jpg", ".jpeg")
-VIDEO_SUFFIXES = (".mp4", ".avi", ".mkv")
 PNG_END = b"IEND\xaeB`\x82"
 # Huffman coding alone after the "sub" filter: the size of OpenCV's default on a noisy sensor
 # frame (deflate's string matching finds nothing in noise), ~1.2x faster (bench/bench_render.py).
@@ -42,10 +41,6 @@ JPEG_CHROMA = {
 }
 
 Frame = tuple[int, str, "np.ndarray | None", "str | None"]
-
-
-class FrameError(Exception):
-    """An unreadable or truncated frame; the message names the file (and the frame index)."""
 
 
 def write_frame(
@@ -86,83 +81,6 @@ def _write_tiff16(path: Path, image: np.ndarray) -> None:
         raise OSError(f"{path}: could not write frame ({oiio.geterror()})")
 
 
-def natural_key(name: str) -> tuple:
-    """Sort key reading digit runs as numbers: frame_2 before frame_10."""
-    parts = re.split(r"(\d+)", name)
-    return (*(int(p) if i % 2 else p for i, p in enumerate(parts)), name)
-
-
-def is_hidden(path: Path) -> bool:
-    """Dotfiles: macOS `._frame_0001.png` resource forks, `.DS_Store`, editors' temporaries."""
-    return path.name.startswith(".")
-
-
-def list_frames(folder: Path) -> list[Path]:
-    """A folder's image files (hidden files left out) in natural order (frame_2 before
-    frame_10); see `take_frames` for the checks a take's frames get on top."""
-    with os.scandir(folder) as entries:  # the entries know whether they are files: no stat
-        files = [Path(entry.path) for entry in entries if entry.is_file()]
-    images = [p for p in files if p.suffix.lower() in IMAGE_SUFFIXES and not is_hidden(p)]
-    return sorted(images, key=lambda p: natural_key(p.name))
-
-
-def take_frames(folder: Path) -> list[Path]:
-    """A camera's frames of a take in natural order; FrameError when the names do not give
-    one order (mixed name patterns, the same number twice, padded and unpadded numbers)."""
-    frames = list_frames(folder)
-    problem = numbering_problem([p.stem for p in frames])
-    if problem:
-        raise FrameError(f"{folder}: {problem}; rename the frames to one zero-padded pattern")
-    return frames
-
-
-_LAST_NUMBER = re.compile(r"(\d+)(?!.*\d)")
-
-
-def numbering_problem(stems: list[str]) -> str | None:
-    """Why these frame names do not give one frame order (None when they do)."""
-    if len(stems) < 2:
-        return None
-    numbered = [
-        (_LAST_NUMBER.sub("#", s), m.group(1) if (m := _LAST_NUMBER.search(s)) else None)
-        for s in stems
-    ]
-    digits = [d for _, d in numbered]
-    if None in digits:
-        unnumbered = stems[digits.index(None)]
-        return f"frame name {unnumbered!r} carries no frame number"
-    patterns = sorted({pattern for pattern, _ in numbered})
-    if len(patterns) > 1:
-        return f"frame names follow {len(patterns)} patterns ({', '.join(patterns[:3])})"
-    by_value: dict[int, list[str]] = {}
-    for stem, d in zip(stems, digits, strict=True):
-        by_value.setdefault(int(d), []).append(stem)
-    twice = next((names for names in by_value.values() if len(names) > 1), None)
-    if twice:
-        return f"frames {' and '.join(twice)} carry the same number"
-    padded = sorted((d for d in digits if len(d) > 1 and d.startswith("0")), key=len)
-    width = len(padded[-1]) if padded else 0
-    short = [d for d in digits if d not in padded and len(d) < width]
-    if len({len(d) for d in padded}) > 1 or short:
-        example, other = padded[0], short[0] if short else padded[-1]
-        return f"mixed-width frame numbers ({example!r} and {other!r})"
-    return None
-
-
-def camera_source(take_dir: Path, camera: str) -> Path:
-    """A camera's frames in a take: its folder of frames, else its video file."""
-    take_dir = Path(take_dir)
-    folder = take_dir / camera
-    if folder.is_dir():
-        return folder
-    for suffix in VIDEO_SUFFIXES:
-        video = take_dir / f"{camera}{suffix}"
-        if video.is_file():
-            return video
-    tried = ", ".join(f"{camera}{s}" for s in VIDEO_SUFFIXES)
-    raise FileNotFoundError(f"{folder}: no frame folder for camera {camera!r} (nor {tried})")
-
-
 def iter_frames(source: Path) -> Iterator[Frame]:
     """Stream (index, name, bgr uint8 or None, error or None) from a frame folder or a video.
 
@@ -200,70 +118,6 @@ def _iter_video(video: Path) -> Iterator[Frame]:
             index += 1
     finally:
         capture.release()
-
-
-def image_size(path: Path) -> tuple[int, int]:
-    """(width, height) of an image file from its header (PNG, JPEG; others through
-    OpenImageIO), without decoding the pixels; FrameError when the header cannot be read."""
-    path = Path(path)
-    suffix = path.suffix.lower()
-    try:
-        with path.open("rb") as handle:
-            head = handle.read(65536)
-    except OSError as exc:
-        raise FrameError(f"{path}: {exc.strerror or exc}") from exc
-    if suffix == ".png":
-        if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
-            raise FrameError(f"{path}: not a PNG file")
-        return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
-    if suffix in (".jpg", ".jpeg"):
-        return _jpeg_size(path, head)
-    return _oiio_size(path)
-
-
-def _jpeg_size(path: Path, head: bytes) -> tuple[int, int]:
-    """Walk the JPEG markers to the first start-of-frame (SOF0-SOF15 but DHT, JPG, DAC)."""
-    at = 2
-    while head[:2] == b"\xff\xd8" and at + 9 < len(head):
-        if head[at] != 0xFF:
-            break
-        marker = head[at + 1]
-        length = int.from_bytes(head[at + 2 : at + 4], "big")
-        if 0xC0 <= marker <= 0xCF and marker not in (0xC4, 0xC8, 0xCC):
-            height = int.from_bytes(head[at + 5 : at + 7], "big")
-            return int.from_bytes(head[at + 7 : at + 9], "big"), height
-        at += 2 + length
-    image = read_frame(path)  # a frame header past the first 64 KiB, or a damaged one
-    return image.shape[1], image.shape[0]
-
-
-def _oiio_size(path: Path) -> tuple[int, int]:
-    import OpenImageIO as oiio
-
-    image = oiio.ImageInput.open(str(path))
-    if image is None:
-        raise FrameError(f"{path}: cannot open ({oiio.geterror().strip()})")
-    try:
-        return image.spec().width, image.spec().height
-    finally:
-        image.close()
-
-
-def video_info(video: Path) -> tuple[int, float, tuple[int, int]]:
-    """(frame count, frame rate, (width, height)) from a video's metadata."""
-    capture = cv2.VideoCapture(str(video))
-    if not capture.isOpened():
-        raise FrameError(f"{video}: cannot open the video")
-    try:
-        count = int(capture.get(cv2.CAP_PROP_FRAME_COUNT))
-        fps = float(capture.get(cv2.CAP_PROP_FPS))
-        size = (
-            int(capture.get(cv2.CAP_PROP_FRAME_WIDTH)),
-            int(capture.get(cv2.CAP_PROP_FRAME_HEIGHT)),
-        )
-    finally:
-        capture.release()
-    return count, fps, size
 
 
 def read_frame(path: Path) -> np.ndarray:

@@ -40,7 +40,7 @@ from vtukit.capture.calibrate import (
     parse_board,
     read_gray,
 )
-from vtukit.capture.frames import FrameError, list_frames
+from vtukit.capture.framefiles import FrameError, list_frames, paired_views
 from vtukit.core.fsutil import write_yaml
 from vtukit.core.yamlio import read_yaml
 
@@ -74,13 +74,6 @@ class _Pair:
 def upright_order(corners: np.ndarray) -> np.ndarray:
     """Corners (n, 1, 2) reversed if needed so that the first is above the last in the image."""
     return corners[::-1].copy() if corners[0, 0, 1] > corners[-1, 0, 1] else corners
-
-
-def paired_views(folder_a: Path, folder_b: Path) -> tuple[list[str], list[str]]:
-    """(views in both folders, views in only one) by file stem."""
-    stems_a = {p.stem: p for p in list_frames(folder_a)} if folder_a.is_dir() else {}
-    stems_b = {p.stem: p for p in list_frames(folder_b)} if folder_b.is_dir() else {}
-    return sorted(stems_a.keys() & stems_b.keys()), sorted(stems_a.keys() ^ stems_b.keys())
 
 
 def _find(path: Path, board: Board | CharucoBoard) -> tuple[Any, str | None]:
@@ -249,8 +242,3 @@ def stereo_options(section: dict[str, Any]) -> dict[str, Any]:
     options = calibration_options(section)
     keys = ("board", "square_mm", "charuco", "outlier_factor", "outlier_floor_px")
     return {k: options[k] for k in keys if k in options}
-
-
-def stereo_pairs(cameras: list[str], reference: str = "front") -> list[tuple[str, str]]:
-    """(front, side) for every other camera of the study."""
-    return [(reference, c) for c in cameras if c != reference] if reference in cameras else []

@@ -22,7 +22,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from vtukit.core.config import load_participant, schema_default
+from vtukit.capture.hsvrange import HsvRange
 from vtukit.core.fsutil import atomic_file, current_umask
 
 OPEN_KERNEL = cv2.getStructuringElement(cv2.MORPH_RECT, (3, 3))
@@ -68,52 +68,6 @@ class Undistorter:
         """The undistorted image (new matrix K); nearest=True keeps a mask binary."""
         interpolation = cv2.INTER_NEAREST if nearest else cv2.INTER_LINEAR
         return cv2.remap(img, self.map1, self.map2, interpolation)
-
-
-@dataclass(frozen=True)
-class HsvRange:
-    """inRange bounds on OpenCV's HSV scale (H 0-180, S, V 0-255); low H > high H wraps."""
-
-    low: tuple[int, int, int]
-    high: tuple[int, int, int]
-
-    @property
-    def wraps(self) -> bool:
-        return self.low[0] > self.high[0]
-
-
-def hsv_range(
-    config: dict, participant: str, participant_yaml: dict | Path | None = None
-) -> HsvRange:
-    """The participant's range: config "hsv", then config participants[p]["hsv"], then
-    participant.yaml "hsv" (each given bound replaces the one before; the last wins)."""
-    default = schema_default("hsv")
-    low, high = default["low"], default["high"]
-    layers = [
-        config.get("hsv"),
-        (config.get("participants", {}).get(participant) or {}).get("hsv"),
-        _participant_hsv(participant_yaml),
-    ]
-    for layer in layers:
-        if layer:
-            low = list(layer.get("low", low))
-            high = list(layer.get("high", high))
-    return HsvRange(_bound(low, "low"), _bound(high, "high"))
-
-
-def _participant_hsv(participant_yaml: dict | Path | None) -> dict | None:
-    if participant_yaml is None:
-        return None
-    if isinstance(participant_yaml, dict):
-        return participant_yaml.get("hsv")
-    return load_participant(participant_yaml).get("hsv")
-
-
-def _bound(values: list, which: str) -> tuple[int, int, int]:
-    bound = tuple(int(v) for v in values)
-    if len(bound) != 3 or not 0 <= bound[0] <= 180 or not all(0 <= v <= 255 for v in bound[1:]):
-        raise ValueError(f"hsv {which} must be [H 0-180, S 0-255, V 0-255], got {values}")
-    return bound  # type: ignore[return-value]
 
 
 def threshold(

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
+from vtukit.capture.framefiles import IMAGE_SUFFIXES, camera_source, take_frames
+from vtukit.capture.hsvrange import hsv_range
 from vtukit.capture.tracker import (
     BlobSet,
     GapFiller,
@@ -197,8 +199,6 @@ def track_settings(config: dict, participant: str) -> dict:
     """Every config value a track job's outputs depend on: the rule's params, so a change
     reruns exactly the jobs it affects (participant.yaml, the calibration and the marker layout
     file are the rule's inputs)."""
-    from vtukit.capture.threshold import hsv_range
-
     hsv = hsv_range(config, participant)
     quality = quality_settings(config)
     return {
@@ -259,11 +259,11 @@ def track_camera(
     """The per-frame chain of one take and camera (`camera`: its folder, config `cameras`
     gives its role): frames -> blobs -> identities; writes the tracks CSV, the compact masks
     (masks_dir/masks.npz), the QC overlays, contact sheet, frames.csv and track.json (qc_dir)."""
-    from vtukit.capture import frames as frames_mod
     from vtukit.capture.blobs import BlobParams, FrameChain, pixel_factor
     from vtukit.capture.calibrate import load_calibration
+    from vtukit.capture.frames import iter_frames
     from vtukit.capture.qc import ContactSheet, FrameLog, draw_overlay, write_png
-    from vtukit.capture.threshold import MaskWriter, Undistorter, hsv_range
+    from vtukit.capture.threshold import MaskWriter, Undistorter
     from vtukit.core.config import camera_role, resolve
     from vtukit.core.layout import load_layout
 
@@ -280,10 +280,10 @@ def track_camera(
     template = camera_template(layout, camera_role(config, camera))
     params = TrackParams.from_config(config).scaled(pixel_factor(config, width))
     qc = QcParams.from_config(config)
-    source = frames_mod.camera_source(Path(take_dir), camera)
-    listed = frames_mod.take_frames(source) if source.is_dir() else None
+    source = camera_source(Path(take_dir), camera)
+    listed = take_frames(source) if source.is_dir() else None
     if listed == []:
-        raise TrackError(f"{source}: no frames ({', '.join(frames_mod.IMAGE_SUFFIXES)})")
+        raise TrackError(f"{source}: no frames ({', '.join(IMAGE_SUFFIXES)})")
     masks_dir, qc_dir = Path(masks_dir), Path(qc_dir)
     masks_dir.mkdir(parents=True, exist_ok=True)
     (qc_dir / "overlays").mkdir(parents=True, exist_ok=True)
@@ -333,7 +333,7 @@ def track_camera(
         rows.writerow(COLUMNS)
         frame_log = FrameLog(frame_csv, template.ids)
         summary = track_stream(
-            numbered(frames_mod.iter_frames(source)),
+            numbered(iter_frames(source)),
             detect,
             template,
             params,

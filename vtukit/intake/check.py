@@ -16,16 +16,15 @@ from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
-from vtukit.capture.frames import (
+from vtukit.capture.framefiles import (
     FrameError,
     camera_source,
     image_size,
     list_frames,
     numbering_problem,
-    read_frame,
+    paired_views,
     video_info,
 )
-from vtukit.capture.stereo import paired_views, stereo_pairs
 from vtukit.core.config import ConfigError, camera_folders, load_participant, section_settings
 from vtukit.speech.align import AudioError, find_audio
 from vtukit.speech.study import participant_takes
@@ -106,12 +105,17 @@ def calibration_sizes(config: dict, root: Path) -> tuple[dict[str, Size], list[P
     return sizes, problems
 
 
+def _stereo_pairs(cameras: list[str], reference: str = "front") -> list[tuple[str, str]]:
+    """(front, side) for every other camera of the study (the stereo rule's pairs)."""
+    return [(reference, c) for c in cameras if c != reference] if reference in cameras else []
+
+
 def extrinsic_problems(config: dict, root: Path) -> list[Problem]:
     """Triangulate mode: calibration/extrinsics/<camera>/ with views shared by each pair."""
     folder = root / "calibration" / "extrinsics"
     problems = []
     folders = camera_folders(config)
-    for role_a, role_b in stereo_pairs(list(folders)):
+    for role_a, role_b in _stereo_pairs(list(folders)):
         a, b = folders[role_a], folders[role_b]
         missing = [folder / c for c in (a, b) if not (folder / c).is_dir()]
         if missing:
@@ -213,6 +217,8 @@ def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[i
 
 def neutral_frame_problems(first: Path) -> list[Problem]:
     """Frame 0 is the tracker's template: decoded whole (the others' headers only)."""
+    from vtukit.capture.frames import read_frame  # OpenCV: not at DAG time unless checking
+
     try:
         read_frame(first)
     except FrameError as exc:

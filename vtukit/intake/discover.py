@@ -14,7 +14,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from vtukit.capture.frames import (
+from vtukit.capture.framefiles import (
     IMAGE_SUFFIXES,
     VIDEO_SUFFIXES,
     FrameError,

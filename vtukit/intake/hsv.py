@@ -18,7 +18,8 @@ import cv2
 import numpy as np
 
 from vtukit.capture.blobs import BlobParams, process_frame
-from vtukit.capture.frames import camera_source, iter_frames
+from vtukit.capture.framefiles import camera_source
+from vtukit.capture.frames import iter_frames
 from vtukit.capture.qc import write_png
 from vtukit.capture.threshold import OPEN_KERNEL, HsvRange
 from vtukit.capture.tracker import camera_template

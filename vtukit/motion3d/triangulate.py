@@ -6,7 +6,6 @@ from __future__ import annotations
 import warnings
 from dataclasses import dataclass
 
-import cv2
 import numpy as np
 
 from vtukit.core.layout import MarkerLayout
@@ -59,6 +58,8 @@ def triangulate_pair(uv_front: np.ndarray, uv_side: np.ndarray, rig: Rig, side: 
     """(m, 2) + (m, 2) pixels -> (m, 3) points in the front camera's frame (mm)."""
     if not len(uv_front):
         return np.zeros((0, 3))
+    import cv2  # here, not at the top: the workflow imports this module at DAG time
+
     a = normalised(uv_front, rig.K[FRONT]).T
     b = normalised(uv_side, rig.K[side]).T
     homogeneous = cv2.triangulatePoints(rig.projection(FRONT), rig.projection(side), a, b)
