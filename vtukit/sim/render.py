@@ -1213,17 +1213,16 @@ def render_chessboard(
 ) -> np.ndarray:
     """A chessboard view: float32 (H, W, 3) in [0, 1]. The board has (cols+1) x (rows+1)
     squares inside a white margin one square wide, on a grey background. Each pixel averages
-    supersample^2 jittered samples, then the lens PSF (Gaussian LENS_PSF_SIGMA_PX, combined with
-    blur_sigma) and sensor noise are applied; cornerSubPix then finds the corners of a good
-    view to ~0.06 px RMS (~0.17 s per 640 x 480 view once the camera's rays are cached)."""
+    supersample^2 jittered samples (only pixels near an edge are sampled: _supersampled_board),
+    then the lens PSF (Gaussian LENS_PSF_SIGMA_PX, combined with blur_sigma) and sensor noise are
+    applied; cornerSubPix then finds the corners of a good view to ~0.06 px RMS."""
     if pose is None or rng is None:
         raise ValueError("render_chessboard needs a pose and a random generator")
     rotation, translation = _board_to_camera(camera, pose)
     # ideal camera coordinates -> homogeneous board coordinates in squares
     to_board = np.linalg.inv(np.column_stack([rotation[:, 0], rotation[:, 1], translation]))
     to_board[:2] /= square_mm
-    x, y = _full_image_rays(camera, supersample)
-    image = _board_value(x, y, to_board.astype(np.float32), cols, rows).mean(0)
+    image = _supersampled_board(camera, to_board.astype(np.float32), cols, rows, supersample)
     image = cv2.GaussianBlur(image, (0, 0), float(np.hypot(LENS_PSF_SIGMA_PX, blur_sigma)))
     image = cv2.merge([image * 0.97, image, image * 1.02])  # a faint colour cast
     add_sensor_noise(image, noise_sigma, rng)
@@ -1314,6 +1313,39 @@ def _full_image_rays(camera: Camera, supersample: int) -> tuple[np.ndarray, np.n
             _FULL_RAYS.popitem(last=False)
     _FULL_RAYS.move_to_end(key)
     return _FULL_RAYS[key]
+
+
+def _supersampled_board(
+    camera: Camera, to_board: np.ndarray, cols: int, rows: int, supersample: int
+) -> np.ndarray:
+    """Each pixel's mean board value over its supersample^2 samples (_full_image_rays' pattern),
+    float32 (H, W). Only pixels near an edge are sampled: a pixel whose four corners and whose
+    neighbours' corners all see one value holds no edge (the board's edges are straight lines
+    over a pixel), and the mean of its samples is that value. At 1920x1080 ~3 % of the pixels
+    are sampled: the full sample set took ~2 GB and ~4 s a view."""
+    h, w = camera.height, camera.width
+    grid = _normalised_grid(camera)
+    corner_v, corner_u = np.mgrid[0 : h + 1, 0 : w + 1].astype(float)
+    cx, cy = _bilinear(grid, corner_u + 0.5, corner_v + 0.5)  # pixel corners: -0.5 .. W - 0.5
+    corners = _board_value(cx.astype(np.float32), cy.astype(np.float32), to_board, cols, rows)
+    quad = np.stack([corners[:-1, :-1], corners[:-1, 1:], corners[1:, :-1], corners[1:, 1:]])
+    edge = (quad.min(0) != quad.max(0)).astype(np.uint8)
+    edge = cv2.dilate(edge, np.ones((3, 3), np.uint8)).astype(bool)
+    n = supersample**2
+    values, index = np.unique(quad[0], return_inverse=True)
+    # the mean of n equal samples as np.mean sums them, which need not be the value itself
+    image = np.repeat(values[None], n, axis=0).mean(0)[index.reshape(h, w)]
+    rows_, cols_ = np.nonzero(edge)
+    samples = np.empty((n, len(rows_)), np.float32)
+    jitter = np.random.default_rng(_PATTERN_SEED)
+    for k in range(n):
+        row, col = divmod(k, supersample)
+        du = (col + jitter.random((h, w))[rows_, cols_]) / supersample - 0.5
+        dv = (row + jitter.random((h, w))[rows_, cols_]) / supersample - 0.5
+        x, y = _bilinear(grid, cols_ + du + 1.0, rows_ + dv + 1.0)
+        samples[k] = _board_value(x.astype(np.float32), y.astype(np.float32), to_board, cols, rows)
+    image[rows_, cols_] = samples.mean(0)
+    return image.astype(np.float32)
 
 
 def _bilinear(grid: np.ndarray, gu: np.ndarray, gv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
