@@ -368,6 +368,32 @@ def test_good_chessboard_views_give_precise_corners(rig, board_poses):
             assert rms is not None and rms < 0.1, (name, k, rms)
 
 
+def test_boards_sample_only_edge_pixels_and_lose_nothing(rig, board_poses):
+    """Sampling only the pixels near a printed edge gives every pixel the mean of all its
+    samples exactly: chessboard and ChArUco, good, cut-off and blurred poses, a side camera."""
+    from vtukit.capture.calibrate import charuco_board
+
+    charuco = charuco_board(
+        {"board": "charuco", "square_mm": 10.0, "squares": [10, 7], "marker_mm": 7.0}
+    )
+    for name in ("front", "left"):
+        camera = rig[name]
+        h, w = camera.height, camera.width
+        rows, cols = (a.ravel() for a in np.mgrid[0:h, 0:w])
+        every_sample = render._jittered_samples(camera, 4, rows, cols)
+        for rvec, tvec, _ in board_poses[name][8:11]:  # a good view, then bad ones
+            rotation, translation = render._board_to_camera(camera, (rvec, tvec))
+            m = np.linalg.inv(np.column_stack([rotation[:, 0], rotation[:, 1], translation]))
+            m[:2] /= BOARD[2]
+            m = m.astype(np.float32)
+            for value in (
+                lambda x, y, m=m: render._board_value(x, y, m, *BOARD[:2]),
+                lambda x, y, m=m: render._charuco_value(x, y, m, charuco),
+            ):
+                expected = value(*every_sample).mean(0).reshape(h, w)
+                assert np.array_equal(render._supersampled(camera, value, 4), expected)
+
+
 def test_bad_chessboard_views_are_not_usable(rig, board_poses):
     rng = np.random.default_rng(10)
     kinds = [kind for *_, kind in board_poses["front"]]

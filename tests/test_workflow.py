@@ -70,21 +70,23 @@ def test_tracks_agree_with_the_simulator_truth(workdir):
     tracks_agree_with_the_truth(workdir)
 
 
-@pytest.fixture(scope="module")
-def hd_workdir(tmp_path_factory) -> Path:
-    """The tiny study at 1280x720 (same field of view, supersample 1), the whole workflow."""
-    root = tmp_path_factory.mktemp("wf_hd")
+@pytest.fixture(scope="module", params=[(1280, 720), (1920, 1080)], ids=["720p", "1080p"])
+def hd_workdir(request, tmp_path_factory) -> Path:
+    """The tiny study at HD (same vertical field of view, supersample 1), the whole workflow."""
+    width, height = request.param
+    root = tmp_path_factory.mktemp(f"wf_{height}p")
     config = yaml.safe_load(TINY.read_text())
     config["simulate"]["supersample"] = 1
-    config["simulate"]["rig"]["resolution"] = [1280, 720]
+    scale = height / config["simulate"]["rig"]["resolution"][1]
+    config["simulate"]["rig"]["resolution"] = [width, height]
     for camera in config["simulate"]["rig"]["cameras"].values():
-        camera["focal_px"] *= 3
+        camera["focal_px"] *= scale
     (root / "config.yaml").write_text(yaml.safe_dump(config))
     snakemake(root, "--cores", "2")
     return root
 
 
-def test_the_whole_workflow_runs_at_720p(hd_workdir):
+def test_the_whole_workflow_runs_at_hd(hd_workdir):
     """Issue 10, point 1: every camera of 720p or more crashed in its first track job."""
     import numpy as np
 
@@ -95,8 +97,9 @@ def test_the_whole_workflow_runs_at_720p(hd_workdir):
     # off; 9 at 7.7 px); the tiny study shows the same at 320x240 with supersample 1, not with
     # 2 or 3. Accuracy at HD: tests/test_track.py::test_hd_tracking_accuracy.
     tracks_agree_with_the_truth(hd_workdir, p99_px=None)
+    config = yaml.safe_load((hd_workdir / "config.yaml").read_text())
     calib = yaml.safe_load((hd_workdir / "results/T01/calibration/front.yaml").read_text())
-    assert calib["image_size"] == [1280, 720]
+    assert calib["image_size"] == config["simulate"]["rig"]["resolution"]
     motion = read_motion(hd_workdir / "results/T01/motion/w_map_1.xml")
     assert (motion.status == "seen").all()  # x, y: the front camera sees every marker
     assert 0.5 < np.mean(motion.z_statuses() == "seen") < 1.0

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import functools
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -1222,7 +1223,8 @@ def render_chessboard(
     # ideal camera coordinates -> homogeneous board coordinates in squares
     to_board = np.linalg.inv(np.column_stack([rotation[:, 0], rotation[:, 1], translation]))
     to_board[:2] /= square_mm
-    image = _supersampled_board(camera, to_board.astype(np.float32), cols, rows, supersample)
+    m = to_board.astype(np.float32)
+    image = _supersampled(camera, lambda x, y: _board_value(x, y, m, cols, rows), supersample)
     image = cv2.GaussianBlur(image, (0, 0), float(np.hypot(LENS_PSF_SIGMA_PX, blur_sigma)))
     image = cv2.merge([image * 0.97, image, image * 1.02])  # a faint colour cast
     add_sensor_noise(image, noise_sigma, rng)
@@ -1245,8 +1247,8 @@ def render_charuco(
     rotation, translation = _board_to_camera(camera, pose)
     to_board = np.linalg.inv(np.column_stack([rotation[:, 0], rotation[:, 1], translation]))
     to_board[:2] /= board.square_mm
-    x, y = _full_image_rays(camera, supersample)
-    image = _charuco_value(x, y, to_board.astype(np.float32), board).mean(0)
+    m = to_board.astype(np.float32)
+    image = _supersampled(camera, lambda x, y: _charuco_value(x, y, m, board), supersample)
     image = cv2.GaussianBlur(image, (0, 0), float(np.hypot(LENS_PSF_SIGMA_PX, blur_sigma)))
     image = cv2.merge([image * 0.97, image, image * 1.02])
     add_sensor_noise(image, noise_sigma, rng)
@@ -1286,66 +1288,50 @@ def _charuco_value(x: np.ndarray, y: np.ndarray, to_board: np.ndarray, board: An
 
 
 _BOARD_BLACK, _BOARD_WHITE, _BOARD_BACKGROUND = 0.08, 0.86, 0.42
-_FULL_RAYS: OrderedDict[tuple, tuple[np.ndarray, np.ndarray]] = OrderedDict()
 _PATTERN_SEED = 20150  # the sensor's fixed sub-sample pattern; not scene randomness
 
 
-def _full_image_rays(camera: Camera, supersample: int) -> tuple[np.ndarray, np.ndarray]:
-    """Ideal x and y, float32 (n, H, W), of n = supersample^2 stratified-jittered samples per
-    pixel (one at a random spot of each sub-cell). A fixed regular pattern would locate edges
-    of some slopes to only 1/supersample px; jitter turns that into noise that averages out.
-    The pattern is fixed per sensor; the last two cameras are cached (~40 MB each at 4 x 4)."""
-    key = (camera.K.tobytes(), camera.dist.tobytes(), camera.size, supersample)
-    if key not in _FULL_RAYS:
-        grid = _normalised_grid(camera)
-        jitter = np.random.default_rng(_PATTERN_SEED)
-        h, w = camera.height, camera.width
-        v, u = np.mgrid[0:h, 0:w].astype(float)
-        x = np.empty((supersample**2, h, w), np.float32)
-        y = np.empty_like(x)
-        for k in range(supersample**2):
-            row, col = divmod(k, supersample)
-            du = (col + jitter.random((h, w))) / supersample - 0.5
-            dv = (row + jitter.random((h, w))) / supersample - 0.5
-            x[k], y[k] = _bilinear(grid, u + du + 1.0, v + dv + 1.0)
-        _FULL_RAYS[key] = (x, y)
-        while len(_FULL_RAYS) > 2:
-            _FULL_RAYS.popitem(last=False)
-    _FULL_RAYS.move_to_end(key)
-    return _FULL_RAYS[key]
-
-
-def _supersampled_board(
-    camera: Camera, to_board: np.ndarray, cols: int, rows: int, supersample: int
-) -> np.ndarray:
-    """Each pixel's mean board value over its supersample^2 samples (_full_image_rays' pattern),
-    float32 (H, W). Only pixels near an edge are sampled: a pixel whose four corners and whose
-    neighbours' corners all see one value holds no edge (the board's edges are straight lines
-    over a pixel), and the mean of its samples is that value. At 1920x1080 ~3 % of the pixels
-    are sampled: the full sample set took ~2 GB and ~4 s a view."""
+def _supersampled(camera: Camera, value: Callable, supersample: int) -> np.ndarray:
+    """Each pixel's mean of `value(x, y)` (a board's printed value along ideal rays, float32)
+    over its samples (_jittered_samples), float32 (H, W). Only pixels near an edge are sampled:
+    a pixel whose four corners and whose neighbours' corners all see one value holds no edge
+    (the printed edges are straight lines over a pixel), and the mean of its samples is that
+    value. At 1920x1080 ~3 % of a chessboard view's pixels are sampled: all of them took ~2 GB
+    and ~4 s a view."""
     h, w = camera.height, camera.width
-    grid = _normalised_grid(camera)
     corner_v, corner_u = np.mgrid[0 : h + 1, 0 : w + 1].astype(float)
-    cx, cy = _bilinear(grid, corner_u + 0.5, corner_v + 0.5)  # pixel corners: -0.5 .. W - 0.5
-    corners = _board_value(cx.astype(np.float32), cy.astype(np.float32), to_board, cols, rows)
+    # pixel corners (-0.5 .. W - 0.5) in the grid's indices (pixel centre u at u + 1)
+    cx, cy = _bilinear(_normalised_grid(camera), corner_u + 0.5, corner_v + 0.5)
+    corners = value(cx.astype(np.float32), cy.astype(np.float32))
     quad = np.stack([corners[:-1, :-1], corners[:-1, 1:], corners[1:, :-1], corners[1:, 1:]])
     edge = (quad.min(0) != quad.max(0)).astype(np.uint8)
-    edge = cv2.dilate(edge, np.ones((3, 3), np.uint8)).astype(bool)
-    n = supersample**2
+    rows, cols = np.nonzero(cv2.dilate(edge, np.ones((3, 3), np.uint8)))
     values, index = np.unique(quad[0], return_inverse=True)
     # the mean of n equal samples as np.mean sums them, which need not be the value itself
-    image = np.repeat(values[None], n, axis=0).mean(0)[index.reshape(h, w)]
-    rows_, cols_ = np.nonzero(edge)
-    samples = np.empty((n, len(rows_)), np.float32)
-    jitter = np.random.default_rng(_PATTERN_SEED)
-    for k in range(n):
-        row, col = divmod(k, supersample)
-        du = (col + jitter.random((h, w))[rows_, cols_]) / supersample - 0.5
-        dv = (row + jitter.random((h, w))[rows_, cols_]) / supersample - 0.5
-        x, y = _bilinear(grid, cols_ + du + 1.0, rows_ + dv + 1.0)
-        samples[k] = _board_value(x.astype(np.float32), y.astype(np.float32), to_board, cols, rows)
-    image[rows_, cols_] = samples.mean(0)
+    image = np.repeat(values[None], supersample**2, axis=0).mean(0)[index.reshape(h, w)]
+    image[rows, cols] = value(*_jittered_samples(camera, supersample, rows, cols)).mean(0)
     return image.astype(np.float32)
+
+
+def _jittered_samples(
+    camera: Camera, supersample: int, rows: np.ndarray, cols: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Ideal x and y, float32 (n, m), of n = supersample^2 stratified-jittered samples of each
+    pixel (rows[i], cols[i]), one at a random spot of each sub-cell. A fixed regular pattern
+    would locate edges of some slopes to only 1/supersample px; jitter turns that into noise
+    that averages out. The pattern is fixed per sensor: drawn for the whole image, whichever
+    pixels are asked for."""
+    grid = _normalised_grid(camera)
+    h, w = camera.height, camera.width
+    x = np.empty((supersample**2, len(rows)), np.float32)
+    y = np.empty_like(x)
+    jitter = np.random.default_rng(_PATTERN_SEED)
+    for k in range(supersample**2):
+        row, col = divmod(k, supersample)
+        du = (col + jitter.random((h, w))[rows, cols]) / supersample - 0.5
+        dv = (row + jitter.random((h, w))[rows, cols]) / supersample - 0.5
+        x[k], y[k] = _bilinear(grid, cols + du + 1.0, rows + dv + 1.0)
+    return x, y
 
 
 def _bilinear(grid: np.ndarray, gu: np.ndarray, gv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
