@@ -222,3 +222,28 @@ def test_hidden_files_in_a_calibration_folder_are_not_views(tiny_study, results,
     again = calibrate_folder(folder, min_views=5)
     assert again["views_used"] == results["right"]["views_used"]
     assert again["views_rejected"] == results["right"]["views_rejected"]
+
+
+def test_a_4k_view_is_searched_shrunk_and_its_corners_refined_on_the_full_view():
+    """Above SEARCH_MAX_PX the board is searched on a shrunk copy (a view without the whole
+    board took ~150 s at 3840x2160); the corners still come from the full view."""
+    from vtukit.capture.calibrate import SEARCH_MAX_PX, Board, find_corners
+    from vtukit.sim.optics import build_rig
+    from vtukit.sim.render import board_corners_px, chessboard_poses, render_chessboard
+
+    size = (2 * SEARCH_MAX_PX + 200, 1500)  # shrunk by 3
+    rig = {"resolution": list(size), "cameras": {"front": {"azimuth_deg": 0, "focal_px": 4000}}}
+    camera = build_rig(rig, np.random.default_rng(2))["front"]
+    poses = chessboard_poses(camera, 1, 1, np.random.default_rng(4), 9, 6, 10.0, n_cut_off=1)
+    assert [kind for *_, kind in poses] == ["good", "cut_off"]
+    for (rvec, tvec, kind), seed in zip(poses, (5, 6), strict=True):
+        image = render_chessboard(camera, 9, 6, 10.0, (rvec, tvec), np.random.default_rng(seed))
+        gray = cv2.cvtColor((image * 255 + 0.5).astype(np.uint8), cv2.COLOR_BGR2GRAY)
+        corners = find_corners(gray, Board(9, 6, 10.0))
+        if kind == "cut_off":
+            assert corners is None
+            continue
+        truth = board_corners_px(camera, (rvec, tvec), 9, 6, 10.0)
+        found = corners.reshape(-1, 2)
+        error = min(np.linalg.norm(c - truth, axis=1).max() for c in (found, found[::-1]))
+        assert error < 0.15

@@ -58,6 +58,7 @@ from vtukit.core.yamlio import read_yaml
 
 FIND_FLAGS = cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE
 SUBPIX_CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 50, 1e-4)
+SEARCH_MAX_PX = 1280  # the long side chessboards are searched at (find_corners)
 DEFAULTS = section_defaults("calibration")  # schemas/config.schema.yaml
 
 
@@ -168,12 +169,28 @@ def read_gray(path: str | Path) -> np.ndarray:
 
 
 def find_corners(gray: np.ndarray, board: Board) -> np.ndarray | None:
-    """Sub-pixel inner corners (n, 1, 2) float32, or None when the board is not found."""
-    found, corners = cv2.findChessboardCorners(gray, board.pattern, FIND_FLAGS)
+    """Sub-pixel inner corners (n, 1, 2) float32, or None when the board is not found. A view
+    whose long side exceeds SEARCH_MAX_PX is searched shrunk by a whole factor and the corners
+    are refined on the full view: findChessboardCorners takes ~4 s on a 1920x1080 view without
+    the whole board and ~150 s at 3840x2160 (~0.5 s at 1280 px); a board it finds comes out the
+    same (within 0.001 px at 3840x2160)."""
+    step = -(-max(gray.shape) // SEARCH_MAX_PX)
+    found, corners = cv2.findChessboardCorners(_shrunk(gray, step), board.pattern, FIND_FLAGS)
     if not found:
         return None
+    if step > 1:  # a shrunk pixel's centre in the full view's pixels
+        corners = ((corners + 0.5) * step - 0.5).astype(np.float32)
     half = _subpix_half_window(corners, board)
     return cv2.cornerSubPix(gray, corners, (half, half), (-1, -1), SUBPIX_CRITERIA)
+
+
+def _shrunk(gray: np.ndarray, step: int) -> np.ndarray:
+    """`gray` averaged over step x step blocks (the rows and columns past the last whole block
+    dropped, so every shrunk pixel covers exactly its block)."""
+    if step == 1:
+        return gray
+    h, w = (gray.shape[0] // step) * step, (gray.shape[1] // step) * step
+    return cv2.resize(gray[:h, :w], (w // step, h // step), interpolation=cv2.INTER_AREA)
 
 
 def _square_px(corners: np.ndarray, board: Board) -> float:
