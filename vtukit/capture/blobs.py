@@ -20,6 +20,7 @@ fewer blobs are found than in the frame before, or when a blob touches the box's
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 
 import cv2
@@ -193,7 +194,8 @@ def _opened_stats(
 def _opened_blobs(raw: np.ndarray, params: BlobParams, origin: tuple[int, int]):
     """detect_opened_blobs of the open of `raw`, the open and labelling done only on the box of
     raw's pixels grown by the open's reach (outside it both masks are zero, and inside it the
-    open sees the same pixels). Returns the blobs and Blobs.patch's opened part and corner."""
+    open sees the same pixels). Returns the blobs, Blobs.patch's opened part and corner, and the
+    blobs' extent (_extent; None without blobs)."""
     bx, by, bw, bh = cv2.boundingRect(raw)
     reach = params.open_px
     height, width = raw.shape
@@ -202,14 +204,83 @@ def _opened_blobs(raw: np.ndarray, params: BlobParams, origin: tuple[int, int]):
     crop = raw[y0:y1, x0:x1] if bw else raw[:0, :0]
     corner = (origin[0] + x0, origin[1] + y0)
     if not bw:
-        return Blobs.empty(), crop, corner
+        return Blobs.empty(), crop, corner, None
     opened = cv2.morphologyEx(crop, cv2.MORPH_OPEN, OPEN_KERNEL, iterations=reach)
     framed = x0 > 0 and y0 > 0 and x1 < width and y1 < height
-    centres, areas, bboxes = _opened_stats(opened, crop, (x0, y0), framed)
-    if len(areas) <= 1:
-        return Blobs.empty(), opened, corner
-    limits = (params.min_area, params.max_area)
-    return _kept_blobs(centres, areas, bboxes, limits, params.min_distance, origin), opened, corner
+    blobs, extent = _listed_blobs(opened, crop, (x0, y0), framed, params, origin)
+    return blobs, opened, corner, extent
+
+
+def _listed_blobs(opened, raw, offset, framed, params: BlobParams, origin):
+    """_kept_blobs(*_opened_stats(opened, raw, offset, framed), ...) bit for bit, and the blobs'
+    extent, worked out on Python lists: a frame has a few dozen labels, for which numpy's cost
+    per call (most of the chain's time once the pixels are done) outweighs the arithmetic. The
+    sums are whole numbers below 2**53 (exact in any order); one division per centroid, as
+    there."""
+    ltype = cv2.CV_16U if opened.size < 9 * 65535 else cv2.CV_32S
+    count, labels, stats, centroids = cv2.connectedComponentsWithStats(
+        opened, connectivity=8, ltype=ltype
+    )
+    stats_rows = stats.tolist()
+    low, high = params.min_area, params.max_area
+    kept = [i for i in range(1, count) if low <= stats_rows[i][4] <= high]
+    if not kept:
+        return Blobs.empty(), None
+    ring_rows = _ring_rows(raw, opened, labels, count, framed)
+    means = centroids.tolist()
+    ox, oy = offset
+    blobs = []  # (y, x, area, box) per kept label
+    for i in kept:
+        bx, by, bw, bh, pixels = stats_rows[i]
+        area = float(pixels)
+        sx = round(means[i][0] * area) + area * ox  # OpenCV's mean times its area: the sum
+        sy = round(means[i][1] * area) + area * oy
+        if ring_rows is not None:
+            n, rx, ry = ring_rows[i]
+            sx, sy, area_w = sx + (rx + n * ox), sy + (ry + n * oy), area + n
+        else:
+            area_w = area
+        blobs.append((sy / area_w, sx / area_w, area, (bx + ox, by + oy, bw, bh)))
+    blobs.sort(key=lambda b: (b[0], b[1]))  # by position, as _kept_blobs (stable: ties by label)
+    blobs = _listed_singles(blobs, params.min_distance)
+    gx, gy = origin
+    points = np.array([(x + gx, y + gy) for y, x, _, _ in blobs], dtype=np.float64)
+    boxes = [(x + gx, y + gy, w, h) for _, _, _, (x, y, w, h) in blobs]
+    extent = (
+        min(b[0] for b in boxes),
+        min(b[1] for b in boxes),
+        max(b[0] + b[2] for b in boxes),
+        max(b[1] + b[3] for b in boxes),
+    )
+    areas = np.array([b[2] for b in blobs], dtype=np.float64)
+    found = Blobs(points, areas, np.array(boxes, dtype=np.int64), points.copy())
+    return found, extent
+
+
+def _listed_singles(blobs: list, min_distance: float) -> list:
+    """_drop_doubles on (y, x, area, box) sorted by y, x: the same pairs count as close (a pair
+    whose y differ by min_distance or more cannot be, sqrt(dx*dx + dy*dy) >= |dy| in floating
+    point too), the larger first, of equal areas the first by position."""
+    if len(blobs) < 2 or min_distance <= 0:
+        return blobs
+    close: dict[int, list[int]] = {}
+    for i, (yi, xi, _, _) in enumerate(blobs):
+        for j in range(i + 1, len(blobs)):
+            yj, xj = blobs[j][0], blobs[j][1]
+            if yj - yi >= min_distance:
+                break
+            dx, dy = xi - xj, yi - yj
+            if math.sqrt(dx * dx + dy * dy) < min_distance:
+                close.setdefault(i, []).append(j)
+                close.setdefault(j, []).append(i)
+    if not close:
+        return blobs
+    alive = [True] * len(blobs)
+    for i in sorted(range(len(blobs)), key=lambda t: -blobs[t][2]):
+        if alive[i]:
+            for j in close.get(i, ()):
+                alive[j] = False
+    return [b for b, keep in zip(blobs, alive, strict=True) if keep]
 
 
 _DX = np.array([[-1, 0, 1, -1, 0, 1, -1, 0, 1]], np.int32)  # the 3x3 neighbourhood
@@ -235,6 +306,23 @@ def _ring_sums(raw: np.ndarray, opened: np.ndarray, labels: np.ndarray, count: i
     sums[:, 1] = np.bincount(owner, xy[:, 0], minlength=count)
     sums[:, 2] = np.bincount(owner, xy[:, 1], minlength=count)
     return sums
+
+
+def _ring_rows(raw: np.ndarray, opened: np.ndarray, labels: np.ndarray, count: int, framed: bool):
+    """_ring_sums as a list of rows; 16-bit labels grown with one dilation (its border ignores
+    the outside, as the clipped neighbourhood repeats pixels inside): fewer numpy calls."""
+    if labels.dtype != np.uint16:
+        ring = _ring_sums(raw, opened, labels, count, clip=not framed)
+        return None if ring is None else ring.tolist()
+    found = cv2.findNonZero(cv2.subtract(raw, opened))
+    if found is None:
+        return None
+    x, y = found[:, 0, 0], found[:, 0, 1]
+    owner = cv2.dilate(labels, OPEN_KERNEL)[y, x]
+    pixels = np.bincount(owner, minlength=count).tolist()
+    sum_x = np.bincount(owner, x, minlength=count).tolist()
+    sum_y = np.bincount(owner, y, minlength=count).tolist()
+    return list(zip(pixels, sum_x, sum_y, strict=True))
 
 
 def _kept_blobs(centres, areas, bboxes, area_range, min_distance, origin) -> Blobs:
@@ -337,20 +425,26 @@ def process_frame(
 ) -> Blobs:
     """The per-frame chain on the raw image: threshold (inside `roi`), blobs, undistorted
     centroids. The returned Blobs gives the full-size mask (zeros outside the roi)."""
+    return _frame_blobs(bgr, hsv, undistorter, params, roi)[0]
+
+
+def _frame_blobs(bgr, hsv: HsvRange, undistorter, params: BlobParams, roi: Roi | None):
+    """process_frame's blobs and their extent (_extent; None without blobs)."""
     h, w = bgr.shape[:2]
     x0, y0, x1, y1 = clip_roi(roi, w, h)
     raw = hsv_patch_mask(bgr[y0:y1, x0:x1], hsv)
     if params.open_px > 0:
-        blobs, opened, corner = _opened_blobs(raw, params, (x0, y0))
+        blobs, opened, corner, extent = _opened_blobs(raw, params, (x0, y0))
     else:
         blobs = detect_blobs(
             raw, params.min_area, params.max_area, params.min_distance, origin=(x0, y0)
         )
         opened, corner = raw, (x0, y0)
+        extent = _extent(blobs) if len(blobs) else None
     if undistorter is not None and len(blobs):
         blobs.undistorted = undistorter.points(blobs.centroids)
     blobs.roi, blobs.patch = (x0, y0, x1, y1), (opened, corner, (h, w))
-    return blobs
+    return blobs, extent
 
 
 def _extent(blobs: Blobs) -> Roi:
@@ -389,15 +483,13 @@ class FrameChain:
         h, w = bgr.shape[:2]
         blobs = None
         if self._roi is not None:
-            blobs = process_frame(bgr, self.hsv, self.undistorter, self.params, self._roi)
-            extent = _extent(blobs) if len(blobs) else None
+            blobs, extent = _frame_blobs(bgr, self.hsv, self.undistorter, self.params, self._roi)
             if len(blobs) < self._last_count or (
                 extent is not None and _touches_edge(extent, self._roi, w, h)
             ):
                 blobs = None
         if blobs is None:
-            blobs = process_frame(bgr, self.hsv, self.undistorter, self.params)
-            extent = _extent(blobs) if len(blobs) else None
+            blobs, extent = _frame_blobs(bgr, self.hsv, self.undistorter, self.params, None)
             self.full_frames += 1
         self._last_count = len(blobs)
         self._roi = None if extent is None else _grown(extent, self.params.roi_margin, w, h)

@@ -52,7 +52,6 @@ from __future__ import annotations
 
 import logging
 import math
-import sys
 from collections import deque
 from dataclasses import dataclass, field, replace
 from itertools import combinations
@@ -292,10 +291,9 @@ def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
     d2 = (diff * diff).sum(-1)
     cost = np.where(d2 <= gate * gate, d2, _FAR)
     unassigned = gate * gate if math.isfinite(gate) else None
-    if "scipy.optimize" not in sys.modules:  # the test only spares the import: the same result
-        obvious = _obvious_assignment(cost, unassigned)
-        if obvious is not None:
-            return obvious
+    obvious = _obvious_assignment(cost, unassigned)  # the same result, for a third of the time
+    if obvious is not None:
+        return obvious
     markers, blobs = cost.shape
     if unassigned is not None:  # one "unassigned" column per marker
         padded = np.empty((markers, blobs + markers))
@@ -419,6 +417,18 @@ def _box_gap(uv: np.ndarray, extent: np.ndarray, point: np.ndarray) -> np.ndarra
         uv, extent, point = uv[None], extent[None], point[:, None]
     outside = np.maximum(uv - extent[..., :2] - point, point - uv - extent[..., 2:])
     return np.maximum(outside, 0.0).max(-1)
+
+
+def _nanmedian(values: list[float]) -> float:
+    """np.nanmedian of a few floats, bit for bit (the mean of the middle two is (a + b) / 2
+    there too), without numpy's overhead of ~50 us a call."""
+    finite = sorted(v for v in values if v == v)
+    if not finite:
+        return math.nan
+    middle = len(finite) // 2
+    if len(finite) % 2:
+        return finite[middle]
+    return (finite[middle - 1] + finite[middle]) / 2
 
 
 def _nan_to_one(values: np.ndarray) -> np.ndarray:
@@ -709,6 +719,10 @@ class Tracker:
         first = assign(pred, uv, gate)
         refined = pred + self._smoothed_displacement(pred, first, uv)
         assignment = assign(refined, uv, gate / 2)
+        if not self.groups and self.seen_last.all() and (assignment >= 0).all():
+            # every marker seen on its own blob, now as last frame: nothing to merge, split,
+            # hide or give back (the steps below would change nothing)
+            return self._commit(frame, assignment, uv, areas, [], refined)
         # the blobs' boxes matter only to markers left without a blob or sharing one
         extent = blob_extent(blobs) if self.groups or (assignment < 0).any() else None
         split_groups = self._resolve_splits(assignment, refined, uv, areas)
@@ -892,7 +906,7 @@ class Tracker:
 
     def _unit_area(self, members) -> float:
         """One marker's expected area among `members` (their median reference area)."""
-        return max(float(np.nanmedian(self.area_ref[members])), 1.0)
+        return max(_nanmedian(self.area_ref[members].tolist()), 1.0)
 
     @staticmethod
     def _left_out_cost(area: float, unit: float) -> float:
@@ -944,6 +958,8 @@ class Tracker:
 
     def _commit(self, frame, assignment, uv, areas, groups, estimate, first=False) -> FrameResult:
         seen = assignment >= 0
+        if not (first or groups or self.new_veils) and seen.all():
+            return self._commit_all_seen(frame, assignment, uv, areas)
         out_uv, out_area = np.full((self.template.k, 2), np.nan), np.full(self.template.k, np.nan)
         picked = assignment[seen]
         out_uv[seen] = uv[picked]
@@ -976,6 +992,19 @@ class Tracker:
         ]
         merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
+
+    def _commit_all_seen(self, frame, assignment, uv, areas) -> FrameResult:
+        """_commit of the common frame, every marker seen on its own blob (nothing merged or
+        hidden): the same result and state with a few array operations."""
+        out_uv, out_area = uv[assignment], areas[assignment]
+        new_pos = out_uv.copy()
+        self.vel = new_pos - self.pos
+        self.pos = new_pos
+        self.area_ref = 0.7 * self.area_ref + 0.3 * out_area
+        self.veils, self.groups, self.group_area = {}, [], {}
+        self.seen_last = np.ones(self.template.k, bool)
+        status = [SEEN] * self.template.k
+        return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), [])
 
     def _behind_owners(self, seen, out_uv, new_pos) -> tuple[np.ndarray, np.ndarray]:
         """The owners of a blob a hidden marker lies on (`_veil`: reported filled, at their
