@@ -66,6 +66,7 @@ from vtukit.core.layout import MarkerLayout
 log = logging.getLogger("vtukit.capture.tracker")
 
 _FAR = 1e12
+_NAN_POINT = np.full((1, 2), np.nan)
 
 
 class TrackError(RuntimeError):
@@ -280,20 +281,22 @@ def _initial_alignment(template: Template, uv: np.ndarray) -> tuple[float, np.nd
     return scale, np.eye(2), shift
 
 
-def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
+def assign(pred: np.ndarray, uv: np.ndarray, gate: float, obvious: bool = True) -> np.ndarray:
     """Blob index per predicted marker (-1 = none within `gate`), minimising squared distance.
     With a finite gate, leaving a marker unassigned costs gate**2: two far matches never win
     over one near match (a merged group's member must not push a neighbour onto a stray blob
-    just so that more markers are matched)."""
+    just so that more markers are matched). obvious=False: go to the solver at once (the same
+    result; for frames where markers share a blob, which are never obvious)."""
     if len(pred) == 0 or len(uv) == 0:
         return np.full(len(pred), -1)
     diff = pred[:, None, :] - uv[None, :, :]
     d2 = (diff * diff).sum(-1)
     cost = np.where(d2 <= gate * gate, d2, _FAR)
     unassigned = gate * gate if math.isfinite(gate) else None
-    obvious = _obvious_assignment(cost, unassigned)  # the same result, for a third of the time
-    if obvious is not None:
-        return obvious
+    if obvious:  # the same result as the solver's, for a third of the time
+        found = _obvious_assignment(cost, unassigned)
+        if found is not None:
+            return found
     markers, blobs = cost.shape
     if unassigned is not None:  # one "unassigned" column per marker
         padded = np.empty((markers, blobs + markers))
@@ -324,26 +327,28 @@ def _obvious_assignment(cost: np.ndarray, unassigned: float | None) -> np.ndarra
         result = np.full(markers, -1)
         result[by_blob] = np.arange(blobs)
         return result
-    best = np.argmin(cost, axis=1)
+    best = cost.argmin(axis=1).tolist()
     if blobs > 1:
-        lowest, runner_up = np.partition(cost, 1, axis=1)[:, :2].T
+        two = np.partition(cost, 1, axis=1)
+        lowest, runner_up = two[:, 0].tolist(), two[:, 1].tolist()
     else:
-        lowest, runner_up = cost[:, 0], None
-    if unassigned is None:
-        matched = np.ones(markers, bool)
-        strict = True if runner_up is None else (lowest < runner_up).all()
-    else:  # the options are the row and `unassigned`: strict either way, never a tie
-        matched = lowest < unassigned
-        alone = matched if runner_up is None else matched & (lowest < runner_up)
-        strict = (alone | (lowest > unassigned)).all()
-    if not strict:
-        return None
-    picked = best[matched].tolist()
-    if len(set(picked)) < len(picked):  # two markers want one blob
-        return None
-    if (unassigned is None or unassigned >= _FAR) and (lowest[matched] >= _FAR).any():
-        return None
-    return np.where(matched, best, -1)
+        lowest, runner_up = cost[:, 0].tolist(), None
+    # on lists: a few dozen comparisons cost less than as many numpy calls
+    far_matters = unassigned is None or unassigned >= _FAR
+    result, taken = [], set()
+    for m, low in enumerate(lowest):
+        if unassigned is not None and not low < unassigned:  # staying unassigned is cheapest
+            if not low > unassigned:  # a tie
+                return None
+            result.append(-1)
+            continue
+        if runner_up is not None and not low < runner_up[m]:  # a tie or a better other
+            return None
+        if best[m] in taken or (far_matters and low >= _FAR):  # two markers want one blob
+            return None
+        taken.add(best[m])
+        result.append(best[m])
+    return np.array(result, dtype=np.int64)
 
 
 def fit_template(
@@ -417,6 +422,11 @@ def _box_gap(uv: np.ndarray, extent: np.ndarray, point: np.ndarray) -> np.ndarra
         uv, extent, point = uv[None], extent[None], point[:, None]
     outside = np.maximum(uv - extent[..., :2] - point, point - uv - extent[..., 2:])
     return np.maximum(outside, 0.0).max(-1)
+
+
+def _finite_point(point: np.ndarray) -> bool:
+    u, v = point.tolist()
+    return math.isfinite(u) and math.isfinite(v)
 
 
 def _nanmedian(values: list[float]) -> float:
@@ -716,9 +726,10 @@ class Tracker:
         gate = self.params.gate_px
         self.new_veils = {}
         pred = self.pos + self.params.damping * self.vel
-        first = assign(pred, uv, gate)
+        obvious = not self.groups  # members of a group want one blob
+        first = assign(pred, uv, gate, obvious)
         refined = pred + self._smoothed_displacement(pred, first, uv)
-        assignment = assign(refined, uv, gate / 2)
+        assignment = assign(refined, uv, gate / 2, obvious)
         if not self.groups and self.seen_last.all() and (assignment >= 0).all():
             # every marker seen on its own blob, now as last frame: nothing to merge, split,
             # hide or give back (the steps below would change nothing)
@@ -769,10 +780,13 @@ class Tracker:
         matched = assignment >= 0
         for members in self.groups:
             matched[members] = False
-        if not matched.any():
+        if matched.all():  # the same values, without copying them out
+            anchors, disp = pred, uv[assignment] - pred
+        elif not matched.any():
             return np.zeros_like(pred)
-        anchors = pred[matched]
-        disp = uv[assignment[matched]] - anchors
+        else:
+            anchors = pred[matched]
+            disp = uv[assignment[matched]] - anchors
         gaps = pred[:, None] - anchors[None]
         d2 = (gaps * gaps).sum(-1)
         sigma = self.params.gate_px / 2
@@ -800,15 +814,13 @@ class Tracker:
         joined: dict[int, list[int]] = {}
         taken = taken or {}
         free = [k for k in np.flatnonzero(assignment < 0).tolist() if k not in skip]
-        if free and len(uv):
-            finite = np.isfinite(pred).all(1).tolist()
-            known = None if raw_pred is None else np.isfinite(raw_pred).all(1).tolist()
         for k in free if len(uv) else ():
-            if not finite[k]:
+            if not _finite_point(pred[k]):
                 continue
-            gap = _box_gap(uv, extent, pred[k])
-            if known is not None and known[k]:
-                gap = np.minimum(gap, _box_gap(uv, extent, raw_pred[k]))
+            if raw_pred is not None and _finite_point(raw_pred[k]):  # the nearer of the two
+                gap = _box_gap(uv, extent, np.stack((pred[k], raw_pred[k]))).min(axis=0)
+            else:
+                gap = _box_gap(uv, extent, pred[k])
             j = int(np.argmin(gap))
             if gap[j] <= margin:
                 joined.setdefault(j, []).append(k)
@@ -889,6 +901,9 @@ class Tracker:
         axis = _axis(uv[ordered_blobs]) if len(blobs) > 1 else np.array([1.0, 0.0])
         order = sorted(members, key=lambda m: float(pred[m] @ axis))
         unit = self._unit_area(members)
+        if len(blobs) == 1:  # the one way: all on the blob (when its cost is a number)
+            cost = self._run_cost(order, blobs[0], pred, uv, areas, unit)
+            return [(blobs[0], order)] if cost < np.inf else None
         best, best_cost = None, np.inf
         for size in range(1, min(len(blobs), len(order)) + 1):
             for kept in combinations(ordered_blobs, size):
@@ -960,10 +975,9 @@ class Tracker:
         seen = assignment >= 0
         if not (first or groups or self.new_veils) and seen.all():
             return self._commit_all_seen(frame, assignment, uv, areas)
-        out_uv, out_area = np.full((self.template.k, 2), np.nan), np.full(self.template.k, np.nan)
-        picked = assignment[seen]
-        out_uv[seen] = uv[picked]
-        out_area[seen] = areas[picked]
+        # index -1 (no blob) picks the NaN appended last
+        out_uv = np.concatenate((uv, _NAN_POINT))[assignment]
+        out_area = np.append(areas, np.nan)[assignment]
         new_pos = np.where(seen[:, None], out_uv, estimate)
         veiled, behind = self._behind_owners(seen, out_uv, new_pos)
         in_group = np.zeros(self.template.k, bool)
