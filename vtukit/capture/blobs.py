@@ -191,11 +191,11 @@ def _opened_stats(
     return centres, areas, bboxes
 
 
-def _opened_blobs(raw: np.ndarray, params: BlobParams, origin: tuple[int, int]):
+def _opened_blobs(raw: np.ndarray, params: BlobParams, origin: tuple[int, int], reference=None):
     """detect_opened_blobs of the open of `raw`, the open and labelling done only on the box of
     raw's pixels grown by the open's reach (outside it both masks are zero, and inside it the
     open sees the same pixels). Returns the blobs, Blobs.patch's opened part and corner, and the
-    blobs' extent (_extent; None without blobs)."""
+    blobs' extent (_extent; None without blobs). `reference`: see _listed_blobs."""
     bx, by, bw, bh = cv2.boundingRect(raw)
     reach = params.open_px
     height, width = raw.shape
@@ -207,16 +207,18 @@ def _opened_blobs(raw: np.ndarray, params: BlobParams, origin: tuple[int, int]):
         return Blobs.empty(), crop, corner, None
     opened = cv2.morphologyEx(crop, cv2.MORPH_OPEN, OPEN_KERNEL, iterations=reach)
     framed = x0 > 0 and y0 > 0 and x1 < width and y1 < height
-    blobs, extent = _listed_blobs(opened, crop, (x0, y0), framed, params, origin)
+    blobs, extent = _listed_blobs(opened, crop, (x0, y0), framed, params, origin, reference)
     return blobs, opened, corner, extent
 
 
-def _listed_blobs(opened, raw, offset, framed, params: BlobParams, origin):
+def _listed_blobs(opened, raw, offset, framed, params: BlobParams, origin, reference=None):
     """_kept_blobs(*_opened_stats(opened, raw, offset, framed), ...) bit for bit, and the blobs'
     extent, worked out on Python lists: a frame has a few dozen labels, for which numpy's cost
     per call (most of the chain's time once the pixels are done) outweighs the arithmetic. The
     sums are whole numbers below 2**53 (exact in any order); one division per centroid, as
-    there."""
+    there. A centroid is the sum over the region's origin divided, plus the origin, so it
+    depends on the origin in its last bit: `reference` (x, y) gives it as if the region had
+    started there (the same bits as a search of that region)."""
     ltype = cv2.CV_16U if opened.size < 9 * 65535 else cv2.CV_32S
     count, labels, stats, centroids = cv2.connectedComponentsWithStats(
         opened, connectivity=8, ltype=ltype
@@ -229,21 +231,24 @@ def _listed_blobs(opened, raw, offset, framed, params: BlobParams, origin):
     ring_rows = _ring_rows(raw, opened, labels, count, framed)
     means = centroids.tolist()
     ox, oy = offset
+    gx, gy = origin
+    rx0, ry0 = (0, 0) if reference is None else (gx - reference[0], gy - reference[1])
     blobs = []  # (y, x, area, box) per kept label
     for i in kept:
         bx, by, bw, bh, pixels = stats_rows[i]
         area = float(pixels)
-        sx = round(means[i][0] * area) + area * ox  # OpenCV's mean times its area: the sum
-        sy = round(means[i][1] * area) + area * oy
+        sx = round(means[i][0] * area) + area * (ox + rx0)  # OpenCV's mean times its area
+        sy = round(means[i][1] * area) + area * (oy + ry0)
         if ring_rows is not None:
             n, rx, ry = ring_rows[i]
-            sx, sy, area_w = sx + (rx + n * ox), sy + (ry + n * oy), area + n
+            sx, sy, area_w = sx + (rx + n * (ox + rx0)), sy + (ry + n * (oy + ry0)), area + n
         else:
             area_w = area
-        blobs.append((sy / area_w, sx / area_w, area, (bx + ox, by + oy, bw, bh)))
+        blobs.append((sy / area_w, sx / area_w, area, (bx + ox + rx0, by + oy + ry0, bw, bh)))
     blobs.sort(key=lambda b: (b[0], b[1]))  # by position, as _kept_blobs (stable: ties by label)
     blobs = _listed_singles(blobs, params.min_distance)
-    gx, gy = origin
+    if reference is not None:
+        gx, gy = reference
     points = np.array([(x + gx, y + gy) for y, x, _, _ in blobs], dtype=np.float64)
     boxes = [(x + gx, y + gy, w, h) for _, _, _, (x, y, w, h) in blobs]
     extent = (
@@ -428,13 +433,15 @@ def process_frame(
     return _frame_blobs(bgr, hsv, undistorter, params, roi)[0]
 
 
-def _frame_blobs(bgr, hsv: HsvRange, undistorter, params: BlobParams, roi: Roi | None):
-    """process_frame's blobs and their extent (_extent; None without blobs)."""
+def _frame_blobs(bgr, hsv: HsvRange, undistorter, params: BlobParams, roi: Roi | None, wider=None):
+    """process_frame's blobs and their extent (_extent; None without blobs); `wider`: a region
+    holding `roi` whose search the centroids' bits are to match (_listed_blobs)."""
     h, w = bgr.shape[:2]
     x0, y0, x1, y1 = clip_roi(roi, w, h)
     raw = hsv_patch_mask(bgr[y0:y1, x0:x1], hsv)
     if params.open_px > 0:
-        blobs, opened, corner, extent = _opened_blobs(raw, params, (x0, y0))
+        reference = None if wider is None else clip_roi(wider, w, h)[:2]
+        blobs, opened, corner, extent = _opened_blobs(raw, params, (x0, y0), reference)
     else:
         blobs = detect_blobs(
             raw, params.min_area, params.max_area, params.min_distance, origin=(x0, y0)
@@ -471,30 +478,58 @@ def _touches_edge(extent: Roi, roi: Roi, width: int, height: int) -> bool:
 
 
 class FrameChain:
-    """process_frame over a take's frames, with the region of interest carried along."""
+    """process_frame over a take's frames, with the region of interest carried along.
+
+    The blobs are first looked for in a tighter window, the previous blobs' extent grown by
+    twice how far its edges last moved outwards plus a quarter of roi_margin (never more than
+    roi_margin): at the markers' speed that holds them all, for half to a third of the pixels
+    to threshold. When it finds fewer blobs than the frame before or one touches its edge, the
+    roi_margin window is searched as before, then the whole frame. The blobs are those of the
+    roi_margin window unless one appears wholly between the two windows while none is lost."""
 
     def __init__(self, hsv: HsvRange, undistorter: Undistorter | None, params: BlobParams):
         self.hsv, self.undistorter, self.params = hsv, undistorter, params
         self._roi: Roi | None = None
+        self._near: Roi | None = None  # the tighter window (None: as wide as _roi)
+        self._extent: Roi | None = None  # the previous frame's blobs'
         self._last_count = 0
         self.full_frames = 0  # how often the chain looked at the whole frame
 
     def __call__(self, bgr: np.ndarray) -> Blobs:
         h, w = bgr.shape[:2]
-        blobs = None
-        if self._roi is not None:
-            blobs, extent = _frame_blobs(bgr, self.hsv, self.undistorter, self.params, self._roi)
+        blobs = extent = None
+        for roi in (self._near, self._roi):
+            if roi is None:
+                continue
+            blobs, extent = _frame_blobs(
+                bgr, self.hsv, self.undistorter, self.params, roi, self._roi
+            )
             if len(blobs) < self._last_count or (
-                extent is not None and _touches_edge(extent, self._roi, w, h)
+                extent is not None and _touches_edge(extent, roi, w, h)
             ):
                 blobs = None
+            else:
+                break
         if blobs is None:
             blobs, extent = _frame_blobs(bgr, self.hsv, self.undistorter, self.params, None)
             self.full_frames += 1
         self._last_count = len(blobs)
-        self._roi = None if extent is None else _grown(extent, self.params.roi_margin, w, h)
+        self._next_windows(extent, w, h)
         return blobs
+
+    def _next_windows(self, extent: Roi | None, width: int, height: int) -> None:
+        margin = self.params.roi_margin
+        self._roi = None if extent is None else _grown(extent, margin, width, height)
+        near = None
+        if extent is not None and self._extent is not None:
+            (x0, y0, x1, y1), (p0, q0, p1, q1) = extent, self._extent
+            moved = max(p0 - x0, q0 - y0, x1 - p1, y1 - q1, 0)
+            tight = 2 * moved + margin // 4
+            if tight < margin:
+                near = _grown(extent, tight, width, height)
+        self._near, self._extent = near, extent
 
     def lost(self) -> None:
         """Forget the region of interest (after an unreadable frame): search the next one whole."""
-        self._roi, self._last_count = None, 0
+        self._roi = self._near = self._extent = None
+        self._last_count = 0

@@ -400,19 +400,22 @@ def blob_extent(blobs: BlobSet) -> np.ndarray:
     """(m, 4) reach of each blob's box from its centroid: left, up, right, down (pixels). A
     merged blob's centroid is off its box's centre (towards the most visible member), so the
     box is placed around the undistorted centroid as it lies around the raw one."""
-    boxes = np.asarray(blobs.bboxes, float).reshape(-1, 4)
+    boxes = np.asarray(blobs.bboxes, float).reshape(-1, 4).tolist()
     raw = getattr(blobs, "centroids", None)
     if raw is None:
-        raw = boxes[:, :2] + boxes[:, 2:] / 2
-    raw = np.asarray(raw, float).reshape(-1, 2)
-    extent = np.empty((len(boxes), 4))
-    low, high = extent[:, :2], extent[:, 2:]
-    np.subtract(raw, boxes[:, :2], out=low)
-    low += 0.5
-    np.add(boxes[:, :2], boxes[:, 2:], out=high)
-    high -= 0.5
-    high -= raw
-    return np.maximum(extent, 0.5, out=extent)
+        raw = [(x + w / 2, y + h / 2) for x, y, w, h in boxes]
+    else:
+        raw = np.asarray(raw, float).reshape(-1, 2).tolist()
+    reach = [
+        (
+            max(u - x + 0.5, 0.5),
+            max(v - y + 0.5, 0.5),
+            max(x + w - 0.5 - u, 0.5),
+            max(y + h - 0.5 - v, 0.5),
+        )
+        for (x, y, w, h), (u, v) in zip(boxes, raw, strict=True)
+    ]  # on lists: a few dozen blobs
+    return np.array(reach, dtype=np.float64).reshape(-1, 4)
 
 
 def _box_gap(uv: np.ndarray, extent: np.ndarray, point: np.ndarray) -> np.ndarray:
@@ -979,18 +982,18 @@ class Tracker:
         out_uv = np.concatenate((uv, _NAN_POINT))[assignment]
         out_area = np.append(areas, np.nan)[assignment]
         new_pos = np.where(seen[:, None], out_uv, estimate)
-        veiled, behind = self._behind_owners(seen, out_uv, new_pos)
-        in_group = np.zeros(self.template.k, bool)
-        for _, members in groups:
-            in_group[members] = True
-        kept = self._same_groups(groups)
+        seen_list = seen.tolist()
+        veiled, behind = self._behind_owners(seen_list, out_uv, new_pos)  # sets of markers
+        in_group = sorted({m for _, members in groups for m in members})
         if first:
             self.vel[:] = 0.0
         else:
-            moved = seen | kept | behind
+            moved = seen.copy()
+            moved[sorted(self._same_groups(groups) | behind)] = True
             self.vel = np.where(moved[:, None], new_pos - self.pos, self.vel * self.params.damping)
         self.pos = new_pos
-        if self.params.merged == "estimate":
+        estimated = self.params.merged == "estimate"
+        if estimated and in_group:
             out_uv[in_group] = estimate[in_group]
         if not first:
             area_ref = self.area_ref.copy()
@@ -999,10 +1002,10 @@ class Tracker:
         self.groups = [list(members) for _, members in groups]
         self.seen_last = seen
         self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
-        filled = (in_group & (self.params.merged == "estimate")) | veiled
+        filled = (set(in_group) if estimated else set()) | veiled
         status = [
-            SEEN if s and not v else FILLED if f else MISSING
-            for s, f, v in zip(seen.tolist(), filled.tolist(), veiled.tolist(), strict=True)
+            SEEN if s and m not in veiled else FILLED if m in filled else MISSING
+            for m, s in enumerate(seen_list)
         ]
         merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
@@ -1020,29 +1023,25 @@ class Tracker:
         status = [SEEN] * self.template.k
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), [])
 
-    def _behind_owners(self, seen, out_uv, new_pos) -> tuple[np.ndarray, np.ndarray]:
+    def _behind_owners(self, seen: list[bool], out_uv, new_pos) -> tuple[set[int], set[int]]:
         """The owners of a blob a hidden marker lies on (`_veil`: reported filled, at their
         blob's centroid) and the hidden markers, placed at their offset from it (new_pos)."""
-        veiled = np.zeros(self.template.k, bool)
-        behind = np.zeros(self.template.k, bool)
+        veiled, behind = set(), set()
         self.veils = {}
         for h, (o, offset) in self.new_veils.items():
             if seen[h] or not seen[o]:
                 continue
-            veiled[o] = behind[h] = True
+            veiled.add(o)
+            behind.add(h)
             new_pos[h] = out_uv[o] + offset
             self.veils[h] = (o, offset)
         return veiled, behind
 
-    def _same_groups(self, groups) -> np.ndarray:
+    def _same_groups(self, groups) -> set[int]:
         """Markers whose group is the same as in the previous frame (their estimate moved with
         the blob, so its step is a velocity)."""
         before = {tuple(sorted(m)) for m in self.groups}
-        same = np.zeros(self.template.k, bool)
-        for _, members in groups:
-            if tuple(sorted(members)) in before:
-                same[members] = True
-        return same
+        return {m for _, members in groups if tuple(sorted(members)) in before for m in members}
 
     def _blind(self, frame: int, error: str | None) -> FrameResult:
         k = self.template.k
