@@ -391,9 +391,11 @@ def _spacing(points: np.ndarray) -> float:
     """Median nearest-neighbour distance."""
     if len(points) < 2:
         return np.inf
-    d = np.linalg.norm(points[:, None] - points[None], axis=-1)
-    d[np.diag_indices(len(points))] = np.inf
-    return float(np.median(d.min(1)))
+    gaps = points[:, None] - points[None]
+    d2 = (gaps * gaps).sum(-1)  # np.linalg.norm's arithmetic, the root taken after the minimum
+    np.fill_diagonal(d2, np.inf)
+    nearest = np.sqrt(d2.min(1)).tolist()
+    return math.nan if any(v != v for v in nearest) else _nanmedian(nearest)  # np.median's NaN
 
 
 def blob_extent(blobs: BlobSet) -> np.ndarray:
