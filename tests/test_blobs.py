@@ -285,6 +285,55 @@ def test_region_of_interest_changes_no_centroid(demo_take):
     assert chain.full_frames < 5  # the region of interest was used
 
 
+class _WideOnlyChain(FrameChain):
+    """FrameChain without its tighter first window (the roi_margin window, then the frame)."""
+
+    def _next_windows(self, extent, width, height):
+        super()._next_windows(extent, width, height)
+        self._near = None
+
+
+def test_the_tighter_window_changes_no_blob(monkeypatch):
+    """Markers resting, moving fast and jumping past the tighter window, speckle all over: the
+    chain finds the same blobs, bit for bit (and the same mask), as with the roi_margin window
+    alone; the tighter window served most frames and the jumps fell back to the wider one.
+    (Markers apart: a removed pixel touching two blobs goes to the larger label, whose number
+    can follow the crop, which speckle between the windows widens.)"""
+    import vtukit.capture.blobs as blobs_module
+
+    windows = []
+    search = blobs_module._frame_blobs
+
+    def spy(bgr, hsv, undistorter, params, roi, wider=None):
+        windows.append(roi)
+        return search(bgr, hsv, undistorter, params, roi, wider)
+
+    monkeypatch.setattr(blobs_module, "_frame_blobs", spy)
+    rng = np.random.default_rng(3)
+    tight, wide = FrameChain(HSV, None, BlobParams()), _WideOnlyChain(HSV, None, BlobParams())
+    grid = np.stack(np.meshgrid(np.arange(4) * 50.0, np.arange(3) * 50.0), -1).reshape(-1, 2)
+    shift = np.array([240.0, 170.0])
+    served = fell_back = 0
+    for frame in range(120):
+        speed = 30.0 if frame % 40 == 17 else 8.0 if frame % 40 > 30 else 1.5
+        shift += rng.normal(0, speed, 2)
+        centres = grid + shift + rng.uniform(-3, 3, grid.shape)
+        bgr = np.zeros((480, 640, 3), np.uint8)
+        for x, y in centres:
+            cv2.circle(bgr, (int(round(x)), int(round(y))), 7, (255, 40, 20), -1)
+        bgr[rng.random((480, 640)) < 0.002] = (255, 40, 20)  # speckle the open removes
+        near = tight._near
+        windows.clear()
+        a = tight(bgr)
+        served += near is not None and windows == [near]
+        fell_back += near is not None and len(windows) > 1
+        b = wide(bgr)
+        for key in ("centroids", "areas", "bboxes"):
+            assert getattr(a, key).tobytes() == getattr(b, key).tobytes(), (frame, key)
+        assert np.array_equal(a.mask, b.mask), frame
+    assert served > 60 and fell_back >= 2
+
+
 def test_chain_recovers_after_an_unreadable_frame(tiny_take):
     _config, root, _cameras = tiny_take
     frames = list(iter_frames(root / "raw/front"))[:3]

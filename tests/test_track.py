@@ -460,7 +460,7 @@ def test_assignment_is_the_optimal_one_whether_obvious_or_not(gate):
             pred, uv = np.round(pred / 5.0), np.round(uv / 5.0)
         expected = by_lsap(pred, uv)
         np.testing.assert_array_equal(assign(pred, uv, gate), expected)
-        # assign skips the short cut once scipy.optimize is loaded (as here): test it alone
+        # and the short cut alone, where it answers
         d2 = ((pred[:, None, :] - uv[None, :, :]) ** 2).sum(-1)
         cost = np.where(d2 <= gate * gate, d2, _FAR)
         unassigned = gate * gate if np.isfinite(gate) else None

@@ -14,8 +14,11 @@ and labels only the box of the thresholded pixels (grown by the open's reach), w
 threshold ran on the whole region of interest.
 
 `FrameChain` runs the whole per-frame chain over a take and keeps the region of interest: the
-box around the previous frame's blobs plus a margin; the full frame on the first frame, whenever
-fewer blobs are found than in the frame before, or when a blob touches the box's edge.
+box around the previous frame's blobs plus a margin (first a tighter one, from how fast the
+blobs' extent moves); the full frame on the first frame, whenever fewer blobs are found than in
+the frame before, or when a blob touches the box's edge. After the pixels, the per-blob work
+runs on Python lists (`_listed_blobs`): a frame has a few dozen labels, for which numpy's cost
+per call was most of the chain's time.
 """
 
 from __future__ import annotations
@@ -485,7 +488,10 @@ class FrameChain:
     roi_margin): at the markers' speed that holds them all, for half to a third of the pixels
     to threshold. When it finds fewer blobs than the frame before or one touches its edge, the
     roi_margin window is searched as before, then the whole frame. The blobs are those of the
-    roi_margin window unless one appears wholly between the two windows while none is lost."""
+    roi_margin window, bit for bit, unless one appears wholly between the two windows while
+    none is lost, or thresholded pixels between them (speckle) widen that window's crop and a
+    pixel the open removed touches two blobs (it goes to the larger label, whose number
+    follows the crop: a tie between two touching markers decided the other way)."""
 
     def __init__(self, hsv: HsvRange, undistorter: Undistorter | None, params: BlobParams):
         self.hsv, self.undistorter, self.params = hsv, undistorter, params
