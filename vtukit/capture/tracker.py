@@ -305,10 +305,11 @@ def assign(pred: np.ndarray, uv: np.ndarray, gate: float, obvious: bool = True) 
     from scipy.optimize import linear_sum_assignment  # 0.3-0.7 s to import: only when needed
 
     rows, cols = linear_sum_assignment(cost)
-    keep = (cols < blobs) & (cost[rows, cols] < _FAR)
-    result = np.full(markers, -1, np.int64)
-    result[rows[keep]] = cols[keep]
-    return result
+    result = [-1] * markers
+    for r, c, value in zip(rows.tolist(), cols.tolist(), cost[rows, cols].tolist(), strict=True):
+        if c < blobs and value < _FAR:
+            result[r] = c
+    return np.array(result, dtype=np.int64)
 
 
 def _obvious_assignment(cost: np.ndarray, unassigned: float | None) -> np.ndarray | None:
@@ -886,8 +887,9 @@ class Tracker:
         stays whole on the blob that still holds its area."""
         groups = []
         for members in self.groups:
-            blobs = sorted({int(assignment[m]) for m in members if assignment[m] >= 0})
-            if len(blobs) < 1 or (len(blobs) == 1 and all(assignment[m] >= 0 for m in members)):
+            taken = assignment[members].tolist()
+            blobs = sorted({j for j in taken if j >= 0})
+            if len(blobs) < 1 or (len(blobs) == 1 and min(taken) >= 0):
                 continue
             shared = self._best_partition(members, blobs, pred, uv, areas)
             if shared is None:
