@@ -485,8 +485,9 @@ class FrameChain:
 
     The blobs are first looked for in a tighter window, the previous blobs' extent grown by
     twice how far its edges last moved outwards plus a quarter of roi_margin (never more than
-    roi_margin): at the markers' speed that holds them all, for half to a third of the pixels
-    to threshold. When it finds fewer blobs than the frame before or one touches its edge, the
+    roi_margin): at the markers' speed that holds them all and spares a third to a half of
+    the pixels to threshold (demo, 640x480: front 58 000 instead of 83 000, side 22 000
+    instead of 40 000). When it finds fewer blobs than the frame before or one touches its edge, the
     roi_margin window is searched as before, then the whole frame. The blobs are those of the
     roi_margin window, bit for bit, unless one appears wholly between the two windows while
     none is lost, or thresholded pixels between them (speckle) widen that window's crop and a
