@@ -52,7 +52,6 @@ from __future__ import annotations
 
 import logging
 import math
-import sys
 from collections import deque
 from dataclasses import dataclass, field, replace
 from itertools import combinations
@@ -67,6 +66,7 @@ from vtukit.core.layout import MarkerLayout
 log = logging.getLogger("vtukit.capture.tracker")
 
 _FAR = 1e12
+_NAN_POINT = np.full((1, 2), np.nan)
 
 
 class TrackError(RuntimeError):
@@ -281,21 +281,22 @@ def _initial_alignment(template: Template, uv: np.ndarray) -> tuple[float, np.nd
     return scale, np.eye(2), shift
 
 
-def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
+def assign(pred: np.ndarray, uv: np.ndarray, gate: float, obvious: bool = True) -> np.ndarray:
     """Blob index per predicted marker (-1 = none within `gate`), minimising squared distance.
     With a finite gate, leaving a marker unassigned costs gate**2: two far matches never win
     over one near match (a merged group's member must not push a neighbour onto a stray blob
-    just so that more markers are matched)."""
+    just so that more markers are matched). obvious=False: go to the solver at once (the same
+    result; for frames where markers share a blob, which are never obvious)."""
     if len(pred) == 0 or len(uv) == 0:
         return np.full(len(pred), -1)
     diff = pred[:, None, :] - uv[None, :, :]
     d2 = (diff * diff).sum(-1)
     cost = np.where(d2 <= gate * gate, d2, _FAR)
     unassigned = gate * gate if math.isfinite(gate) else None
-    if "scipy.optimize" not in sys.modules:  # the test only spares the import: the same result
-        obvious = _obvious_assignment(cost, unassigned)
-        if obvious is not None:
-            return obvious
+    if obvious:  # the same result as the solver's, for a third of the time
+        found = _obvious_assignment(cost, unassigned)
+        if found is not None:
+            return found
     markers, blobs = cost.shape
     if unassigned is not None:  # one "unassigned" column per marker
         padded = np.empty((markers, blobs + markers))
@@ -304,10 +305,11 @@ def assign(pred: np.ndarray, uv: np.ndarray, gate: float) -> np.ndarray:
     from scipy.optimize import linear_sum_assignment  # 0.3-0.7 s to import: only when needed
 
     rows, cols = linear_sum_assignment(cost)
-    keep = (cols < blobs) & (cost[rows, cols] < _FAR)
-    result = np.full(markers, -1, np.int64)
-    result[rows[keep]] = cols[keep]
-    return result
+    result = [-1] * markers
+    for r, c, value in zip(rows.tolist(), cols.tolist(), cost[rows, cols].tolist(), strict=True):
+        if c < blobs and value < _FAR:
+            result[r] = c
+    return np.array(result, dtype=np.int64)
 
 
 def _obvious_assignment(cost: np.ndarray, unassigned: float | None) -> np.ndarray | None:
@@ -326,26 +328,28 @@ def _obvious_assignment(cost: np.ndarray, unassigned: float | None) -> np.ndarra
         result = np.full(markers, -1)
         result[by_blob] = np.arange(blobs)
         return result
-    best = np.argmin(cost, axis=1)
+    best = cost.argmin(axis=1).tolist()
     if blobs > 1:
-        lowest, runner_up = np.partition(cost, 1, axis=1)[:, :2].T
+        two = np.partition(cost, 1, axis=1)
+        lowest, runner_up = two[:, 0].tolist(), two[:, 1].tolist()
     else:
-        lowest, runner_up = cost[:, 0], None
-    if unassigned is None:
-        matched = np.ones(markers, bool)
-        strict = True if runner_up is None else (lowest < runner_up).all()
-    else:  # the options are the row and `unassigned`: strict either way, never a tie
-        matched = lowest < unassigned
-        alone = matched if runner_up is None else matched & (lowest < runner_up)
-        strict = (alone | (lowest > unassigned)).all()
-    if not strict:
-        return None
-    picked = best[matched].tolist()
-    if len(set(picked)) < len(picked):  # two markers want one blob
-        return None
-    if (unassigned is None or unassigned >= _FAR) and (lowest[matched] >= _FAR).any():
-        return None
-    return np.where(matched, best, -1)
+        lowest, runner_up = cost[:, 0].tolist(), None
+    # on lists: a few dozen comparisons cost less than as many numpy calls
+    far_matters = unassigned is None or unassigned >= _FAR
+    result, taken = [], set()
+    for m, low in enumerate(lowest):
+        if unassigned is not None and not low < unassigned:  # staying unassigned is cheapest
+            if not low > unassigned:  # a tie
+                return None
+            result.append(-1)
+            continue
+        if runner_up is not None and not low < runner_up[m]:  # a tie or a better other
+            return None
+        if best[m] in taken or (far_matters and low >= _FAR):  # two markers want one blob
+            return None
+        taken.add(best[m])
+        result.append(best[m])
+    return np.array(result, dtype=np.int64)
 
 
 def fit_template(
@@ -388,28 +392,33 @@ def _spacing(points: np.ndarray) -> float:
     """Median nearest-neighbour distance."""
     if len(points) < 2:
         return np.inf
-    d = np.linalg.norm(points[:, None] - points[None], axis=-1)
-    d[np.diag_indices(len(points))] = np.inf
-    return float(np.median(d.min(1)))
+    gaps = points[:, None] - points[None]
+    d2 = (gaps * gaps).sum(-1)  # np.linalg.norm's arithmetic, the root taken after the minimum
+    np.fill_diagonal(d2, np.inf)
+    nearest = np.sqrt(d2.min(1)).tolist()
+    return math.nan if any(v != v for v in nearest) else _nanmedian(nearest)  # np.median's NaN
 
 
 def blob_extent(blobs: BlobSet) -> np.ndarray:
     """(m, 4) reach of each blob's box from its centroid: left, up, right, down (pixels). A
     merged blob's centroid is off its box's centre (towards the most visible member), so the
     box is placed around the undistorted centroid as it lies around the raw one."""
-    boxes = np.asarray(blobs.bboxes, float).reshape(-1, 4)
+    boxes = np.asarray(blobs.bboxes, float).reshape(-1, 4).tolist()
     raw = getattr(blobs, "centroids", None)
     if raw is None:
-        raw = boxes[:, :2] + boxes[:, 2:] / 2
-    raw = np.asarray(raw, float).reshape(-1, 2)
-    extent = np.empty((len(boxes), 4))
-    low, high = extent[:, :2], extent[:, 2:]
-    np.subtract(raw, boxes[:, :2], out=low)
-    low += 0.5
-    np.add(boxes[:, :2], boxes[:, 2:], out=high)
-    high -= 0.5
-    high -= raw
-    return np.maximum(extent, 0.5, out=extent)
+        raw = [(x + w / 2, y + h / 2) for x, y, w, h in boxes]
+    else:
+        raw = np.asarray(raw, float).reshape(-1, 2).tolist()
+    reach = [
+        (
+            max(u - x + 0.5, 0.5),
+            max(v - y + 0.5, 0.5),
+            max(x + w - 0.5 - u, 0.5),
+            max(y + h - 0.5 - v, 0.5),
+        )
+        for (x, y, w, h), (u, v) in zip(boxes, raw, strict=True)
+    ]  # on lists: a few dozen blobs
+    return np.array(reach, dtype=np.float64).reshape(-1, 4)
 
 
 def _box_gap(uv: np.ndarray, extent: np.ndarray, point: np.ndarray) -> np.ndarray:
@@ -419,6 +428,23 @@ def _box_gap(uv: np.ndarray, extent: np.ndarray, point: np.ndarray) -> np.ndarra
         uv, extent, point = uv[None], extent[None], point[:, None]
     outside = np.maximum(uv - extent[..., :2] - point, point - uv - extent[..., 2:])
     return np.maximum(outside, 0.0).max(-1)
+
+
+def _finite_point(point: np.ndarray) -> bool:
+    u, v = point.tolist()
+    return math.isfinite(u) and math.isfinite(v)
+
+
+def _nanmedian(values: list[float]) -> float:
+    """np.nanmedian of a few floats, bit for bit (the mean of the middle two is (a + b) / 2
+    there too), without numpy's overhead of ~50 us a call."""
+    finite = sorted(v for v in values if v == v)
+    if not finite:
+        return math.nan
+    middle = len(finite) // 2
+    if len(finite) % 2:
+        return finite[middle]
+    return (finite[middle - 1] + finite[middle]) / 2
 
 
 def _nan_to_one(values: np.ndarray) -> np.ndarray:
@@ -706,9 +732,14 @@ class Tracker:
         gate = self.params.gate_px
         self.new_veils = {}
         pred = self.pos + self.params.damping * self.vel
-        first = assign(pred, uv, gate)
+        obvious = not self.groups  # members of a group want one blob
+        first = assign(pred, uv, gate, obvious)
         refined = pred + self._smoothed_displacement(pred, first, uv)
-        assignment = assign(refined, uv, gate / 2)
+        assignment = assign(refined, uv, gate / 2, obvious)
+        if not self.groups and self.seen_last.all() and (assignment >= 0).all():
+            # every marker seen on its own blob, now as last frame: nothing to merge, split,
+            # hide or give back (the steps below would change nothing)
+            return self._commit(frame, assignment, uv, areas, [], refined)
         # the blobs' boxes matter only to markers left without a blob or sharing one
         extent = blob_extent(blobs) if self.groups or (assignment < 0).any() else None
         split_groups = self._resolve_splits(assignment, refined, uv, areas)
@@ -755,10 +786,13 @@ class Tracker:
         matched = assignment >= 0
         for members in self.groups:
             matched[members] = False
-        if not matched.any():
+        if matched.all():  # the same values, without copying them out
+            anchors, disp = pred, uv[assignment] - pred
+        elif not matched.any():
             return np.zeros_like(pred)
-        anchors = pred[matched]
-        disp = uv[assignment[matched]] - anchors
+        else:
+            anchors = pred[matched]
+            disp = uv[assignment[matched]] - anchors
         gaps = pred[:, None] - anchors[None]
         d2 = (gaps * gaps).sum(-1)
         sigma = self.params.gate_px / 2
@@ -786,15 +820,13 @@ class Tracker:
         joined: dict[int, list[int]] = {}
         taken = taken or {}
         free = [k for k in np.flatnonzero(assignment < 0).tolist() if k not in skip]
-        if free and len(uv):
-            finite = np.isfinite(pred).all(1).tolist()
-            known = None if raw_pred is None else np.isfinite(raw_pred).all(1).tolist()
         for k in free if len(uv) else ():
-            if not finite[k]:
+            if not _finite_point(pred[k]):
                 continue
-            gap = _box_gap(uv, extent, pred[k])
-            if known is not None and known[k]:
-                gap = np.minimum(gap, _box_gap(uv, extent, raw_pred[k]))
+            if raw_pred is not None and _finite_point(raw_pred[k]):  # the nearer of the two
+                gap = _box_gap(uv, extent, np.stack((pred[k], raw_pred[k]))).min(axis=0)
+            else:
+                gap = _box_gap(uv, extent, pred[k])
             j = int(np.argmin(gap))
             if gap[j] <= margin:
                 joined.setdefault(j, []).append(k)
@@ -855,8 +887,9 @@ class Tracker:
         stays whole on the blob that still holds its area."""
         groups = []
         for members in self.groups:
-            blobs = sorted({int(assignment[m]) for m in members if assignment[m] >= 0})
-            if len(blobs) < 1 or (len(blobs) == 1 and all(assignment[m] >= 0 for m in members)):
+            taken = assignment[members].tolist()
+            blobs = sorted({j for j in taken if j >= 0})
+            if len(blobs) < 1 or (len(blobs) == 1 and min(taken) >= 0):
                 continue
             shared = self._best_partition(members, blobs, pred, uv, areas)
             if shared is None:
@@ -875,6 +908,9 @@ class Tracker:
         axis = _axis(uv[ordered_blobs]) if len(blobs) > 1 else np.array([1.0, 0.0])
         order = sorted(members, key=lambda m: float(pred[m] @ axis))
         unit = self._unit_area(members)
+        if len(blobs) == 1:  # the one way: all on the blob (when its cost is a number)
+            cost = self._run_cost(order, blobs[0], pred, uv, areas, unit)
+            return [(blobs[0], order)] if cost < np.inf else None
         best, best_cost = None, np.inf
         for size in range(1, min(len(blobs), len(order)) + 1):
             for kept in combinations(ordered_blobs, size):
@@ -892,7 +928,7 @@ class Tracker:
 
     def _unit_area(self, members) -> float:
         """One marker's expected area among `members` (their median reference area)."""
-        return max(float(np.nanmedian(self.area_ref[members])), 1.0)
+        return max(_nanmedian(self.area_ref[members].tolist()), 1.0)
 
     @staticmethod
     def _left_out_cost(area: float, unit: float) -> float:
@@ -944,23 +980,24 @@ class Tracker:
 
     def _commit(self, frame, assignment, uv, areas, groups, estimate, first=False) -> FrameResult:
         seen = assignment >= 0
-        out_uv, out_area = np.full((self.template.k, 2), np.nan), np.full(self.template.k, np.nan)
-        picked = assignment[seen]
-        out_uv[seen] = uv[picked]
-        out_area[seen] = areas[picked]
+        if not (first or groups or self.new_veils) and seen.all():
+            return self._commit_all_seen(frame, assignment, uv, areas)
+        # index -1 (no blob) picks the NaN appended last
+        out_uv = np.concatenate((uv, _NAN_POINT))[assignment]
+        out_area = np.append(areas, np.nan)[assignment]
         new_pos = np.where(seen[:, None], out_uv, estimate)
-        veiled, behind = self._behind_owners(seen, out_uv, new_pos)
-        in_group = np.zeros(self.template.k, bool)
-        for _, members in groups:
-            in_group[members] = True
-        kept = self._same_groups(groups)
+        seen_list = seen.tolist()
+        veiled, behind = self._behind_owners(seen_list, out_uv, new_pos)  # sets of markers
+        in_group = sorted({m for _, members in groups for m in members})
         if first:
             self.vel[:] = 0.0
         else:
-            moved = seen | kept | behind
+            moved = seen.copy()
+            moved[sorted(self._same_groups(groups) | behind)] = True
             self.vel = np.where(moved[:, None], new_pos - self.pos, self.vel * self.params.damping)
         self.pos = new_pos
-        if self.params.merged == "estimate":
+        estimated = self.params.merged == "estimate"
+        if estimated and in_group:
             out_uv[in_group] = estimate[in_group]
         if not first:
             area_ref = self.area_ref.copy()
@@ -969,37 +1006,46 @@ class Tracker:
         self.groups = [list(members) for _, members in groups]
         self.seen_last = seen
         self.group_area = {tuple(sorted(members)): float(areas[j]) for j, members in groups}
-        filled = (in_group & (self.params.merged == "estimate")) | veiled
+        filled = (set(in_group) if estimated else set()) | veiled
         status = [
-            SEEN if s and not v else FILLED if f else MISSING
-            for s, f, v in zip(seen.tolist(), filled.tolist(), veiled.tolist(), strict=True)
+            SEEN if s and m not in veiled else FILLED if m in filled else MISSING
+            for m, s in enumerate(seen_list)
         ]
         merged = [tuple(self.template.ids[m] for m in members) for _, members in groups]
         return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), merged)
 
-    def _behind_owners(self, seen, out_uv, new_pos) -> tuple[np.ndarray, np.ndarray]:
+    def _commit_all_seen(self, frame, assignment, uv, areas) -> FrameResult:
+        """_commit of the common frame, every marker seen on its own blob (nothing merged or
+        hidden): the same result and state with a few array operations."""
+        out_uv, out_area = uv[assignment], areas[assignment]
+        new_pos = out_uv.copy()
+        self.vel = new_pos - self.pos
+        self.pos = new_pos
+        self.area_ref = 0.7 * self.area_ref + 0.3 * out_area
+        self.veils, self.groups, self.group_area = {}, [], {}
+        self.seen_last = np.ones(self.template.k, bool)
+        status = [SEEN] * self.template.k
+        return FrameResult(frame, out_uv, out_area, status, new_pos.copy(), len(uv), [])
+
+    def _behind_owners(self, seen: list[bool], out_uv, new_pos) -> tuple[set[int], set[int]]:
         """The owners of a blob a hidden marker lies on (`_veil`: reported filled, at their
         blob's centroid) and the hidden markers, placed at their offset from it (new_pos)."""
-        veiled = np.zeros(self.template.k, bool)
-        behind = np.zeros(self.template.k, bool)
+        veiled, behind = set(), set()
         self.veils = {}
         for h, (o, offset) in self.new_veils.items():
             if seen[h] or not seen[o]:
                 continue
-            veiled[o] = behind[h] = True
+            veiled.add(o)
+            behind.add(h)
             new_pos[h] = out_uv[o] + offset
             self.veils[h] = (o, offset)
         return veiled, behind
 
-    def _same_groups(self, groups) -> np.ndarray:
+    def _same_groups(self, groups) -> set[int]:
         """Markers whose group is the same as in the previous frame (their estimate moved with
         the blob, so its step is a velocity)."""
         before = {tuple(sorted(m)) for m in self.groups}
-        same = np.zeros(self.template.k, bool)
-        for _, members in groups:
-            if tuple(sorted(members)) in before:
-                same[members] = True
-        return same
+        return {m for _, members in groups if tuple(sorted(members)) in before for m in members}
 
     def _blind(self, frame: int, error: str | None) -> FrameResult:
         k = self.template.k
