@@ -69,9 +69,8 @@ def chain_factory(modules: dict, camera: str, config: dict, width: int):
     threshold, layout = modules["vtukit.capture.threshold"], modules["vtukit.core.layout"]
     c = bench_chain.undistorter_for(camera, None, config, "P01")
     und = threshold.Undistorter(c.K, c.dist, c.size)
-    chain = blobs.FrameChain(
-        threshold.hsv_range(config, "P01"), und, blobs.BlobParams.from_config(config, width)
-    )
+    hsv = bench_chain.hsv_range(config, "P01")  # config logic, the same for both trees
+    chain = blobs.FrameChain(hsv, und, blobs.BlobParams.from_config(config, width))
     params = tracker.TrackParams.from_config(config).scaled(blobs.pixel_factor(config, width))
     path = modules["vtukit.core.config"].resolve(config["layout"])
     template = tracker.camera_template(layout.load_layout(path), camera)
