@@ -12,8 +12,8 @@ import pytest
 from vtukit.capture.blobs import (
     BlobParams,
     FrameChain,
+    _opened_blobs,
     detect_blobs,
-    detect_opened_blobs,
     pixel_factor,
     process_frame,
 )
@@ -66,8 +66,9 @@ def test_empty_mask_has_no_blobs():
 
 @pytest.mark.parametrize("shape", [(120, 160), (800, 800)])
 def test_opened_blobs_equal_the_weighted_detection_bit_for_bit(shape):
-    """process_frame's detect_opened_blobs gives detect_blobs(opened, weights=raw) exactly:
-    noisy discs, touching pairs, speckle, blobs on the image border, 16- and 32-bit labels."""
+    """process_frame's blobs (the open and labelling on the thresholded box, stats on lists)
+    are detect_blobs(opened, weights=raw) exactly: noisy discs, touching pairs, speckle, blobs
+    on the image border, 16- and 32-bit labels."""
     rng = np.random.default_rng(5)
     h, w = shape
     for _ in range(20):
@@ -77,7 +78,8 @@ def test_opened_blobs_equal_the_weighted_detection_bit_for_bit(shape):
         raw[rng.random(shape) < 0.02] = 255  # speckle and ragged edges
         opened = cv2.morphologyEx(raw, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
         a = detect_blobs(opened, 6, 5000, 4, raw, origin=(7, 3))
-        b = detect_opened_blobs(opened, raw, 6, 5000, 4, origin=(7, 3))
+        params = BlobParams(min_area=6, max_area=5000, min_distance=4, open_px=1)
+        b = _opened_blobs(raw, params, (7, 3))[0]
         for key in ("centroids", "areas", "bboxes", "undistorted"):
             assert getattr(a, key).tobytes() == getattr(b, key).tobytes(), key
 
@@ -85,7 +87,7 @@ def test_opened_blobs_equal_the_weighted_detection_bit_for_bit(shape):
 @pytest.mark.parametrize("open_px", [1, 2, 3])
 def test_the_open_on_the_thresholded_box_changes_no_blob(open_px):
     """process_frame opens and labels only the box of the thresholded pixels: the same blobs,
-    bit for bit, as detect_opened_blobs on the open of the whole region of interest, for
+    bit for bit, as detect_blobs(weights=raw) on the open of the whole region of interest, for
     blobs and speckle on the frame's and the region's borders."""
     rng = np.random.default_rng(open_px)
     params = BlobParams(min_area=1, open_px=open_px)
@@ -103,7 +105,7 @@ def test_the_open_on_the_thresholded_box_changes_no_blob(open_px):
         x0, y0, x1, y1 = clip_roi(roi, w, h)
         raw = hsv_patch_mask(bgr[y0:y1, x0:x1], HSV)
         opened = cv2.morphologyEx(raw, cv2.MORPH_OPEN, OPEN_KERNEL, iterations=open_px)
-        whole = detect_opened_blobs(opened, raw, 1, params.max_area, 4, origin=(x0, y0))
+        whole = detect_blobs(opened, 1, params.max_area, 4, raw, origin=(x0, y0))
         found = process_frame(bgr, HSV, None, params, roi)
         for key in ("centroids", "areas", "bboxes", "undistorted"):
             assert getattr(found, key).tobytes() == getattr(whole, key).tobytes(), (trial, key)

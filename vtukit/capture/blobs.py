@@ -8,10 +8,10 @@ grown by one pixel, so edge pixels the morphological open removed still count. `
 weights with the HSV mask before the open: measured on the demo study that is closer to the
 simulator's visible-region centroids than the opened mask's own centroid (front 0.11 vs 0.13 px,
 side views 0.17 vs 0.20 px RMSE) and closer than a soft saturation membership (0.15 / 0.21 px).
-`detect_opened_blobs` computes that case without growing the whole label image, from
-cv2.connectedComponentsWithStats' areas, boxes and (exact) coordinate sums; `process_frame` opens
-and labels only the box of the thresholded pixels (grown by the open's reach), where the
-threshold ran on the whole region of interest.
+`process_frame` computes that case without growing the whole label image, from
+cv2.connectedComponentsWithStats' areas, boxes and (exact) coordinate sums, and opens and labels
+only the box of the thresholded pixels (grown by the open's reach), where the threshold ran on
+the whole region of interest.
 
 `FrameChain` runs the whole per-frame chain over a take and keeps the region of interest: the
 box around the previous frame's blobs plus a margin (first a tighter one, from how fast the
@@ -143,62 +143,12 @@ def detect_blobs(
                        min_distance, origin)  # fmt: skip
 
 
-def detect_opened_blobs(
-    opened: np.ndarray,
-    raw: np.ndarray,
-    min_area: float,
-    max_area: float,
-    min_distance: float,
-    origin: tuple[int, int] = (0, 0),
-) -> Blobs:
-    """detect_blobs(opened, ..., gray_or_weights=raw) for `opened` the morphological open of
-    the 0/255 mask `raw`, with the same result bit for bit, faster: the open never adds a
-    pixel and a grown label equals the label on its own blob's pixels, so the weighted pixels
-    are the blob's own plus the few raw pixels the open removed around it, and equal weights
-    give the same quotient as the plain mean."""
-    centres, areas, bboxes = _opened_stats(opened, raw, (0, 0))
-    if len(areas) <= 1:
-        return Blobs.empty()
-    return _kept_blobs(centres, areas, bboxes, (min_area, max_area), min_distance, origin)
-
-
-def _opened_stats(
-    opened: np.ndarray, raw: np.ndarray, offset: tuple[int, int], framed: bool = False
-):
-    """Per label of `opened` (0: the background): weighted centroid (detect_opened_blobs), area
-    and box, in the coordinates of an image in which `opened` starts at `offset` (x, y).
-    `framed`: raw is zero along its border (no removed pixel there)."""
-    ltype = cv2.CV_16U if opened.size < 9 * 65535 else cv2.CV_32S
-    count, labels, stats, centroids = cv2.connectedComponentsWithStats(
-        opened, connectivity=8, ltype=ltype
-    )
-    if count <= 1:
-        return np.empty((0, 2)), np.empty(0), np.empty((0, 4), np.int64)
-    areas = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
-    # OpenCV's centroid is the label's integer sum of x (of y) over its area: rint gives the
-    # sum back exactly (sums stay far below 2**52), the offset moves it in whole pixels
-    sums = np.rint(centroids * areas[:, None])
-    sums += np.multiply.outer(areas, offset)
-    ring = _ring_sums(raw, opened, labels, count, clip=not framed)
-    pixels = areas
-    if ring is not None:
-        sums += ring[:, 1:] + np.multiply.outer(ring[:, 0], offset)
-        pixels = areas + ring[:, 0]
-    if pixels[0] > 0:  # only label 0, the background, can have no pixel
-        centres = sums / pixels[:, None]
-    else:
-        with np.errstate(invalid="ignore", divide="ignore"):
-            centres = sums / pixels[:, None]
-    bboxes = stats[:, :4].astype(np.int64)
-    bboxes[:, :2] += offset
-    return centres, areas, bboxes
-
-
 def _opened_blobs(raw: np.ndarray, params: BlobParams, origin: tuple[int, int], reference=None):
-    """detect_opened_blobs of the open of `raw`, the open and labelling done only on the box of
-    raw's pixels grown by the open's reach (outside it both masks are zero, and inside it the
-    open sees the same pixels). Returns the blobs, Blobs.patch's opened part and corner, and the
-    blobs' extent (_extent; None without blobs). `reference`: see _listed_blobs."""
+    """detect_blobs(open of `raw`, ..., gray_or_weights=raw) bit for bit, faster: the open and
+    labelling are done only on the box of raw's pixels grown by the open's reach (outside it
+    both masks are zero, and inside it the open sees the same pixels). Returns the blobs,
+    Blobs.patch's opened part and corner, and the blobs' extent (_extent; None without blobs).
+    `reference`: see _listed_blobs."""
     bx, by, bw, bh = cv2.boundingRect(raw)
     reach = params.open_px
     height, width = raw.shape
@@ -215,13 +165,16 @@ def _opened_blobs(raw: np.ndarray, params: BlobParams, origin: tuple[int, int], 
 
 
 def _listed_blobs(opened, raw, offset, framed, params: BlobParams, origin, reference=None):
-    """_kept_blobs(*_opened_stats(opened, raw, offset, framed), ...) bit for bit, and the blobs'
-    extent, worked out on Python lists: a frame has a few dozen labels, for which numpy's cost
-    per call (most of the chain's time once the pixels are done) outweighs the arithmetic. The
-    sums are whole numbers below 2**53 (exact in any order); one division per centroid, as
-    there. A centroid is the sum over the region's origin divided, plus the origin, so it
-    depends on the origin in its last bit: `reference` (x, y) gives it as if the region had
-    started there (the same bits as a search of that region)."""
+    """detect_blobs(opened, ..., gray_or_weights=raw) bit for bit, and the blobs' extent. The
+    open never adds a pixel and a grown label equals the label on its own blob's pixels, so the
+    weighted pixels are the blob's own plus the few raw pixels the open removed around it
+    (_ring_rows), and equal weights give the plain mean's quotient. Worked out on Python lists:
+    a frame has a few dozen labels, for which numpy's cost per call (most of the chain's time
+    once the pixels are done) outweighs the arithmetic. The sums are whole numbers below 2**53
+    (exact in any order); one division per centroid. A centroid is the sum over the region's
+    origin divided, plus the origin, so it depends on the origin in its last bit: `reference`
+    (x, y) gives it as if the region had started there (the same bits as a search of that
+    region)."""
     ltype = cv2.CV_16U if opened.size < 9 * 65535 else cv2.CV_32S
     count, labels, stats, centroids = cv2.connectedComponentsWithStats(
         opened, connectivity=8, ltype=ltype
