@@ -227,7 +227,7 @@ def test_hidden_files_in_a_calibration_folder_are_not_views(tiny_study, results,
 def test_a_4k_view_is_searched_shrunk_and_its_corners_refined_on_the_full_view():
     """Above SEARCH_MAX_PX the board is searched on a shrunk copy (a view without the whole
     board took ~150 s at 3840x2160); the corners still come from the full view."""
-    from vtukit.capture.calibrate import SEARCH_MAX_PX, Board, find_corners
+    from vtukit.capture.calibrate import SEARCH_MAX_PX, Board, board_not_found, find_corners
     from vtukit.sim.optics import build_rig
     from vtukit.sim.render import board_corners_px, chessboard_poses, render_chessboard
 
@@ -242,6 +242,7 @@ def test_a_4k_view_is_searched_shrunk_and_its_corners_refined_on_the_full_view()
         corners = find_corners(gray, Board(9, 6, 10.0))
         if kind == "cut_off":
             assert corners is None
+            assert board_not_found(gray) == "board not found (searched at 1/3 size)"
             continue
         truth = board_corners_px(camera, (rvec, tvec), 9, 6, 10.0)
         found = corners.reshape(-1, 2)

@@ -174,7 +174,7 @@ def find_corners(gray: np.ndarray, board: Board) -> np.ndarray | None:
     are refined on the full view: findChessboardCorners takes ~4 s on a 1920x1080 view without
     the whole board and ~150 s at 3840x2160 (~0.5 s at 1280 px); a board it finds comes out the
     same (within 0.001 px at 3840x2160)."""
-    step = -(-max(gray.shape) // SEARCH_MAX_PX)
+    step = _search_step(gray)
     found, corners = cv2.findChessboardCorners(_shrunk(gray, step), board.pattern, FIND_FLAGS)
     if not found:
         return None
@@ -182,6 +182,17 @@ def find_corners(gray: np.ndarray, board: Board) -> np.ndarray | None:
         corners = ((corners + 0.5) * step - 0.5).astype(np.float32)
     half = _subpix_half_window(corners, board)
     return cv2.cornerSubPix(gray, corners, (half, half), (-1, -1), SUBPIX_CRITERIA)
+
+
+def _search_step(gray: np.ndarray) -> int:
+    """The whole factor find_corners shrinks the view by (1: none)."""
+    return -(-max(gray.shape) // SEARCH_MAX_PX)
+
+
+def board_not_found(gray: np.ndarray) -> str:
+    """A chessboard view's rejection reason when find_corners finds no board."""
+    step = _search_step(gray)
+    return "board not found" if step == 1 else f"board not found (searched at 1/{step} size)"
 
 
 def _shrunk(gray: np.ndarray, step: int) -> np.ndarray:
@@ -371,7 +382,7 @@ def _blur_reason(blur: float, max_blur_px: float) -> str | None:
 def _judge(name, gray, board: Board, max_blur_px) -> tuple[str | None, _View | None]:
     corners = find_corners(gray, board)
     if corners is None:
-        return "board not found", None
+        return board_not_found(gray), None
     reason = _blur_reason(edge_blur_px(gray, corners, board), max_blur_px)
     return (reason, None) if reason else (None, _View(name, corners, board.object_points()))
 

@@ -32,6 +32,7 @@ from vtukit.capture.calibrate import (
     Board,
     CharucoBoard,
     board_description,
+    board_not_found,
     calibration_options,
     charuco_problem,
     find_charuco,
@@ -86,7 +87,7 @@ def _find(path: Path, board: Board | CharucoBoard) -> tuple[Any, str | None]:
         found = find_charuco(gray, board)
         return (None, "board not found") if found is None else (found, None)
     corners = find_corners(gray, board)
-    return (None, "board not found") if corners is None else (upright_order(corners), None)
+    return (None, board_not_found(gray)) if corners is None else (upright_order(corners), None)
 
 
 def _charuco_pair(view: str, found: list, board: CharucoBoard) -> tuple[_Pair | None, str | None]:
