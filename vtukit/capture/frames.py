@@ -81,13 +81,14 @@ def _write_tiff16(path: Path, image: np.ndarray) -> None:
         raise OSError(f"{path}: could not write frame ({oiio.geterror()})")
 
 
-def iter_frames(source: Path) -> Iterator[Frame]:
+def iter_frames(source: Path, listed: list[Path] | None = None) -> Iterator[Frame]:
     """Stream (index, name, bgr uint8 or None, error or None) from a frame folder or a video.
+    `listed`: the folder's take_frames, when the caller has them already (not listed again).
 
     A frame that cannot be read yields None and an error message instead of raising."""
     source = Path(source)
     if source.is_dir():
-        yield from _iter_folder(source)
+        yield from _iter_folder(source, listed)
     elif source.suffix.lower() in VIDEO_SUFFIXES and source.is_file():
         yield from _iter_video(source)
     else:
@@ -96,8 +97,8 @@ def iter_frames(source: Path) -> Iterator[Frame]:
         )
 
 
-def _iter_folder(folder: Path) -> Iterator[Frame]:
-    for index, path in enumerate(take_frames(folder)):
+def _iter_folder(folder: Path, listed: list[Path] | None) -> Iterator[Frame]:
+    for index, path in enumerate(take_frames(folder) if listed is None else listed):
         try:
             yield index, path.stem, read_frame(path), None
         except FrameError as exc:

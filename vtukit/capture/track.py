@@ -333,7 +333,7 @@ def track_camera(
         rows.writerow(COLUMNS)
         frame_log = FrameLog(frame_csv, template.ids)
         summary = track_stream(
-            numbered(iter_frames(source)),
+            numbered(iter_frames(source, listed)),
             detect,
             template,
             params,

@@ -771,7 +771,7 @@ class Tracker:
                 gap = min(
                     _box_gap(uv[j : j + 1], extent[j : j + 1], p[o])[0]
                     for p in (pred, raw_pred)
-                    if np.isfinite(p[o]).all()
+                    if _finite_point(p[o])
                 )
                 if gap <= self.params.merge_margin_px:
                     assignment[o], assignment[k] = j, -1

@@ -130,6 +130,15 @@ def camera_folders(config: dict) -> dict[str, str]:
     return {str(role): str(folder) for role, folder in folders.items()}
 
 
+def stereo_pairs(config: dict) -> list[tuple[str, str]]:
+    """(front folder, side folder) for every other camera: the pairs rule stereo calibrates
+    (none without a front camera)."""
+    folders = camera_folders(config)
+    if "front" not in folders:
+        return []
+    return [(folders["front"], folder) for role, folder in folders.items() if role != "front"]
+
+
 def camera_role(config: dict, folder: str) -> str:
     """The role (front, left, right) of the camera whose folder is `folder`."""
     roles = {f: r for r, f in camera_folders(config).items()}

@@ -25,7 +25,13 @@ from vtukit.capture.framefiles import (
     paired_views,
     video_info,
 )
-from vtukit.core.config import ConfigError, camera_folders, load_participant, section_settings
+from vtukit.core.config import (
+    ConfigError,
+    camera_folders,
+    load_participant,
+    section_settings,
+    stereo_pairs,
+)
 from vtukit.speech.align import AudioError, find_audio
 from vtukit.speech.study import participant_takes
 from vtukit.speech.textgrid import TextGridError
@@ -105,18 +111,11 @@ def calibration_sizes(config: dict, root: Path) -> tuple[dict[str, Size], list[P
     return sizes, problems
 
 
-def _stereo_pairs(cameras: list[str], reference: str = "front") -> list[tuple[str, str]]:
-    """(front, side) for every other camera of the study (the stereo rule's pairs)."""
-    return [(reference, c) for c in cameras if c != reference] if reference in cameras else []
-
-
 def extrinsic_problems(config: dict, root: Path) -> list[Problem]:
     """Triangulate mode: calibration/extrinsics/<camera>/ with views shared by each pair."""
     folder = root / "calibration" / "extrinsics"
     problems = []
-    folders = camera_folders(config)
-    for role_a, role_b in _stereo_pairs(list(folders)):
-        a, b = folders[role_a], folders[role_b]
+    for a, b in stereo_pairs(config):
         missing = [folder / c for c in (a, b) if not (folder / c).is_dir()]
         if missing:
             problems += [

@@ -54,7 +54,7 @@ from typing import Any
 import numpy as np
 
 from vtukit.core import paths
-from vtukit.core.config import camera_folders, load_participant
+from vtukit.core.config import camera_folders, load_participant, stereo_pairs
 from vtukit.core.layout import MarkerLayout
 from vtukit.core.motionxml import Motion
 from vtukit.motion3d.camera_tracks import (
@@ -257,12 +257,7 @@ def stereo_inputs(config: dict[str, Any], participant: str) -> list[str]:
 
 def stereo_files(config: dict[str, Any], participant: str) -> list[str]:
     """The stereo files of the front camera with each side camera (by their folder names)."""
-    folders = camera_folders(config)
-    if FRONT not in folders:
-        return []
-    front = folders[FRONT]
-    sides = [f for r, f in folders.items() if r != FRONT]
-    return [paths.STEREO.format(participant=participant, a=front, b=s) for s in sides]
+    return [paths.STEREO.format(participant=participant, a=a, b=b) for a, b in stereo_pairs(config)]
 
 
 def motion_targets(
