@@ -48,8 +48,5 @@ with job_log(sm.log[0]) as log:
         sm.output.motion,
         participant_yaml,
     )
-    for line in report.splitlines():
-        if line.startswith("WARNING "):
-            log.warning("%s", line.removeprefix("WARNING "))
-        else:
-            log.info("%s", line)
+    for level, line in report:
+        log.log(level, "%s", line)

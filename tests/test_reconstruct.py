@@ -6,6 +6,7 @@ undistorted with the true lens: this tests the geometry and the units, not the t
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 import cv2
@@ -32,6 +33,7 @@ from vtukit.motion3d.reconstruct import (
     motion_targets,
     reconstruct_options,
     reconstruct_take,
+    report_lines,
     summary,
     write_take,
 )
@@ -364,6 +366,11 @@ def test_a_lip_scale_measured_without_all_its_markers_is_reported(tiny_study, ca
     # a gap the layout could not fill stays a warning
     bare = Reconstruction(result.relative, result.status, result.scale, scale_gaps={"height": [8]})
     assert "WARNING lip height measured without markers [8]" in summary(bare, "T01", "x")
+    warnings = [t for level, t in report_lines(bare, "T01", "x") if level == logging.WARNING]
+    assert warnings == [
+        "lip height measured without markers [8] (missing in the neutral frame): that axis's"
+        " lip-relative values are biased"
+    ]  # the track job logs it at that level
 
 
 def one_frame_coords(neutral: np.ndarray, z_seen: np.ndarray, layout):

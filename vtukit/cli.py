@@ -174,18 +174,18 @@ def _reconstruct(args: argparse.Namespace) -> int:
     <folder>.csv in --tracks, <folder>.yaml (and stereo_<front>_<side>.yaml when triangulating)
     in --calibration."""
     from vtukit.core.config import camera_folders
-    from vtukit.motion3d.reconstruct import stereo_inputs, write_take
+    from vtukit.motion3d.reconstruct import report_text, stereo_inputs, write_take
 
     config = load_config(args.config)
     cameras = list(camera_folders(config).values())
     stereo = [args.calibration / Path(s).name for s in stereo_inputs(config, args.participant)]
-    text = write_take(
+    report = write_take(
         config, args.participant, args.take,
         [args.tracks / f"{c}.csv" for c in cameras],
         [args.calibration / f"{c}.yaml" for c in cameras],
         stereo, args.out, args.participant_yaml,
     )  # fmt: skip
-    print(f"{text}\n-> {args.out}", file=sys.stderr)
+    print(f"{report_text(report)}\n-> {args.out}", file=sys.stderr)
     return 0
 
 

@@ -48,17 +48,17 @@ lip's vertical curvature (the rows give only the along-row tangent).
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from vtukit.core import paths
-from vtukit.core.config import camera_folders, load_participant, stereo_pairs
+from vtukit.core.config import camera_folders, camera_role, load_participant, stereo_pairs
 from vtukit.core.layout import MarkerLayout
 from vtukit.core.motionxml import Motion
 from vtukit.motion3d.camera_tracks import (
-    FRONT,
     CameraTracks,
     Reconstruction,
     ReconstructionError,
@@ -172,10 +172,10 @@ def write_take(
     stereo_paths: list[str | Path],
     out: str | Path,
     participant_yaml: str | Path | None = None,
-) -> str:
-    """The rule's job: reconstruct a take and write results/<p>/motion/<take>.xml. Files are
-    matched to camera roles by their folder names (config `cameras`): <folder>.csv,
-    <folder>.yaml, stereo_<front folder>_<side folder>.yaml."""
+) -> list[tuple[int, str]]:
+    """The rule's job: reconstruct a take and write results/<p>/motion/<take>.xml; returns
+    report_lines. Files are matched to camera roles by their folder names (config `cameras`):
+    <folder>.csv, <folder>.yaml and the stereo file of each (front, side) pair (paths.STEREO)."""
     from vtukit.core.config import resolve
     from vtukit.core.layout import load_layout
     from vtukit.core.motionxml import write_motion
@@ -185,7 +185,12 @@ def write_take(
     layout = load_layout(resolve(config["layout"]))
     label = f"{participant}/{take}"
     folders = camera_folders(config)
-    stereo_names = {r: f"stereo_{folders[FRONT]}_{f}" for r, f in folders.items() if r != FRONT}
+    stereo_names = {
+        camera_role(config, side): Path(name).stem
+        for (_front, side), name in zip(
+            stereo_pairs(config), stereo_files(config, participant), strict=True
+        )
+    }
     result = reconstruct_take(
         by_role(track_paths, folders), layout, mode, by_role(calibration_paths, folders),
         by_role(stereo_paths, stereo_names), label,
@@ -195,7 +200,7 @@ def write_take(
         "map": viseme_map(config).name, "study": str(config.get("study", "")),
     }  # fmt: skip
     write_motion(out, to_motion(result, layout, attrs, mode))
-    return summary(result, label, mode)
+    return report_lines(result, label, mode)
 
 
 def by_role(files: list[str | Path], roles: dict[str, str]) -> dict[str, str | Path]:
@@ -214,6 +219,17 @@ def take_fps(config: dict[str, Any], participant_yaml: str | Path | None) -> flo
 
 
 def summary(result: Reconstruction, label: str, mode: str) -> str:
+    return report_text(report_lines(result, label, mode))
+
+
+def report_text(lines: list[tuple[int, str]]) -> str:
+    """report_lines as text, a warning's line starting "WARNING "."""
+    return "\n".join(f"WARNING {t}" if level >= logging.WARNING else t for level, t in lines)
+
+
+def report_lines(result: Reconstruction, label: str, mode: str) -> list[tuple[int, str]]:
+    """(logging level, line): the take's counts per status, then how its lip scale was
+    obtained, a warning for each axis measured without some of its markers."""
     states = ("seen", "filled", "missing")
     counts = {s: int((result.status == s).sum()) for s in states}
     z_counts = {s: int((result.z_statuses() == s).sum()) for s in states}
@@ -223,29 +239,36 @@ def summary(result: Reconstruction, label: str, mode: str) -> str:
     if "reproj_px" in result.extra and np.isfinite(result.extra["reproj_px"]).any():
         reproj = result.extra["reproj_px"]
         text += f", reprojection median {np.nanmedian(reproj):.3f} px, max {np.nanmax(reproj):.3f}"
+    lines = [(logging.INFO, text)]
     for key, missing in result.scale_gaps.items():
         measured = set(result.scale_completed.get(key, ())) | set(
             result.scale_near_rest.get(key, ())
         )
         if set(missing) <= measured:
             continue  # reported with the measurement below
-        text += (
-            f"\nWARNING lip {key} measured without markers {missing} (missing in the neutral"
-            " frame): that axis's lip-relative values are biased"
-        )
+        lines.append((
+            logging.WARNING,
+            f"lip {key} measured without markers {missing} (missing in the neutral frame):"
+            " that axis's lip-relative values are biased",
+        ))  # fmt: skip
     for key, ids in result.scale_near_rest.items():
-        text += f"\nNOTE lip {key}: markers {ids} (not seen alone at neutral) measured near rest"
+        lines.append((
+            logging.INFO,
+            f"NOTE lip {key}: markers {ids} (not seen alone at neutral) measured near rest",
+        ))  # fmt: skip
     for key, ids in result.scale_completed.items():
         missing = [m for m in result.scale_gaps.get(key, []) if m in ids]
         filled = [m for m in ids if m not in missing]
         parts = [f"missing {missing}"] * bool(missing) + [f"filled {filled}"] * bool(filled)
-        text += (
-            f"\nNOTE lip {key}: neutral-frame markers {', '.join(parts)}; their position for"
-            " the scale predicted from the layout fitted to the measured markers"
-        )
+        lines.append((
+            logging.INFO,
+            f"NOTE lip {key}: neutral-frame markers {', '.join(parts)}; their position for"
+            " the scale predicted from the layout fitted to the measured markers",
+        ))  # fmt: skip
     if result.scale_source:
-        text += "\nlip scale from: " + ", ".join(f"{k} {v}" for k, v in result.scale_source.items())
-    return text
+        sources = ", ".join(f"{k} {v}" for k, v in result.scale_source.items())
+        lines.append((logging.INFO, f"lip scale from: {sources}"))
+    return lines
 
 
 def stereo_inputs(config: dict[str, Any], participant: str) -> list[str]:
