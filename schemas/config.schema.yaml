@@ -55,7 +55,7 @@ properties:
       the roles are the marker layout's cameras (config/markers.yaml)
     oneOf:
       - type: array
-        items: {$ref: "#/$defs/id"}
+        items: {enum: [front, left, right]}
         minItems: 1
         uniqueItems: true
       - type: object

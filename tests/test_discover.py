@@ -75,3 +75,36 @@ def test_participants_and_takes_auto_resolve_from_the_raw_folder(raw, tmp_path):
     assert loaded["participants"] == {"T01": {"takes": ["w_map_1", "w_map_2"]}}
     with pytest.raises(ConfigError, match="has no <participant>/takes/"):
         resolve_auto({**config, "data_dir": str(tmp_path / "nowhere")})
+
+
+def test_init_maps_folders_not_named_after_roles_and_says_it_guessed(raw, tmp_path):
+    """A lab's cam0/cam1/cam2: before, init wrote `cameras: [cam0, cam1, cam2]`, which validated
+    and checked clean, calibrated every camera and then failed every track job ("marker layout
+    has no `cameras.cam0.sees` list")."""
+    for take_or_calibration in ("takes/w_map_1", "calibration", "calibration/extrinsics"):
+        folder = raw / "T01" / take_or_calibration
+        for k, role in enumerate(("front", "left", "right")):
+            if (folder / role).is_dir():
+                (folder / role).rename(folder / f"cam{k}")
+    out = tmp_path / "lab.yaml"
+    assert main(["init", str(raw), "--out", str(out)]) == 0
+    text = out.read_text()
+    assert "cameras: {front: cam0, left: cam1, right: cam2}   # GUESSED" in text
+    config = validate_config(yaml.safe_load(text))
+    assert config["cameras"] == {"front": "cam0", "left": "cam1", "right": "cam2"}
+    assert check_study(config) == []
+    with pytest.raises(ConfigError, match=r"cameras: \['cam0', 'cam1', 'cam2'\].*a list of front"):
+        validate_config({**config, "cameras": ["cam0", "cam1", "cam2"]})
+
+
+def test_camera_roles_keep_role_named_folders_and_leave_extra_ones_out():
+    from vtukit.intake.discover import camera_roles
+
+    assert camera_roles(["front", "cam1", "cam2"]) == (
+        {"front": "front", "left": "cam1", "right": "cam2"},
+        [],
+    )
+    assert camera_roles(["right", "a", "b", "c"]) == (
+        {"front": "a", "left": "b", "right": "right"},
+        ["c"],
+    )

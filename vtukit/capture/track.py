@@ -211,8 +211,9 @@ def track_settings(config: dict, participant: str) -> dict:
 
 BAD_TAKE_ADVICE = (
     "What to do: look at the take's first frame (the neutral template: every marker visible and "
-    "apart), check the HSV range (`vtu hsv TAKE_DIR --camera CAMERA`), or set "
-    "quality.on_bad_take: skip to leave this take out of the bank."
+    "apart), check the HSV range (`vtu hsv TAKE_DIR --camera CAMERA`) and that config `cameras` "
+    "gives this folder its camera's role (front, left, right), or set quality.on_bad_take: skip "
+    "to leave this take out of the bank."
 )
 
 

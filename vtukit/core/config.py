@@ -69,6 +69,11 @@ def _problem(error) -> str:
 def _describe(schema: dict) -> str:
     if "enum" in schema:
         return ", ".join(map(str, schema["enum"]))
+    items, names = schema.get("items", {}), schema.get("propertyNames", {})
+    if schema.get("type") == "array" and "enum" in items:
+        return f"a list of {', '.join(map(str, items['enum']))}"
+    if schema.get("type") == "object" and "enum" in names:
+        return f"a mapping {{{' | '.join(map(str, names['enum']))}: ...}}"
     bounds = [f"{k} {schema[k]}" for k in ("minimum", "maximum", "exclusiveMinimum") if k in schema]
     return " ".join([schema.get("type", "a value"), *bounds])
 

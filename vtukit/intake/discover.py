@@ -82,6 +82,20 @@ def order_cameras(names: set[str]) -> list[str]:
     )
 
 
+def camera_roles(folders: list[str]) -> tuple[dict[str, str], list[str]]:
+    """({role: folder}, folders left without a role) for camera folders in order: a folder
+    named after a role keeps it, the others take the roles left over in folder order (a guess:
+    the config says so)."""
+    others = [f for f in folders if f not in PREFERRED_CAMERAS]
+    free = [r for r in PREFERRED_CAMERAS if r not in folders]
+    roles = {
+        **{f: f for f in folders if f in PREFERRED_CAMERAS},
+        **dict(zip(free, others, strict=False)),
+    }
+    ordered = {role: roles[role] for role in PREFERRED_CAMERAS if role in roles}
+    return ordered, others[len(free) :]
+
+
 def discover(data_dir: str | Path) -> Discovered:
     data_dir = Path(data_dir)
     if not data_dir.is_dir():
@@ -167,7 +181,7 @@ def config_text(found: Discovered, study: str | None = None) -> str:
         "# snakemake --cores N --configfile THIS_FILE. Every key: config/README.md.",
         f"study: {study or 'study'}",
         f"data_dir: {found.data_dir.resolve()}",
-        f"cameras: [{', '.join(found.cameras)}]   # folders or videos found in every take",
+        *_camera_lines(found.cameras),
         "# image size per camera (takes):",
         *_size_comments(found),
         f"fps: {fps:g}   # {_fps_comment(found, fps)}",
@@ -196,6 +210,24 @@ def config_text(found: Discovered, study: str | None = None) -> str:
     ]
     lines += [f"# note: {note}" for note in found.notes]
     return "\n".join(lines) + "\n"
+
+
+def _camera_lines(folders: list[str]) -> list[str]:
+    """config `cameras`: the list of roles when the folders are named after them, else the
+    {role: folder} mapping, guessed from the folder order and marked as a guess."""
+    if all(folder in PREFERRED_CAMERAS for folder in folders):
+        return [f"cameras: [{', '.join(folders)}]   # folders or videos found in every take"]
+    roles, unused = camera_roles(folders)
+    mapping = ", ".join(f"{role}: {folder}" for role, folder in roles.items())
+    lines = [
+        f"cameras: {{{mapping}}}   # GUESSED from the folder order: set which folder is which",
+        "#   camera (the roles: config/markers.yaml cameras; `vtu check` cannot tell)",
+    ]
+    if unused:
+        lines.append(
+            f"#   folders found in every take and left without a role: {', '.join(unused)}"
+        )
+    return lines
 
 
 def _size_comments(found: Discovered) -> list[str]:
