@@ -124,3 +124,17 @@ def test_a_take_with_audio_and_no_alignment_is_fine(study):
     assert problems(config) == []
     (take / "audio.flac").write_bytes(b"fLaC")
     assert problems(config) == [f"{take}: more than one audio file (audio.wav, audio.flac)"]
+
+
+def test_a_frame_dropped_in_every_camera_is_found(study):
+    """Before, equal counts checked clean and every frame after the gap was tracked a frame
+    early against the alignment (exit 0)."""
+    config, p = study
+    take = p / "takes/w_map_1"
+    for camera in ("front", "left", "right"):
+        (take / camera / "000020.png").unlink()
+    found = problems(config)
+    assert len(found) == 3, found
+    for line, camera in zip(found, ("front", "left", "right"), strict=True):
+        assert line.startswith(f"{take}/{camera}: frame numbers jump from 19 to 21"), line
+        assert "dropped frame" in line

@@ -170,6 +170,7 @@ def test_hidden_files_are_never_frames(tmp_path):
         (["frame_1", "frame_01"], "carry the same number"),
         (["frame_0001", "img_0002"], "2 patterns"),
         (["neutral", "open"], "no frame number"),
+        (["img_1", "img_2", "img_4", "img_5"], r"jump from 2 to 4 \(img_2, img_4\).*dropped frame"),
     ],
 )
 def test_ambiguous_numbering_is_refused(tmp_path, stems, problem):
@@ -184,6 +185,8 @@ def test_consistent_numbering_is_accepted():
     assert numbering_problem([f"f{k:03d}" for k in range(1001)]) is None  # f999 then f1000
     assert numbering_problem([f"cam1_frame_{k}" for k in range(20)]) is None
     assert numbering_problem(["000000", "000001"]) is None
+    assert numbering_problem([f"img_{k}" for k in range(1, 121)]) is None  # 1-based, unpadded
+    assert numbering_problem([f"f{k:04d}" for k in range(100, 140, 2)]) is None  # every 2nd
 
 
 def test_the_workflow_imports_no_opencv_at_dag_time():

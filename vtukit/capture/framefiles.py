@@ -47,15 +47,24 @@ def take_frames(folder: Path) -> list[Path]:
     frames = list_frames(folder)
     problem = numbering_problem([p.stem for p in frames])
     if problem:
-        raise FrameError(f"{folder}: {problem}; rename the frames to one zero-padded pattern")
+        raise FrameError(f"{folder}: {problem}")
     return frames
 
 
 _LAST_NUMBER = re.compile(r"(\d+)(?!.*\d)")
 
 
+RENAME = "rename the frames to one zero-padded pattern"
+
+
 def numbering_problem(stems: list[str]) -> str | None:
-    """Why these frame names do not give one frame order (None when they do)."""
+    """Why these frame names do not give one frame order, or skip a frame, and what to do
+    (None when they are fine)."""
+    problem = _order_problem(stems)
+    return f"{problem}; {RENAME}" if problem else _gap_problem(stems)
+
+
+def _order_problem(stems: list[str]) -> str | None:
     if len(stems) < 2:
         return None
     numbered = [
@@ -82,6 +91,24 @@ def numbering_problem(stems: list[str]) -> str | None:
         example, other = padded[0], short[0] if short else padded[-1]
         return f"mixed-width frame numbers ({example!r} and {other!r})"
     return None
+
+
+def _gap_problem(stems: list[str]) -> str | None:
+    """A frame number skipped where the others step evenly (stems in one pattern): frames are
+    timed by their order, so every frame after a dropped one would be a frame early."""
+    numbered = sorted((int(_LAST_NUMBER.search(s).group(1)), s) for s in stems)
+    steps = [b[0] - a[0] for a, b in zip(numbered[:-1], numbered[1:], strict=True)]
+    if len(set(steps)) < 2:
+        return None
+    step = min(steps)  # the camera's numbering step; a longer one skips frames
+    k = next(i for i, s in enumerate(steps) if s != step)
+    (a, name_a), (b, name_b) = numbered[k], numbered[k + 1]
+    return (
+        f"frame numbers jump from {a} to {b} ({name_a}, {name_b}) where the others step by "
+        f"{step}: a dropped frame? Frames are timed by their order, so the frames after it "
+        "would be early against the alignment and the other cameras; restore the missing "
+        "frame(s), or renumber the files if none is missing"
+    )
 
 
 def camera_source(take_dir: Path, camera: str) -> Path:

@@ -5,7 +5,8 @@ its path, so one run lists everything to fix:
 - every participant, calibration, take and camera folder (or video) exists and holds frames;
 - participant.yaml is valid against schemas/participant.schema.yaml;
 - one image size per camera, equal across its calibration views and its takes' frames;
-- a take's frame names give one natural order (no mixed-width numbering), hidden files ignored;
+- a take's frame names give one natural order (no mixed-width numbering) and skip no number
+  (a dropped frame), hidden files ignored;
 - equal frame counts across a take's cameras;
 - an alignment per take whose span fits the frame count at the participant's fps.
 """
@@ -197,9 +198,7 @@ def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[i
         problems = []
         order = numbering_problem([f.stem for f in frames])
         if order:
-            problems.append(
-                Problem(source, f"{order}; rename the frames to one zero-padded pattern")
-            )
+            problems.append(Problem(source, order))
         size, found = one_size(frames, source, f"{camera} frames")
         problems += found + neutral_frame_problems(frames[0])
         count = len(frames)
