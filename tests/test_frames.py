@@ -207,3 +207,44 @@ def test_the_workflow_imports_no_opencv_at_dag_time():
         [sys.executable, "-c", probe], cwd=PROJECT_DIR, capture_output=True, text=True, check=True
     )
     assert result.stdout.strip() == "False"
+
+
+def _damaged_jpegs(tmp_path) -> tuple[Path, list[Path]]:
+    """A JPEG frame and two copies damaged in the middle of the scan (end marker kept)."""
+    image = cv2.GaussianBlur(_image(np.random.default_rng(9), 240, 320), (0, 0), 3)
+    good = write_frame(tmp_path / "000000", image, "jpg", jpeg_quality=90)
+    data = good.read_bytes()
+    zeroed = bytearray(data)
+    zeroed[len(data) // 3 : len(data) // 3 + len(data) // 4] = bytes(len(data) // 4)
+    flipped = bytearray(data)
+    for k in range(len(data) // 2, len(data) // 2 + 400):
+        flipped[k] ^= 0x5A
+    damaged = [tmp_path / "000001.jpg", tmp_path / "000002.jpg"]
+    for path, content in zip(damaged, (zeroed, flipped), strict=True):
+        path.write_bytes(bytes(content))
+    return good, damaged
+
+
+def test_jpeg_damaged_mid_scan_is_an_unreadable_frame(tmp_path):
+    """libjpeg decodes such a file anyway (OpenCV returns an image, partly grey or shifted:
+    markers were reported seen up to 42 px off); the frame is unreadable instead."""
+    good, damaged = _damaged_jpegs(tmp_path)
+    for path in damaged:
+        silently = cv2.imdecode(np.frombuffer(path.read_bytes(), np.uint8), cv2.IMREAD_COLOR)
+        assert silently is not None and silently.shape == (240, 320, 3)
+        with pytest.raises(FrameError, match=rf"{path.name}: damaged JPEG data \(Corrupt JPEG"):
+            read_frame(path)
+    frames = list(iter_frames(tmp_path))
+    assert frames[0][2] is not None and frames[0][3] is None
+    for index, name, bgr, error in frames[1:]:
+        assert bgr is None and f"frame {index}" in error and f"{name}.jpg" in error
+
+
+def test_jpeg_with_junk_before_its_end_marker_reads_as_it_is(tmp_path, capfd):
+    """Some webcams write a few bytes between the scan and EOI: nothing is lost."""
+    good = write_frame(tmp_path / "a", _image(np.random.default_rng(10), 64, 64), "jpg")
+    data = good.read_bytes()
+    junk = tmp_path / "b.jpg"
+    junk.write_bytes(data[:-2] + b"\x00\x01\x02" + data[-2:])
+    assert np.array_equal(read_frame(junk), read_frame(good))
+    assert "extraneous bytes before marker 0xd9" in capfd.readouterr().err  # passed on

@@ -3,7 +3,8 @@ reading their headers: `vtukit.capture.framefiles`).
 
 Reading (`iter_frames`) turns every supported input into 8-bit BGR for the threshold:
 - PNG / JPEG through OpenCV (`cv2.imdecode` of the file's bytes, which also lets a truncated file
-  be caught: a PNG must end with its IEND chunk, a JPEG with its EOI marker);
+  be caught: a PNG must end with its IEND chunk, a JPEG with its EOI marker; a JPEG whose scan
+  data is damaged - bytes flipped or zeroed in the middle - is caught by libjpeg's warning);
 - 16-bit TIFF, EXR and DPX through OpenImageIO, read as float and scaled to 8 bits: integer
   formats map their full range to 0..255 (16-bit: value / 65535 * 255), float EXR is clipped to
   0..1 (scene-linear values above 1 saturate) and then multiplied by 255; RGB(A) becomes BGR,
@@ -14,7 +15,12 @@ Frames are decoded one at a time, so memory does not grow with the take's length
 
 from __future__ import annotations
 
+import os
+import re
+import sys
+import tempfile
 from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import cv2
@@ -138,10 +144,51 @@ def _read_opencv(path: Path, suffix: str) -> np.ndarray:
     except OSError as exc:
         raise FrameError(f"{path}: {exc.strerror or exc}") from exc
     _check_complete(path, suffix, data)
-    image = cv2.imdecode(data, cv2.IMREAD_COLOR)
+    if suffix == ".png":
+        image = cv2.imdecode(data, cv2.IMREAD_COLOR)
+    else:
+        with _stderr_text() as warning:
+            image = cv2.imdecode(data, cv2.IMREAD_COLOR)
+        _check_jpeg_warning(path, warning[0])
     if image is None:
         raise FrameError(f"{path}: cannot decode the image")
     return image
+
+
+# libjpeg decodes a damaged scan anyway (the rest of the image grey or shifted: markers "seen"
+# tens of pixels off) and says so only on stderr, which cv2.imdecode does not return. Junk
+# between the complete scan and the end marker (0xd9), which some webcams write, loses nothing.
+_JPEG_DAMAGED = re.compile(r"Corrupt JPEG data|Premature end|Huffman", re.I)
+_JPEG_HARMLESS = re.compile(r"Corrupt JPEG data: \d+ extraneous bytes before marker 0xd9", re.I)
+
+
+def _check_jpeg_warning(path: Path, warning: str) -> None:
+    lines = [line for line in warning.splitlines() if line.strip()]
+    damaged = [line for line in lines if _JPEG_DAMAGED.search(line)]
+    if any(not _JPEG_HARMLESS.search(line) for line in damaged):
+        raise FrameError(f"{path}: damaged JPEG data ({'; '.join(damaged)})")
+    if lines:  # libjpeg's other warnings, passed on as it printed them
+        os.write(2, warning.encode())
+
+
+@contextmanager
+def _stderr_text() -> Iterator[list[str]]:
+    """What C code writes on file descriptor 2 inside the block (libjpeg's warnings), as
+    [text] once the block ends; fd 2 is restored."""
+    sys.stderr.flush()
+    captured: list[str] = [""]
+    saved = os.dup(2)
+    try:
+        with tempfile.TemporaryFile() as sink:
+            os.dup2(sink.fileno(), 2)
+            try:
+                yield captured
+            finally:
+                os.dup2(saved, 2)
+                sink.seek(0)
+                captured[0] = sink.read().decode("utf-8", "replace")
+    finally:
+        os.close(saved)
 
 
 def _check_complete(path: Path, suffix: str, data: np.ndarray) -> None:
