@@ -408,6 +408,13 @@ properties:
         type: number
         minimum: 0
         default: 0.5
+      max_phone_mismatch_fraction:
+        description: >-
+          a take whose alignment's phones differ from its known text's (align.text, the capture
+          script, a direct word) in more than this share (edit distance / the text's phones) is bad
+        type: number
+        minimum: 0
+        default: 0.5
   reconstruct:
     description: 3D reconstruction of every take
     type: object

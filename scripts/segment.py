@@ -5,7 +5,7 @@ from pathlib import Path
 from vtukit.core.logs import job_log
 from vtukit.core.paths import qc_summary
 from vtukit.speech.study import raw_take_dir, viseme_map
-from vtukit.vtu.segment import excluded_takes, segment_participant
+from vtukit.vtu.segment import excluded_takes, segment_participant, take_texts
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 participant = sm.wildcards.participant
@@ -19,6 +19,7 @@ with job_log(sm.log[0]) as log:
         list(sm.input.alignments),
         qc_summaries=[qc_summary(qc) for qc in sm.input.qc],
         quality=sm.config.get("quality"),
+        texts=take_texts(sm.config, [Path(m).stem for m in sm.input.motion]),
     )
     log.info("%d VTU files in %s", len(written), sm.output.vtu)
     for item in excluded_takes(sm.output.vtu):

@@ -138,3 +138,19 @@ def test_a_frame_dropped_in_every_camera_is_found(study):
     for line, camera in zip(found, ("front", "left", "right"), strict=True):
         assert line.startswith(f"{take}/{camera}: frame numbers jump from 19 to 21"), line
         assert "dropped frame" in line
+
+
+def test_phones_the_map_lacks_or_another_text_s_are_found_before_any_job(study):
+    """Before, both passed the check and stopped (unknown phone) or silently fed the bank
+    (another word's alignment) only after every track job."""
+    config, p = study
+    grid = p / "takes/w_map_1/alignment.TextGrid"
+    text = grid.read_text()
+    grid.write_text(text.replace('"AE"', '"æ"'))  # MFA's IPA model
+    [found] = problems(config)
+    assert found.startswith(f"{grid}:") and "phone 'Æ' is not in viseme map 'thesis20'" in found
+    for ours, theirs in (('"M"', '"W"'), ('"AE"', '"AA"'), ('"P"', '"SH"')):
+        text = text.replace(ours, theirs)
+    grid.write_text(text)  # the take of "map" (a direct word) with the alignment of "wash"
+    [found] = problems(config)
+    assert found.startswith(f"{grid}: has the phones W AA SH but the take's text 'map' is M AE P")

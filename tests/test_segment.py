@@ -292,3 +292,58 @@ def test_tracking_problems_and_reprojection_error_make_a_take_bad(tmp_path, vmap
     problems = {item["take"]: item["problems"] for item in excluded_takes(out)}
     assert problems["t2"] == ["camera front: frame 0: 14 blobs"]
     assert problems["t1"][0].startswith("median reprojection error 3.50 px")
+
+
+# "wash" aligned to a take of "map" (the same span): before, W-AA-SH units from a map recording
+# went into the bank, exit 0.
+WASH = [(0, 0.5, ""), (0.5, 0.7, "W"), (0.7, 1.0, "AA1"), (1.0, 1.3, "SH"), (1.3, 1.8, "")]
+MMHAM = (
+    "mmm-ha-m",
+    ["M", "B", "HH", "AE", "M"],
+)  # PHONES' speech, as text_phones gives it (no stress)
+
+
+def test_an_alignment_of_other_phones_than_the_take_text_is_a_bad_take(tmp_path, vmap):
+    from vtukit.vtu.segment import excluded_takes
+
+    motions, dirs = two_takes(tmp_path, WASH)
+    texts = {"t1": MMHAM, "t2": ("map", ["M", "AE", "P"])}
+    with pytest.raises(SegmentError) as info:
+        segment_participant(motions, dirs, vmap, tmp_path / "vtu", texts=texts)
+    message = str(info.value)
+    assert f"take {dirs[1]}: bad take" in message
+    assert "has the phones W AA SH but the take's text 'map' is M AE P: 3 edits" in message
+    assert not (tmp_path / "vtu").exists()
+    out = tmp_path / "skipped"
+    written = segment_participant(
+        motions, dirs, vmap, out, quality={"on_bad_take": "skip"}, texts=texts
+    )
+    assert {p.name for p in written} == {"t1_1.xml"}  # t1's stressed AE1 matches its AE
+    assert [item["take"] for item in excluded_takes(out)] == ["t2"]
+
+
+def test_a_pronunciation_variant_within_the_limit_is_kept(tmp_path, vmap):
+    motions, dirs = two_takes(tmp_path)
+    variant = {"t2": ("mmm-ha-m", ["M", "B", "AE", "M"])}  # the aligner's HH: 1 edit of 4
+    assert len(segment_participant(motions, dirs, vmap, tmp_path / "a", texts=variant)) == 8
+    with pytest.raises(SegmentError, match="max_phone_mismatch_fraction 0.2"):
+        segment_participant(
+            motions,
+            dirs,
+            vmap,
+            tmp_path / "b",
+            quality={"max_phone_mismatch_fraction": 0.2},
+            texts=variant,
+        )
+
+
+def test_text_phones_come_from_align_text_the_script_or_a_direct_word():
+    from vtukit.core.config import validate_config
+    from vtukit.vtu.segment import text_phones
+
+    config = tiny_config()  # direct word map; the capture script; simulate on
+    assert text_phones(config, "w_map_1") == ("map", ["M", "AE", "P"])
+    assert text_phones(config, "v01_back")[1] == ["B", "AE", "K"]
+    lab = validate_config({**config, "align": {"text": {"t01_map": "map wash"}}})
+    assert text_phones(lab, "t01_map") == ("map wash", ["M", "AE", "P", "W", "AA", "SH"])
+    assert text_phones(lab, "t02_wash") is None  # a lab's own take id: nothing to compare

@@ -193,11 +193,18 @@ def _segment(args: argparse.Namespace) -> int:
     """What rule segment does (scripts/segment.py): each motion XML <take>.xml is cut with the
     alignment in --takes/<take>/."""
     from vtukit.speech.study import viseme_map
-    from vtukit.vtu.segment import segment_participant
+    from vtukit.vtu.segment import segment_participant, take_texts
 
     config = load_config(args.config)
-    take_dirs = [args.takes / Path(m).stem for m in args.motion]
-    written = segment_participant(args.motion, take_dirs, viseme_map(config), args.out)
+    takes = [Path(m).stem for m in args.motion]
+    written = segment_participant(
+        args.motion,
+        [args.takes / take for take in takes],
+        viseme_map(config),
+        args.out,
+        quality=config.get("quality"),
+        texts=take_texts(config, takes),
+    )
     print(f"{len(written)} VTU files in {args.out}", file=sys.stderr)
     return 0
 

@@ -8,7 +8,8 @@ its path, so one run lists everything to fix:
 - a take's frame names give one natural order (no mixed-width numbering) and skip no number
   (a dropped frame), hidden files ignored;
 - equal frame counts across a take's cameras;
-- an alignment per take whose span fits the frame count at the participant's fps.
+- an alignment per take whose span fits the frame count at the participant's fps, whose phones
+  the viseme map knows and, where the study knows the take's text, are that text's phones.
 """
 
 from __future__ import annotations
@@ -34,9 +35,17 @@ from vtukit.core.config import (
     stereo_pairs,
 )
 from vtukit.speech.align import AudioError, find_audio
-from vtukit.speech.study import participant_takes
+from vtukit.speech.study import participant_takes, viseme_map
 from vtukit.speech.textgrid import TextGridError
-from vtukit.vtu.segment import SegmentError, alignment_span_problem, find_alignment
+from vtukit.vtu.segment import (
+    SegmentError,
+    alignment_span_problem,
+    find_alignment,
+    phone_mismatch_problem,
+    read_phones,
+    text_phones,
+    viseme_intervals,
+)
 
 Size = tuple[int, int]
 
@@ -237,12 +246,24 @@ def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) ->
         return [Problem(take_dir, str(exc).split(": ", 1)[-1])]
     if not frames:
         return []
-    tolerance = section_settings(config, "quality")["alignment_tolerance_s"]
+    quality = section_settings(config, "quality")
     try:
-        problem = alignment_span_problem(alignment, frames, fps, tolerance)
+        problem = alignment_span_problem(alignment, frames, fps, quality["alignment_tolerance_s"])
+        if problem is None:
+            problem = phones_problem(config, take_dir.name, alignment, fps)
     except (SegmentError, TextGridError) as exc:
         return [Problem(alignment, str(exc).removeprefix(str(alignment)).removeprefix(": "))]
     return [Problem(alignment, problem.split(f"alignment {alignment} ", 1)[-1])] if problem else []
+
+
+def phones_problem(config: dict, take: str, alignment: Path, fps: float) -> str | None:
+    """Phones the viseme map does not know (SegmentError, with the line), or phones that are
+    not the take's known text's: what segmentation would stop at, after every track job."""
+    vmap = viseme_map(config)
+    phones = read_phones(alignment, fps)
+    viseme_intervals(phones, vmap, alignment)
+    limit = section_settings(config, "quality")["max_phone_mismatch_fraction"]
+    return phone_mismatch_problem(alignment, phones, text_phones(config, take), vmap, limit)
 
 
 def report(problems: list[Problem]) -> str:

@@ -20,6 +20,7 @@ A take folder with neither file but with audio gets its alignment from rule alig
 
 from __future__ import annotations
 
+import functools
 import math
 from collections import Counter
 from collections.abc import Sequence
@@ -307,6 +308,69 @@ def alignment_span_problem(
     )
 
 
+def text_phones(config: dict, take: str) -> tuple[str, list[str]] | None:
+    """(text, phones without stress) of what a take says, when the study knows it (config
+    align.text, the capture-script entry, the direct word; words from align.lexicon, else
+    CMUdict), else None (a lab's own take id: nothing to compare with)."""
+    from vtukit.core.config import ConfigError
+    from vtukit.speech.align import take_text, words_of
+    from vtukit.speech.capture_script import cmudict_phones
+
+    try:
+        text, pronunciations = take_text(config, take)
+    except ConfigError:
+        return None
+    lexicon_path = config["align"]["lexicon"]
+    lexicon = _lexicon(str(resolve(lexicon_path))) if lexicon_path else {}
+    phones: list[str] = []
+    for word in words_of(text):
+        own = pronunciations.get(word) or lexicon.get(word) or cmudict_phones(word)
+        if not own:
+            return None
+        phones += [normalise_phone(p) for p in own]
+    return text, phones
+
+
+@functools.cache
+def _lexicon(path: str) -> dict[str, list[str]]:
+    from vtukit.speech.lexicon import load_lexicon
+
+    return load_lexicon(path)
+
+
+def phone_mismatch_problem(
+    alignment: str | Path,
+    phones: Sequence[Phone],
+    expected: tuple[str, list[str]] | None,
+    vmap: VisemeMap,
+    limit: float,
+) -> str | None:
+    """An alignment whose speech phones are not those of the take's text (another take's
+    alignment, a wrong transcript): more than `limit` of the text's phones edited away."""
+    if expected is None or not expected[1]:
+        return None
+    text, wanted = expected
+    spoken = [normalise_phone(p.label) for p in phones]
+    spoken = [p for p in spoken if p not in vmap.silence_phones]
+    edits = _edit_distance(spoken, wanted)
+    if edits / len(wanted) <= limit:
+        return None
+    return (
+        f"alignment {alignment} has the phones {' '.join(spoken) or '(none)'} but the take's text "
+        f"{text!r} is {' '.join(wanted)}: {edits} edits for {len(wanted)} phones "
+        f"(quality.max_phone_mismatch_fraction {limit}); is it this take's alignment?"
+    )
+
+
+def _edit_distance(a: Sequence[str], b: Sequence[str]) -> int:
+    row = list(range(len(b) + 1))
+    for i, x in enumerate(a, start=1):
+        previous, row[0] = row[0], i
+        for j, y in enumerate(b, start=1):
+            previous, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, previous + (x != y))
+    return row[-1]
+
+
 def reprojection_problem(motion: Motion, limit_px: float) -> str | None:
     reproj = motion.extra.get("reproj_px")
     if reproj is None or not np.isfinite(reproj).any():
@@ -321,14 +385,24 @@ def reprojection_problem(motion: Motion, limit_px: float) -> str | None:
 
 
 def take_problems(
-    motion: Motion, alignment: str | Path, qc_summary: str | Path | None, quality: dict
+    motion: Motion,
+    alignment: str | Path,
+    qc_summary: str | Path | None,
+    quality: dict,
+    vmap: VisemeMap | None = None,
+    expected: tuple[str, list[str]] | None = None,
 ) -> list[str]:
-    """Why a take is bad (empty when it is not): tracking's QC problems, then this stage's."""
+    """Why a take is bad (empty when it is not): tracking's QC problems, then this stage's.
+    `expected`: the take's text and phones (text_phones), when known."""
     problems = []
     if qc_summary is not None:
         problems += list((read_yaml(qc_summary) or {}).get("problems") or [])
     problems.append(reprojection_problem(motion, quality["max_reprojection_px"]))
     problems.append(alignment_problem(alignment, motion, quality["alignment_tolerance_s"]))
+    if vmap is not None and expected is not None:
+        phones = read_phones(alignment, float(motion.attrs["fps"]))
+        limit = quality["max_phone_mismatch_fraction"]
+        problems.append(phone_mismatch_problem(alignment, phones, expected, vmap, limit))
     return [p for p in problems if p]
 
 
@@ -367,13 +441,24 @@ def audio_aligned_takes(config: dict, participant: str) -> list[str]:
     return out
 
 
-SEGMENT_QUALITY = ("on_bad_take", "max_reprojection_px", "alignment_tolerance_s")
+SEGMENT_QUALITY = (
+    "on_bad_take",
+    "max_reprojection_px",
+    "alignment_tolerance_s",
+    "max_phone_mismatch_fraction",
+)
 
 
 def segment_settings(config: dict) -> dict:
     """The config values segmentation depends on besides its inputs (the rule's params)."""
     quality = section_settings(config, "quality")
     return {key: quality[key] for key in SEGMENT_QUALITY}
+
+
+def take_texts(config: dict, takes: Sequence[str]) -> dict[str, tuple[str, list[str]]]:
+    """text_phones of each take whose text the study knows (segment_participant's `texts`)."""
+    texts = {take: text_phones(config, take) for take in takes}
+    return {take: known for take, known in texts.items() if known is not None}
 
 
 def segment_participant(
@@ -384,9 +469,11 @@ def segment_participant(
     alignments: Sequence[str | Path] = (),
     qc_summaries: Sequence[str | Path] | None = None,
     quality: dict | None = None,
+    texts: dict[str, tuple[str, list[str]]] | None = None,
 ) -> list[Path]:
     """Segment every take of a participant into `out_dir` (written whole or not at all).
     `alignments`: results/<p>/alignment/<take>.TextGrid files, used for takes without their own.
+    `texts`: take -> (text, phones) where known (take_texts): an alignment of other phones is bad.
     A bad take raises SegmentError, or with quality on_bad_take: skip is listed in excluded.yaml."""
     quality = section_settings({"quality": quality}, "quality")
     summaries = list(qc_summaries) if qc_summaries is not None else [None] * len(motion_paths)
@@ -396,7 +483,8 @@ def segment_participant(
     with atomic_dir(final) as tmp:
         for motion_path, take_dir, summary in zip(motion_paths, take_dirs, summaries, strict=True):
             motion, alignment = read_motion(motion_path), find_alignment(take_dir, aligned)
-            problems = take_problems(motion, alignment, summary, quality)
+            expected = (texts or {}).get(motion.attrs["take"])
+            problems = take_problems(motion, alignment, summary, quality, vmap, expected)
             if problems and quality["on_bad_take"] == "fail":
                 listed = "\n  ".join(problems)
                 raise SegmentError(f"take {take_dir}: bad take\n  {listed}\n{BAD_TAKE_ADVICE}")
