@@ -187,6 +187,8 @@ def test_consistent_numbering_is_accepted():
     assert numbering_problem(["000000", "000001"]) is None
     assert numbering_problem([f"img_{k}" for k in range(1, 121)]) is None  # 1-based, unpadded
     assert numbering_problem([f"f{k:04d}" for k in range(100, 140, 2)]) is None  # every 2nd
+    stamps = [f"frame_{1702650000000 + round(k * 1000 / 60)}" for k in range(30)]  # 16, 17 ms
+    assert numbering_problem(stamps) is None
 
 
 def test_the_workflow_imports_no_opencv_at_dag_time():

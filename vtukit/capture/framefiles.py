@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections import Counter
 from pathlib import Path
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".dpx")
@@ -94,20 +95,19 @@ def _order_problem(stems: list[str]) -> str | None:
 
 
 def _gap_problem(stems: list[str]) -> str | None:
-    """A frame number skipped where the others step evenly (stems in one pattern): frames are
-    timed by their order, so every frame after a dropped one would be a frame early."""
+    """A frame counter that skips a number (stems in one pattern, numbered 1 apart but here):
+    frames are timed by their order, so every frame after a dropped one would be a frame early.
+    Names that are not a counter (timestamps: 16, 17, 17 ms apart) are left as they are."""
     numbered = sorted((int(_LAST_NUMBER.search(s).group(1)), s) for s in stems)
     steps = [b[0] - a[0] for a, b in zip(numbered[:-1], numbered[1:], strict=True)]
-    if len(set(steps)) < 2:
+    if len(steps) < 2 or Counter(steps).most_common(1)[0][0] != 1 or max(steps) == 1:
         return None
-    step = min(steps)  # the camera's numbering step; a longer one skips frames
-    k = next(i for i, s in enumerate(steps) if s != step)
+    k = next(i for i, step in enumerate(steps) if step > 1)
     (a, name_a), (b, name_b) = numbered[k], numbered[k + 1]
     return (
-        f"frame numbers jump from {a} to {b} ({name_a}, {name_b}) where the others step by "
-        f"{step}: a dropped frame? Frames are timed by their order, so the frames after it "
-        "would be early against the alignment and the other cameras; restore the missing "
-        "frame(s), or renumber the files if none is missing"
+        f"frame numbers jump from {a} to {b} ({name_a}, {name_b}): a dropped frame? Frames are "
+        "timed by their order, so the frames after it would be early against the alignment and "
+        "the other cameras; restore the missing frame(s), or renumber the files if none is missing"
     )
 
 

@@ -22,5 +22,6 @@ rule segment:
         runtime=10,
     params:
         quality=segment_settings(config),
+        align_text=config["align"]["text"],  # the takes' texts the phones are held to
     script:
         "../../scripts/segment.py"
