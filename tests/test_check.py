@@ -154,3 +154,23 @@ def test_phones_the_map_lacks_or_another_text_s_are_found_before_any_job(study):
     grid.write_text(text)  # the take of "map" (a direct word) with the alignment of "wash"
     [found] = problems(config)
     assert found.startswith(f"{grid}: has the phones W AA SH but the take's text 'map' is M AE P")
+
+
+def test_a_video_at_another_rate_than_the_study_s_is_found(study):
+    """Before, a 25 fps video in a 30 fps study checked clean when the take's alignment span
+    fitted both rates (1.3 s takes at 50 or 60 fps), and was cut at the wrong frames."""
+    config, p = study
+    take = p / "takes/w_map_1"
+    for camera, rate in (("front", 25), ("left", 29.97)):  # 29.97: the camera's 30
+        writer = cv2.VideoWriter(
+            str(take / f"{camera}.avi"), cv2.VideoWriter_fourcc(*"MJPG"), rate, (320, 240)
+        )
+        for frame in sorted((take / camera).glob("*.png")):
+            writer.write(cv2.imread(str(frame)))
+        writer.release()
+        shutil.rmtree(take / camera)
+    found = problems(config)
+    assert found == [
+        f"{take}/front.avi: the video is 25 fps but the participant's fps is 30 (config fps, "
+        "or fps in participant.yaml): set the rate the camera recorded at"
+    ]

@@ -7,7 +7,7 @@ its path, so one run lists everything to fix:
 - one image size per camera, equal across its calibration views and its takes' frames;
 - a take's frame names give one natural order (no mixed-width numbering) and skip no number
   (a dropped frame), hidden files ignored;
-- equal frame counts across a take's cameras;
+- equal frame counts across a take's cameras; a video's frame rate is the participant's;
 - an alignment per take whose span fits the frame count at the participant's fps, whose phones
   the viseme map knows and, where the study knows the take's text, are that text's phones.
 """
@@ -179,7 +179,7 @@ def check_take(
         except FileNotFoundError as exc:
             problems.append(Problem(take_dir / camera, str(exc).split(": ", 1)[-1]))
             continue
-        count, found = check_camera(source, camera, calibration.get(camera))
+        count, found = check_camera(source, camera, calibration.get(camera), fps)
         problems += found
         if count:
             counts[camera] = count
@@ -190,14 +190,18 @@ def check_take(
     return problems
 
 
-def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[int, list[Problem]]:
-    """A camera's frames in a take: (frame count, problems)."""
+def check_camera(
+    source: Path, camera: str, calibration: Size | None, fps: float | None = None
+) -> tuple[int, list[Problem]]:
+    """A camera's frames in a take: (frame count, problems). `fps`: the participant's frame
+    rate, which a video's own must match."""
     if source.is_file():
         try:
-            count, _, size = video_info(source)
+            count, video_fps, size = video_info(source)
         except FrameError as exc:
             return 0, [Problem(source, str(exc).split(": ", 1)[-1])]
         problems = [] if count else [Problem(source, "the video has no frames")]
+        problems += video_rate_problems(source, video_fps, fps)
     else:
         frames = list_frames(source)
         if not frames:
@@ -220,6 +224,23 @@ def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[i
             )
         )
     return count, problems
+
+
+VIDEO_RATE_TOLERANCE = 0.01  # 59.94 for 60, 29.97 for 30: the same camera setting
+
+
+def video_rate_problems(video: Path, video_fps: float, fps: float | None) -> list[Problem]:
+    """A video whose frame rate is not the study's: the alignment (seconds x fps) would be cut
+    at the wrong frames, and a short take's span still fits (79 frames at 50 or 60 fps)."""
+    if fps is None or not video_fps > 0 or abs(video_fps / fps - 1) <= VIDEO_RATE_TOLERANCE:
+        return []
+    return [
+        Problem(
+            video,
+            f"the video is {video_fps:g} fps but the participant's fps is {fps:g} (config fps, "
+            "or fps in participant.yaml): set the rate the camera recorded at",
+        )
+    ]
 
 
 def neutral_frame_problems(first: Path) -> list[Problem]:

@@ -220,7 +220,7 @@ def _camera_lines(folders: list[str]) -> list[str]:
     roles, unused = camera_roles(folders)
     mapping = ", ".join(f"{role}: {folder}" for role, folder in roles.items())
     lines = [
-        f"cameras: {{{mapping}}}   # GUESSED from the folder order: set which folder is which",
+        f"cameras: {{{mapping}}}   # GUESSED from the names' order: set which folder is which",
         "#   camera (the roles: config/markers.yaml cameras; `vtu check` cannot tell)",
     ]
     if unused:
