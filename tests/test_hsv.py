@@ -35,3 +35,18 @@ def test_cli_prints_the_range_and_writes_the_mask_picture(tiny_study, tmp_path, 
     assert set(suggested) == {"low", "high"} and len(suggested["low"]) == 3
     picture = cv2.imread(str(out))
     assert picture.shape == (240, 640, 3)  # the frame beside its mask
+
+
+def test_a_camera_folder_named_otherwise_is_held_to_its_role_s_markers(tiny_study, tmp_path):
+    """Before, `vtu hsv T --camera cam1` (config cameras {left: cam1}) said the layout's cam1
+    camera sees 0 markers."""
+    import shutil
+
+    config, root = tiny_study
+    take = tmp_path / "w_map_1"
+    shutil.copytree(root / "raw/T01/takes/w_map_1/left", take / "cam1")
+    named = {**config, "cameras": {"front": "cam0", "left": "cam1", "right": "cam2"}}
+    current = HsvRange((89, 90, 40), (160, 255, 255))
+    suggestion, _ = suggest_hsv(take, "cam1", named, current, samples=2)
+    left, _ = suggest_hsv(root / "raw/T01/takes/w_map_1", "left", config, current, samples=2)
+    assert suggestion.expected == left.expected == 10  # the left camera's markers

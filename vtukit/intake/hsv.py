@@ -23,7 +23,7 @@ from vtukit.capture.frames import iter_frames
 from vtukit.capture.qc import write_png
 from vtukit.capture.threshold import OPEN_KERNEL, HsvRange
 from vtukit.capture.tracker import camera_template
-from vtukit.core.config import resolve
+from vtukit.core.config import ConfigError, camera_role, resolve
 from vtukit.core.layout import load_layout
 
 HUE_WINDOW = (80, 150)  # OpenCV hue (0-180): cyan through violet, the markers' blue inside
@@ -84,7 +84,8 @@ def suggest_hsv(
     pixels = np.concatenate([marker_pixels(bgr, params.min_area) for _, bgr in frames])
     hsv = suggest_range(pixels)
     layout = load_layout(resolve(config["layout"]))
-    expected = camera_template(layout, camera).k if camera in layout.camera_sees else 0
+    role = _role(config, camera)
+    expected = camera_template(layout, role).k if role in layout.camera_sees else 0
     suggestion = Suggestion(
         hsv,
         [i for i, _ in frames],
@@ -93,6 +94,14 @@ def suggest_hsv(
         expected,
     )
     return suggestion, frames
+
+
+def _role(config: dict, camera: str) -> str:
+    """The role of camera folder `camera` (config cameras: cam1 may be the front camera)."""
+    try:
+        return camera_role(config, camera)
+    except ConfigError:  # a folder the config does not list: its name
+        return camera
 
 
 def mask_picture(bgr: np.ndarray, hsv: HsvRange, params: BlobParams) -> np.ndarray:
