@@ -174,3 +174,17 @@ def test_a_video_at_another_rate_than_the_study_s_is_found(study):
         f"{take}/front.avi: the video is 25 fps but the participant's fps is 30 (config fps, "
         "or fps in participant.yaml): set the rate the camera recorded at"
     ]
+
+
+def test_an_hsv_range_that_finds_no_marker_is_found_before_any_job(study):
+    """Before, the study checked clean; each track job stopped at its frame 0, after every
+    camera's calibration."""
+    config, p = study
+    take = p / "takes/w_map_1"
+    config = {**config, "hsv": {"low": [5, 40, 40], "high": [25, 255, 255]}}  # skin, not blue
+    found = problems(config)
+    assert [line.split(": ", 1)[0] for line in found] == [
+        f"{take}/{camera}/000000.png" for camera in ("front", "left", "right")
+    ]
+    assert "no marker in the HSV range (low [5, 40, 40], high [25, 255, 255]" in found[0]
+    assert f"`vtu hsv {take} --camera front` suggests one" in found[0]

@@ -8,6 +8,7 @@ its path, so one run lists everything to fix:
 - a take's frame names give one natural order (no mixed-width numbering) and skip no number
   (a dropped frame), hidden files ignored;
 - equal frame counts across a take's cameras; a video's frame rate is the participant's;
+- the participant's HSV range finds a marker on each camera's neutral frame;
 - an alignment per take whose span fits the frame count at the participant's fps, whose phones
   the viseme map knows and, where the study knows the take's text, are that text's phones.
 """
@@ -27,6 +28,7 @@ from vtukit.capture.framefiles import (
     paired_views,
     video_info,
 )
+from vtukit.capture.hsvrange import HsvRange, hsv_range
 from vtukit.core.config import (
     ConfigError,
     camera_folders,
@@ -84,8 +86,12 @@ def check_participant(config: dict, participant: str) -> list[Problem]:
         takes = participant_takes(config, participant)
     except ConfigError as exc:
         return [*problems, Problem(root, str(exc))]
+    try:
+        hsv = hsv_range(config, participant, root / "participant.yaml")
+    except (ConfigError, ValueError):  # participant.yaml's own problem is listed above
+        hsv = None
     for take in takes:
-        problems += check_take(config, root / "takes" / take, sizes, fps)
+        problems += check_take(config, root / "takes" / take, sizes, fps, hsv)
     return problems
 
 
@@ -167,7 +173,11 @@ def _size(size: Size) -> str:
 
 
 def check_take(
-    config: dict, take_dir: Path, calibration: dict[str, Size], fps: float
+    config: dict,
+    take_dir: Path,
+    calibration: dict[str, Size],
+    fps: float,
+    hsv: HsvRange | None = None,
 ) -> list[Problem]:
     if not take_dir.is_dir():
         return [Problem(take_dir, "take folder does not exist")]
@@ -179,7 +189,8 @@ def check_take(
         except FileNotFoundError as exc:
             problems.append(Problem(take_dir / camera, str(exc).split(": ", 1)[-1]))
             continue
-        count, found = check_camera(source, camera, calibration.get(camera), fps)
+        markers = (config, hsv) if hsv is not None else None
+        count, found = check_camera(source, camera, calibration.get(camera), fps, markers)
         problems += found
         if count:
             counts[camera] = count
@@ -191,10 +202,15 @@ def check_take(
 
 
 def check_camera(
-    source: Path, camera: str, calibration: Size | None, fps: float | None = None
+    source: Path,
+    camera: str,
+    calibration: Size | None,
+    fps: float | None = None,
+    markers: tuple[dict, HsvRange] | None = None,
 ) -> tuple[int, list[Problem]]:
     """A camera's frames in a take: (frame count, problems). `fps`: the participant's frame
-    rate, which a video's own must match."""
+    rate, which a video's own must match; `markers`: (config, the participant's HSV range),
+    which must find a marker on the neutral frame."""
     if source.is_file():
         try:
             count, video_fps, size = video_info(source)
@@ -213,7 +229,7 @@ def check_camera(
         if order:
             problems.append(Problem(source, order))
         size, found = one_size(frames, source, f"{camera} frames")
-        problems += found + neutral_frame_problems(frames[0])
+        problems += found + neutral_frame_problems(frames[0], markers)
         count = len(frames)
     if size and calibration and size != calibration:
         problems.append(
@@ -243,16 +259,38 @@ def video_rate_problems(video: Path, video_fps: float, fps: float | None) -> lis
     ]
 
 
-def neutral_frame_problems(first: Path) -> list[Problem]:
-    """Frame 0 is the tracker's template: decoded whole (the others' headers only)."""
+def neutral_frame_problems(
+    first: Path, markers: tuple[dict, HsvRange] | None = None
+) -> list[Problem]:
+    """Frame 0 is the tracker's template: decoded whole (the others' headers only), and with
+    `markers` (config, HSV range) searched for blobs."""
     from vtukit.capture.frames import read_frame  # OpenCV: not at DAG time unless checking
 
     try:
-        read_frame(first)
+        bgr = read_frame(first)
     except FrameError as exc:
         reason = str(exc).removeprefix(f"{first}: ")
         return [Problem(first, f"the neutral frame (frame 0) is unreadable: {reason}")]
-    return []
+    return marker_problems(first, bgr, *markers) if markers else []
+
+
+def marker_problems(first: Path, bgr, config: dict, hsv: HsvRange) -> list[Problem]:
+    """No blob in the participant's HSV range on the neutral frame: the take's track job would
+    stop at its frame 0, after the calibrations."""
+    from vtukit.capture.blobs import BlobParams, process_frame
+
+    params = BlobParams.from_config(config, bgr.shape[1])
+    if len(process_frame(bgr, hsv, None, params)):
+        return []
+    take, camera = first.parent.parent, first.parent.name
+    return [
+        Problem(
+            first,
+            f"no marker in the HSV range (low {list(hsv.low)}, high {list(hsv.high)}: config "
+            f"hsv, the participant's or participant.yaml) on the neutral frame; `vtu hsv {take} "
+            f"--camera {camera}` suggests one",
+        )
+    ]
 
 
 def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) -> list[Problem]:
