@@ -8,7 +8,7 @@ its path, so one run lists everything to fix:
 - a take's frame names give one natural order (no mixed-width numbering) and skip no number
   (a dropped frame), hidden files ignored;
 - equal frame counts across a take's cameras; a video's frame rate is the participant's;
-- the participant's HSV range finds a marker on each camera's neutral frame;
+- the participant's HSV range finds a marker on each camera's neutral frame of its first take;
 - an alignment per take whose span fits the frame count at the participant's fps, whose phones
   the viseme map knows and, where the study knows the take's text, are that text's phones.
 """
@@ -90,8 +90,8 @@ def check_participant(config: dict, participant: str) -> list[Problem]:
         hsv = hsv_range(config, participant, root / "participant.yaml")
     except (ConfigError, ValueError):  # participant.yaml's own problem is listed above
         hsv = None
-    for take in takes:
-        problems += check_take(config, root / "takes" / take, sizes, fps, hsv)
+    for k, take in enumerate(takes):  # a range that misses the markers misses them in take 1
+        problems += check_take(config, root / "takes" / take, sizes, fps, None if k else hsv)
     return problems
 
 
