@@ -189,6 +189,10 @@ def test_consistent_numbering_is_accepted():
     assert numbering_problem([f"f{k:04d}" for k in range(100, 140, 2)]) is None  # every 2nd
     stamps = [f"frame_{1702650000000 + round(k * 1000 / 60)}" for k in range(30)]  # 16, 17 ms
     assert numbering_problem(stamps) is None
+    # the counter before a constant number: before, "frame names follow 29 patterns"
+    assert numbering_problem([f"{k:04d}_cam2" for k in range(1, 30)]) is None
+    assert numbering_problem([f"frame{k}_2026" for k in range(1, 30)]) is None
+    assert "jump from 6 to 8" in numbering_problem([f"{k:04d}_cam2" for k in range(9) if k != 7])
 
 
 def test_the_workflow_imports_no_opencv_at_dag_time():

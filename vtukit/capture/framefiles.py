@@ -52,9 +52,7 @@ def take_frames(folder: Path) -> list[Path]:
     return frames
 
 
-_LAST_NUMBER = re.compile(r"(\d+)(?!.*\d)")
-
-
+_DIGITS = re.compile(r"(\d+)")
 RENAME = "rename the frames to one zero-padded pattern"
 
 
@@ -65,13 +63,30 @@ def numbering_problem(stems: list[str]) -> str | None:
     return f"{problem}; {RENAME}" if problem else _gap_problem(stems)
 
 
+def frame_numbers(stems: list[str]) -> list[tuple[str, str | None]]:
+    """(pattern, digits) per name: the frame number is the first digit run that differs
+    between the names when they share one shape (`0001_cam2`, `frame7_2026`: the order
+    natural_key sorts by), else the last; the pattern is the name with it as "#"."""
+    splits = [_DIGITS.split(s) for s in stems]
+    run = -2  # the last digit run of a split, whose last part is text
+    if len({len(parts) for parts in splits}) == 1:
+        varying = [i for i in range(1, len(splits[0]), 2) if len({p[i] for p in splits}) > 1]
+        run = varying[0] if varying else run
+    numbered = []
+    for parts in splits:
+        if len(parts) < 3:
+            numbered.append(("".join(parts), None))
+            continue
+        digits, parts = parts[run], list(parts)
+        parts[run] = "#"
+        numbered.append(("".join(parts), digits))
+    return numbered
+
+
 def _order_problem(stems: list[str]) -> str | None:
     if len(stems) < 2:
         return None
-    numbered = [
-        (_LAST_NUMBER.sub("#", s), m.group(1) if (m := _LAST_NUMBER.search(s)) else None)
-        for s in stems
-    ]
+    numbered = frame_numbers(stems)
     digits = [d for _, d in numbered]
     if None in digits:
         unnumbered = stems[digits.index(None)]
@@ -98,7 +113,7 @@ def _gap_problem(stems: list[str]) -> str | None:
     """A frame counter that skips a number (stems in one pattern, numbered 1 apart but here):
     frames are timed by their order, so every frame after a dropped one would be a frame early.
     Names that are not a counter (timestamps: 16, 17, 17 ms apart) are left as they are."""
-    numbered = sorted((int(_LAST_NUMBER.search(s).group(1)), s) for s in stems)
+    numbered = sorted((int(d), s) for s, (_, d) in zip(stems, frame_numbers(stems), strict=True))
     steps = [b[0] - a[0] for a, b in zip(numbered[:-1], numbered[1:], strict=True)]
     if len(steps) < 2 or Counter(steps).most_common(1)[0][0] != 1 or max(steps) == 1:
         return None
