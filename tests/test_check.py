@@ -188,3 +188,14 @@ def test_an_hsv_range_that_finds_no_marker_is_found_before_any_job(study):
     ]
     assert "no marker in the HSV range (low [5, 40, 40], high [25, 255, 255]" in found[0]
     assert f"`vtu hsv {take} --camera front` suggests one" in found[0]
+
+
+def test_an_audio_offset_for_a_take_with_its_own_alignment_is_found(study):
+    """Before, the offset was ignored in silence: a TextGrid timed by audio that started 0.35 s
+    before frame 0 was cut 0.35 s late (its span still within the tolerance)."""
+    config, p = study
+    (p / "participant.yaml").write_text("fps: 30\naudio_offset: {w_map_1: 0.35, w_other: 1}\n")
+    [found] = problems(config)
+    grid = p / "takes/w_map_1/alignment.TextGrid"
+    assert found.startswith(f"{p}/participant.yaml: audio_offset w_map_1: 0.35 s has no effect")
+    assert f"{grid} is read as timed from frame 0 of the video" in found

@@ -40,6 +40,7 @@ from vtukit.speech.align import AudioError, find_audio
 from vtukit.speech.study import participant_takes, viseme_map
 from vtukit.speech.textgrid import TextGridError
 from vtukit.vtu.segment import (
+    ALIGNMENT_NAMES,
     SegmentError,
     alignment_span_problem,
     find_alignment,
@@ -75,9 +76,10 @@ def check_participant(config: dict, participant: str) -> list[Problem]:
     if not root.is_dir():
         return [Problem(root, "participant folder does not exist")]
     problems: list[Problem] = []
-    fps = float(config["fps"])
+    fps, own = float(config["fps"]), {}
     try:
-        fps = float(load_participant(root / "participant.yaml").get("fps", fps))
+        own = load_participant(root / "participant.yaml")
+        fps = float(own.get("fps", fps))
     except ConfigError as exc:
         problems.append(Problem(root / "participant.yaml", _without_path(exc, root)))
     sizes, found = calibration_sizes(config, root)
@@ -86,12 +88,33 @@ def check_participant(config: dict, participant: str) -> list[Problem]:
         takes = participant_takes(config, participant)
     except ConfigError as exc:
         return [*problems, Problem(root, str(exc))]
+    problems += unused_offset_problems(root, own.get("audio_offset") or {}, takes)
     try:
         hsv = hsv_range(config, participant, root / "participant.yaml")
     except (ConfigError, ValueError):  # participant.yaml's own problem is listed above
         hsv = None
     for k, take in enumerate(takes):  # a range that misses the markers misses them in take 1
         problems += check_take(config, root / "takes" / take, sizes, fps, None if k else hsv)
+    return problems
+
+
+def unused_offset_problems(root: Path, offsets: dict, takes: list[str]) -> list[Problem]:
+    """participant.yaml audio_offset moves only alignments made from the audio (rule align): a
+    take with its own alignment file is cut at that file's times, which must be frame 0's."""
+    problems = []
+    for take in (t for t in takes if t in offsets):
+        own = [root / "takes" / take / name for name in ALIGNMENT_NAMES]
+        found = next((path for path in own if path.is_file()), None)
+        if found is not None:
+            problems.append(
+                Problem(
+                    root / "participant.yaml",
+                    f"audio_offset {take}: {offsets[take]:g} s has no effect: {found} is read "
+                    "as timed from frame 0 of the video; if it is timed by the audio, subtract "
+                    "the offset from its times and remove the offset (it moves only what rule "
+                    "align makes from the take's audio)",
+                )
+            )
     return problems
 
 
