@@ -333,3 +333,20 @@ def test_excluded_takes_are_in_the_provenance_of_speaker_and_merged_banks(tmp_pa
     merged = merge_banks([again, speaker(tmp_path, config, "P2", curve(9))], config)
     write_bank(tmp_path / "merged.xml", merged)
     assert read_bank(tmp_path / "merged.xml").excluded == bank.excluded
+
+
+def test_speakers_recorded_at_different_frame_rates_keep_their_durations(tmp_path, config):
+    """participant.yaml fps per speaker: before, the merged unit took the median frame count of
+    a 60 fps unit (31 frames, 0.52 s) and a 30 fps one (16 frames, 0.53 s) - 24 frames labelled
+    60 fps, 0.40 s - whichever bank came first giving the rate."""
+    slow = speaker(tmp_path, config, "P1", curve(16))  # vtu() writes fps 30
+    fast = speaker(tmp_path, config, "P2", curve(31))
+    fast.attrs["fps"] = "60"
+    for banks in ([slow, fast], [fast, slow]):
+        merged = merge_banks(banks, config)
+        assert merged.attrs["fps"] == "60"
+        unit = merged.units[0, 19]
+        assert len(unit.frames) == 32  # median of 31 and 16 x 60 / 30
+        assert np.allclose(unit.frames, curve(32), atol=0.02)  # the same gesture, averaged
+        write_bank(tmp_path / "merged.xml", merged)
+        assert read_bank(tmp_path / "merged.xml").attrs["fps"] == "60"

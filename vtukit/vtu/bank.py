@@ -17,8 +17,9 @@ failed the missing-marker threshold), "vowel-to-vowel" (never recorded by design
 script" (no capture-script take records it), "not recorded" (the script has it but none of this
 participant's takes produced it).
 
-Merged bank: each transition's speaker units resampled to their median length and averaged per
-frame and marker-axis (NaN-aware), with the per-frame standard deviation across speakers as
+Merged bank: each transition's speaker units resampled to their median length (in frames at the
+highest speaker bank frame rate, which the merged bank takes) and averaged per frame and
+marker-axis (NaN-aware), with the per-frame standard deviation across speakers as
 spread (sx, sy, sz). A leave-one-speaker-out bank merges every speaker bank but one.
 """
 
@@ -263,7 +264,7 @@ def average(
     return mean, np.sqrt(var), status, z_status
 
 
-def target_length(lengths: Iterable[int], setting: str | int) -> int:
+def target_length(lengths: Iterable[float], setting: str | int) -> int:
     if setting != "median":
         return int(setting)
     return max(2, math.floor(float(np.median(list(lengths))) + 0.5))
@@ -398,10 +399,16 @@ def merge_banks(
     for bank in banks:
         for transition, unit in bank.units.items():
             by_transition.setdefault(transition, []).append((bank, unit))
-    units = {t: _merged_unit(t, pairs, settings) for t, pairs in sorted(by_transition.items())}
+    fps = max((bank.attrs["fps"] for bank in banks), key=float, default=None)
+    units = {
+        t: _merged_unit(t, pairs, settings, float(fps))
+        for t, pairs in sorted(by_transition.items())
+    }
     lost = {t for bank in banks for t, reason in bank.coverage.items() if reason == LOST_TO_QC}
     in_script = script_transitions(script_entries(config), vmap)
     attrs = dict(banks[0].attrs) if banks else _header(config, kind, held_out, vmap, None)
+    if fps is not None:
+        attrs["fps"] = fps
     attrs.update(kind=kind, participant=held_out, method="mean-of-speakers")
     attrs["min_seen_fraction"] = fmt(settings["min_seen_fraction"])
     attrs["participants"] = " ".join(b.attrs["participant"] for b in banks)
@@ -409,8 +416,13 @@ def merge_banks(
     return Bank(attrs, units, coverage(vmap, set(units), set(units) | lost, in_script), excluded)
 
 
-def _merged_unit(transition: Transition, pairs: list[tuple[Bank, Unit]], settings: dict) -> Unit:
-    length = target_length((len(u.frames) for _, u in pairs), settings["length"])
+def _merged_unit(
+    transition: Transition, pairs: list[tuple[Bank, Unit]], settings: dict, fps: float
+) -> Unit:
+    """The speakers' units averaged at `fps` (the fastest speaker bank's): each unit's length
+    counts in frames at that rate, so speakers recorded at 30 and 60 fps keep their durations."""
+    lengths = (len(u.frames) * fps / float(bank.attrs["fps"]) for bank, u in pairs)
+    length = target_length(lengths, settings["length"])
     resampled = [resample(u.frames, u.status, length, u.z_status) for _, u in pairs]
     mean, std, status, z_status = average(resampled)
     instances = [_speaker_instance(bank, unit) for bank, unit in pairs]
