@@ -337,8 +337,8 @@ def test_excluded_takes_are_in_the_provenance_of_speaker_and_merged_banks(tmp_pa
 
 def test_speakers_recorded_at_different_frame_rates_keep_their_durations(tmp_path, config):
     """participant.yaml fps per speaker: before, the merged unit took the median frame count of
-    a 60 fps unit (31 frames, 0.52 s) and a 30 fps one (16 frames, 0.53 s) - 24 frames labelled
-    60 fps, 0.40 s - whichever bank came first giving the rate."""
+    a 60 fps unit (31 frames, 0.5 s) and a 30 fps one (16 frames, 0.5 s) - 24 frames labelled
+    with the first bank's rate: 0.38 s at 60 fps, or 0.77 s at 30."""
     slow = speaker(tmp_path, config, "P1", curve(16))  # vtu() writes fps 30
     fast = speaker(tmp_path, config, "P2", curve(31))
     fast.attrs["fps"] = "60"
@@ -346,7 +346,7 @@ def test_speakers_recorded_at_different_frame_rates_keep_their_durations(tmp_pat
         merged = merge_banks(banks, config)
         assert merged.attrs["fps"] == "60"
         unit = merged.units[0, 19]
-        assert len(unit.frames) == 32  # median of 31 and 16 x 60 / 30
-        assert np.allclose(unit.frames, curve(32), atol=0.02)  # the same gesture, averaged
+        assert len(unit.frames) == 31  # 0.5 s at 60 fps, as both speakers' units
+        assert np.allclose(unit.frames, curve(31), atol=0.01)  # the same gesture, averaged
         write_bank(tmp_path / "merged.xml", merged)
         assert read_bank(tmp_path / "merged.xml").attrs["fps"] == "60"

@@ -420,8 +420,9 @@ def _merged_unit(
     transition: Transition, pairs: list[tuple[Bank, Unit]], settings: dict, fps: float
 ) -> Unit:
     """The speakers' units averaged at `fps` (the fastest speaker bank's): each unit's length
-    counts in frames at that rate, so speakers recorded at 30 and 60 fps keep their durations."""
-    lengths = (len(u.frames) * fps / float(bank.attrs["fps"]) for bank, u in pairs)
+    counts in frames at that rate ((n - 1) / fps seconds: units share their end frames), so
+    speakers recorded at 30 and 60 fps keep their durations."""
+    lengths = ((len(u.frames) - 1) * fps / float(bank.attrs["fps"]) + 1 for bank, u in pairs)
     length = target_length(lengths, settings["length"])
     resampled = [resample(u.frames, u.status, length, u.z_status) for _, u in pairs]
     mean, std, status, z_status = average(resampled)
