@@ -138,3 +138,24 @@ def test_a_missing_input_is_an_error_naming_it(chain, tmp_path, capsys):
     missing = tmp_path / "nowhere.xml"
     assert main(["bank", str(missing), "--out", str(tmp_path / "b.xml"), "--config", config]) == 2
     assert str(missing) in capsys.readouterr().err and not (tmp_path / "b.xml").exists()
+
+
+def test_the_default_config_is_found_from_any_working_directory(tmp_path):
+    """Before, `vtu track` / `vtu plan` / `vtu segment` ... run outside the project stopped at
+    'config/config.yaml: cannot read' (only `vtu hsv` looked in the project)."""
+    import os
+    import subprocess
+    import sys
+
+    from vtukit.core.config import PROJECT_DIR
+
+    result = subprocess.run(
+        [sys.executable, "-m", "vtukit.cli", "plan"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": str(PROJECT_DIR)},
+        check=False,
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("P01\tv01_back\tback\tB AE K")

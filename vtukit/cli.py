@@ -6,8 +6,11 @@ import argparse
 import sys
 from pathlib import Path
 
-from vtukit.core.config import ConfigError, validate_config
+from vtukit.core.config import ConfigError, resolve, validate_config
 from vtukit.core.yamlio import read_yaml
+
+# The demo's config: in the working directory, else the project's (`vtu` runs from anywhere).
+DEFAULT_CONFIG = resolve(Path("config/config.yaml"))
 
 
 def load_config(path: Path) -> dict:
@@ -138,9 +141,7 @@ def _add_study_cli(sub: argparse._SubParsersAction) -> None:
     hsv = sub.add_parser("hsv", help="suggest the marker HSV range from a take's frames")
     hsv.add_argument("take_dir", type=Path, help="a take folder: <camera>/ frames or video")
     hsv.add_argument("--camera", required=True)
-    hsv.add_argument(
-        "--config", type=Path, default=Path("config/config.yaml"), help="the study's config"
-    )
+    hsv.add_argument("--config", type=Path, default=DEFAULT_CONFIG, help="the study's config")
     hsv.add_argument("--participant", default="", help="for its HSV override in config")
     hsv.add_argument("--frames", type=int, default=5, help="frames sampled (the first included)")
     hsv.add_argument("--out", type=Path, help="the mask picture (default hsv_<camera>.png)")
@@ -233,7 +234,7 @@ def _bank(args: argparse.Namespace) -> int:
 
 
 def _config_arg(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    parser.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
 
 
 def _add_stage_cli(sub: argparse._SubParsersAction) -> None:
@@ -286,7 +287,7 @@ def _add_track_cli(sub: argparse._SubParsersAction) -> None:
     track.add_argument("--camera", required=True)
     track.add_argument("--calibration", type=Path, required=True, help="the camera's YAML")
     track.add_argument("--out", type=Path, required=True, help="writes OUT/<camera>/tracks.csv ...")
-    track.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    track.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
     track.add_argument("--participant", default="", help="for its HSV override in config")
     track.add_argument(
         "--participant-yaml",
@@ -312,13 +313,13 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
 
     sim = sub.add_parser("simulate", help="render a simulated study (raw input + ground truth)")
-    sim.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    sim.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
     sim.add_argument("--participant", action="append", help="only this participant (repeatable)")
     sim.add_argument("--take", action="append", help="only this take (repeatable)")
     sim.set_defaults(func=_simulate)
 
     plan = sub.add_parser("plan", help="list every participant's takes with text and phones")
-    plan.add_argument("--config", type=Path, default=Path("config/config.yaml"))
+    plan.add_argument("--config", type=Path, default=DEFAULT_CONFIG)
     plan.set_defaults(func=_plan)
 
     summ = sub.add_parser("summary", help="what a run produced and each stage's time")
