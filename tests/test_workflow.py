@@ -372,3 +372,30 @@ def test_participants_and_takes_auto_plan_the_same_study(lab_study):
         config.update(participants="auto", takes="auto")
 
     assert planned_rules(lab_study, auto) == {}  # nothing to be done: the same study
+
+
+def test_an_alignment_edited_in_place_reruns_its_segmentation(lab_study):
+    """Praat saves over the file: the take folder's time does not change. Before, the folder
+    was the only input and the run said "Nothing to be done", VTUs cut at the old times."""
+    import os
+
+    from vtukit.speech.textgrid import format_textgrid, load_textgrid
+
+    grid = lab_study / "raw/T01/takes/w_map_1/alignment.TextGrid"
+    saved, times = grid.read_text(), os.stat(grid)
+    folder_time = os.stat(grid.parent).st_mtime_ns
+    old = load_textgrid(grid)
+    phones = [list(i) for i in old.tiers["phones"]]
+    first = next(k for k, i in enumerate(phones) if i[2])  # the first phone ends 1.5 frames later
+    phones[first][1] = phones[first + 1][0] = phones[first][1] + 0.05
+    tiers = {**old.tiers, "phones": [tuple(i) for i in phones]}
+    with grid.open("r+") as handle:  # in place, as Praat saves
+        handle.write(format_textgrid(tiers, old.xmin, old.xmax))
+        handle.truncate()
+    try:
+        assert os.stat(grid.parent).st_mtime_ns == folder_time
+        assert planned_rules(lab_study) == {"segment": 1, **BANKS}
+    finally:
+        grid.write_text(saved)
+        os.utime(grid, ns=(times.st_atime_ns, times.st_mtime_ns))
+    assert planned_rules(lab_study) == {}

@@ -412,12 +412,14 @@ def take_problems(
 def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
     """Inputs of rule segment: every take's motion XML, raw take folder (its alignment; with
     the simulator on, the participant's takes folder), QC folder (its summary: a take tracking
-    found bad), and the alignments rule align makes for the takes that bring audio and no
-    alignment file."""
+    found bad), each take's own alignment file (a real study: a file edited in place leaves its
+    folder's time alone, and must still rerun the job), and the alignments rule align makes for
+    the takes that bring audio and no alignment file."""
     takes = participant_takes(config, participant)
     return {
         "motion": [paths.MOTION.format(participant=participant, take=take) for take in takes],
         "takes": raw_take_inputs(config, participant, takes),
+        "own_alignments": own_alignment_files(config, participant),
         "qc": [paths.QC_TAKE.format(participant=participant, take=take) for take in takes],
         "viseme_map": [str(resolve(config["viseme_map"]))],  # its content: a change reruns
         "alignments": [
@@ -425,6 +427,18 @@ def segment_inputs(config: dict, participant: str) -> dict[str, list[str]]:
             for take in audio_aligned_takes(config, participant)
         ],
     }
+
+
+def own_alignment_files(config: dict, participant: str) -> list[str]:
+    """The alignment file of each take that has one (find_alignment's choice), in a real study
+    (the simulator writes them inside the takes folder it outputs)."""
+    if config["simulate"]["enabled"]:
+        return []
+    out = []
+    for take in participant_takes(config, participant):
+        take_dir = raw_take_dir(config, participant, take)
+        out += [str(take_dir / n) for n in ALIGNMENT_NAMES if (take_dir / n).is_file()][:1]
+    return out
 
 
 def audio_aligned_takes(config: dict, participant: str) -> list[str]:
