@@ -207,6 +207,8 @@ def config_text(found: Discovered, study: str | None = None) -> str:
         *_calibration_lines(found),
         "quality: {on_bad_take: fail}   # skip: a bad take is left out of the bank, and listed",
         f"# hsv: {_flow(schema_default('hsv'))}   # the marker threshold: `vtu hsv` suggests one",
+        "# align: {text: {TAKE: what it says}}   # takes not named after the capture script:",
+        "#   `vtu check` and segmentation then hold each take's alignment to its text's phones",
     ]
     lines += [f"# note: {note}" for note in found.notes]
     return "\n".join(lines) + "\n"
