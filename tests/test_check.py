@@ -199,3 +199,16 @@ def test_an_audio_offset_for_a_take_with_its_own_alignment_is_found(study):
     grid = p / "takes/w_map_1/alignment.TextGrid"
     assert found.startswith(f"{p}/participant.yaml: audio_offset w_map_1: 0.35 s has no effect")
     assert f"{grid} is read as timed from frame 0 of the video" in found
+
+
+def test_extrinsic_views_of_another_size_than_the_calibration_are_found(study):
+    config, p = study
+    config = {**config, "reconstruct": {"mode": "triangulate"}}
+    assert problems(config) == []
+    folder = p / "calibration/extrinsics/left"
+    for view in folder.glob("*.png"):
+        cv2.imwrite(str(view), cv2.resize(cv2.imread(str(view)), (640, 480)))
+    assert problems(config) == [
+        f"{folder}: views are 640x480 pixels but the left calibration views are 320x240 "
+        "(take both at the frames' size)"
+    ]

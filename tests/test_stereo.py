@@ -81,6 +81,35 @@ def test_a_view_without_the_board_in_one_camera_is_rejected(tiny_study, intrinsi
     ]
 
 
+def test_a_view_of_another_size_than_the_calibration_is_rejected(tiny_study, intrinsics, tmp_path):
+    """Before, a side camera's synchronized views resized to 640x480 against its 1280x960
+    intrinsics gave rms 2.02 px and a 649 mm baseline for 402 mm, found only at segmentation
+    (median reprojection 133 px), after every track job."""
+    _, root = tiny_study
+    for camera in ("front", "left"):
+        shutil.copytree(extrinsics(root) / camera, tmp_path / camera)
+    view = tmp_path / "left" / "front_left_01.png"
+    cv2.imwrite(str(view), cv2.resize(cv2.imread(str(view)), (640, 480)))  # the board still in
+    result = stereo_calibrate(
+        tmp_path / "front", tmp_path / "left", intrinsics["front"], intrinsics["left"],
+        ("front", "left"),
+    )  # fmt: skip
+    assert result["views_used"] == ["front_left_00"]
+    assert result["views_rejected"] == [
+        {
+            "view": "front_left_01",
+            "reason": "left: 640x480 pixels, but the camera was calibrated at 320x240",
+        }
+    ]
+    view = tmp_path / "left" / "front_left_00.png"
+    cv2.imwrite(str(view), cv2.resize(cv2.imread(str(view)), (640, 480)))
+    with pytest.raises(StereoError, match="2 rejected; front_left_00: left: 640x480 pixels"):
+        stereo_calibrate(
+            tmp_path / "front", tmp_path / "left", intrinsics["front"], intrinsics["left"],
+            ("front", "left"),
+        )  # fmt: skip
+
+
 def test_no_usable_view_raises_naming_the_folders(intrinsics, tmp_path):
     (tmp_path / "front").mkdir()
     (tmp_path / "left").mkdir()

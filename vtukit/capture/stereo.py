@@ -77,12 +77,18 @@ def upright_order(corners: np.ndarray) -> np.ndarray:
     return corners[::-1].copy() if corners[0, 0, 1] > corners[-1, 0, 1] else corners
 
 
-def _find(path: Path, board: Board | CharucoBoard) -> tuple[Any, str | None]:
-    """Chessboard: upright corners; ChArUco: (corners, ids). Or (None, the reason)."""
+def _find(
+    path: Path, board: Board | CharucoBoard, size: tuple[int, int] | None = None
+) -> tuple[Any, str | None]:
+    """Chessboard: upright corners; ChArUco: (corners, ids). Or (None, the reason). `size`: the
+    camera's calibrated image size, which the view must have (K holds only for it)."""
     try:
         gray = read_gray(path)
     except FrameError as exc:
         return None, f"unreadable ({exc})"
+    if size is not None and (gray.shape[1], gray.shape[0]) != tuple(size):
+        shape = f"{gray.shape[1]}x{gray.shape[0]}"
+        return None, f"{shape} pixels, but the camera was calibrated at {size[0]}x{size[1]}"
     if isinstance(board, CharucoBoard):
         found = find_charuco(gray, board)
         return (None, "board not found") if found is None else (found, None)
@@ -105,15 +111,19 @@ def _frame_path(folder: Path, stem: str) -> Path:
 
 
 def detect_pairs(
-    folder_a: Path, folder_b: Path, names: tuple[str, str], board: Board | CharucoBoard
+    folder_a: Path,
+    folder_b: Path,
+    names: tuple[str, str],
+    board: Board | CharucoBoard,
+    sizes: tuple[tuple[int, int] | None, tuple[int, int] | None] = (None, None),
 ) -> tuple[list[_Pair], list[dict]]:
     views, _ = paired_views(folder_a, folder_b)  # a view in one folder belongs to another pair
     rejected: list[dict] = []
     pairs = []
     for view in views:
         found = []
-        for name, folder in zip(names, (folder_a, folder_b), strict=True):
-            corners, reason = _find(_frame_path(folder, view), board)
+        for name, folder, size in zip(names, (folder_a, folder_b), sizes, strict=True):
+            corners, reason = _find(_frame_path(folder, view), board, size)
             if reason:
                 rejected.append({"view": view, "reason": f"{name}: {reason}"})
                 break
@@ -172,9 +182,13 @@ def stereo_calibrate(
         spec: Board | CharucoBoard = Board(int(board[0]), int(board[1]), float(square_mm))
     else:
         spec = charuco
-    pairs, rejected = detect_pairs(folder_a, folder_b, names, spec)
+    sizes = (intrinsics_a.size, intrinsics_b.size)
+    pairs, rejected = detect_pairs(folder_a, folder_b, names, spec, sizes)
     if not pairs:
-        raise StereoError(f"{folder_a} + {folder_b}: {_no_pair(spec)} ({len(rejected)} rejected)")
+        first = f"; {rejected[0]['view']}: {rejected[0]['reason']}" if rejected else ""
+        raise StereoError(
+            f"{folder_a} + {folder_b}: {_no_pair(spec)} ({len(rejected)} rejected{first})"
+        )
     previous = cv2.getNumThreads()
     cv2.setNumThreads(1)  # deterministic sums
     try:

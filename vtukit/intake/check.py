@@ -4,7 +4,8 @@ its path, so one run lists everything to fix:
 
 - every participant, calibration, take and camera folder (or video) exists and holds frames;
 - participant.yaml is valid against schemas/participant.schema.yaml;
-- one image size per camera, equal across its calibration views and its takes' frames;
+- one image size per camera, equal across its calibration views, its extrinsic views and its
+  takes' frames;
 - a take's frame names give one natural order (no mixed-width numbering) and skip no number
   (a dropped frame), hidden files ignored;
 - equal frame counts across a take's cameras; a video's frame rate is the participant's;
@@ -146,14 +147,29 @@ def calibration_sizes(config: dict, root: Path) -> tuple[dict[str, Size], list[P
         if size:
             sizes[camera] = size
     if (config.get("reconstruct") or {}).get("mode") == "triangulate":
-        problems += extrinsic_problems(config, root)
+        problems += extrinsic_problems(config, root, sizes)
     return sizes, problems
 
 
-def extrinsic_problems(config: dict, root: Path) -> list[Problem]:
-    """Triangulate mode: calibration/extrinsics/<camera>/ with views shared by each pair."""
+def extrinsic_problems(
+    config: dict, root: Path, sizes: dict[str, Size] | None = None
+) -> list[Problem]:
+    """Triangulate mode: calibration/extrinsics/<camera>/ with views shared by each pair, of
+    the size of the camera's calibration views (`sizes`)."""
     folder = root / "calibration" / "extrinsics"
     problems = []
+    for camera, size in (sizes or {}).items():
+        views = list_frames(folder / camera) if (folder / camera).is_dir() else []
+        common, found = one_size(views, folder / camera, f"camera {camera}'s extrinsic views")
+        problems += found
+        if common and common != size:
+            problems.append(
+                Problem(
+                    folder / camera,
+                    f"views are {_size(common)} pixels but the {camera} calibration views are "
+                    f"{_size(size)} (take both at the frames' size)",
+                )
+            )
     for a, b in stereo_pairs(config):
         missing = [folder / c for c in (a, b) if not (folder / c).is_dir()]
         if missing:
