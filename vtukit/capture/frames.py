@@ -177,7 +177,11 @@ def _stderr_text() -> Iterator[list[str]]:
     [text] once the block ends; fd 2 is restored."""
     sys.stderr.flush()
     captured: list[str] = [""]
-    saved = os.dup(2)
+    try:
+        saved = os.dup(2)
+    except OSError:  # no fd 2 (a daemon's): nothing to capture, libjpeg's warnings are lost
+        yield captured
+        return
     try:
         with tempfile.TemporaryFile() as sink:
             os.dup2(sink.fileno(), 2)
