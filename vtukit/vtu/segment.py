@@ -184,7 +184,11 @@ def viseme_intervals(
         visemes = vmap.per_phone([p.label for p in phones])
     except UnknownPhoneError as exc:
         line = next(p.line for p in phones if normalise_phone(p.label) == exc.phone)
-        raise SegmentError(f"{path}:{line}: {exc}") from None
+        silence = ", ".join(repr(s) for s in sorted(vmap.silence_phones))
+        raise SegmentError(
+            f"{path}:{line}: {exc} (ARPAbet phones; silence: {silence}, more in the map "
+            "file's silence_phones)"
+        ) from None
     runs: list[VisemeInterval] = []
     for phone, viseme in zip(phones, visemes, strict=True):
         if runs and runs[-1].viseme == viseme:
