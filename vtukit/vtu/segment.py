@@ -119,7 +119,8 @@ def _textgrid_phones(path: Path, fps: float) -> list[Phone]:
     grid = textgrid.load_textgrid(path)  # TextGridError names file:line; gaps read as silence
     if PHONE_TIER not in grid.tiers:
         raise SegmentError(
-            f"{path}: no interval tier {PHONE_TIER!r} (interval tiers: {sorted(grid.tiers)})"
+            f"{path}: no interval tier {PHONE_TIER!r} (interval tiers: {sorted(grid.tiers)}); "
+            f"name the phone tier {PHONE_TIER!r}"
         )
     if not grid.tiers[PHONE_TIER]:
         line = grid.tier_lines[PHONE_TIER]
