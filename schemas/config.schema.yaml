@@ -55,7 +55,7 @@ properties:
       the roles are the marker layout's cameras (config/markers.yaml)
     oneOf:
       - type: array
-        items: {$ref: "#/$defs/id"}
+        items: {enum: [front, left, right]}
         minItems: 1
         uniqueItems: true
       - type: object
@@ -405,6 +405,13 @@ properties:
         default: 2.0
       alignment_tolerance_s:
         description: a take whose alignment ends more than this before or after its last frame is bad
+        type: number
+        minimum: 0
+        default: 0.5
+      max_phone_mismatch_fraction:
+        description: >-
+          a take whose alignment's phones differ from its known text's (align.text, the capture
+          script, a direct word) in more than this share (edit distance / the text's phones) is bad
         type: number
         minimum: 0
         default: 0.5

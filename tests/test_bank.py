@@ -333,3 +333,20 @@ def test_excluded_takes_are_in_the_provenance_of_speaker_and_merged_banks(tmp_pa
     merged = merge_banks([again, speaker(tmp_path, config, "P2", curve(9))], config)
     write_bank(tmp_path / "merged.xml", merged)
     assert read_bank(tmp_path / "merged.xml").excluded == bank.excluded
+
+
+def test_speakers_recorded_at_different_frame_rates_keep_their_durations(tmp_path, config):
+    """participant.yaml fps per speaker: before, the merged unit took the median frame count of
+    a 60 fps unit (31 frames, 0.5 s) and a 30 fps one (16 frames, 0.5 s) - 24 frames labelled
+    with the first bank's rate: 0.38 s at 60 fps, or 0.77 s at 30."""
+    slow = speaker(tmp_path, config, "P1", curve(16))  # vtu() writes fps 30
+    fast = speaker(tmp_path, config, "P2", curve(31))
+    fast.attrs["fps"] = "60"
+    for banks in ([slow, fast], [fast, slow]):
+        merged = merge_banks(banks, config)
+        assert merged.attrs["fps"] == "60"
+        unit = merged.units[0, 19]
+        assert len(unit.frames) == 31  # 0.5 s at 60 fps, as both speakers' units
+        assert np.allclose(unit.frames, curve(31), atol=0.01)  # the same gesture, averaged
+        write_bank(tmp_path / "merged.xml", merged)
+        assert read_bank(tmp_path / "merged.xml").attrs["fps"] == "60"

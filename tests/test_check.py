@@ -124,3 +124,91 @@ def test_a_take_with_audio_and_no_alignment_is_fine(study):
     assert problems(config) == []
     (take / "audio.flac").write_bytes(b"fLaC")
     assert problems(config) == [f"{take}: more than one audio file (audio.wav, audio.flac)"]
+
+
+def test_a_frame_dropped_in_every_camera_is_found(study):
+    """Before, equal counts checked clean and every frame after the gap was tracked a frame
+    early against the alignment (exit 0)."""
+    config, p = study
+    take = p / "takes/w_map_1"
+    for camera in ("front", "left", "right"):
+        (take / camera / "000020.png").unlink()
+    found = problems(config)
+    assert len(found) == 3, found
+    for line, camera in zip(found, ("front", "left", "right"), strict=True):
+        assert line.startswith(f"{take}/{camera}: frame numbers jump from 19 to 21"), line
+        assert "dropped frame" in line
+
+
+def test_phones_the_map_lacks_or_another_text_s_are_found_before_any_job(study):
+    """Before, both passed the check and stopped (unknown phone) or silently fed the bank
+    (another word's alignment) only after every track job."""
+    config, p = study
+    grid = p / "takes/w_map_1/alignment.TextGrid"
+    text = grid.read_text()
+    grid.write_text(text.replace('"AE"', '"æ"'))  # MFA's IPA model
+    [found] = problems(config)
+    assert found.startswith(f"{grid}:") and "phone 'Æ' is not in viseme map 'thesis20'" in found
+    for ours, theirs in (('"M"', '"W"'), ('"AE"', '"AA"'), ('"P"', '"SH"')):
+        text = text.replace(ours, theirs)
+    grid.write_text(text)  # the take of "map" (a direct word) with the alignment of "wash"
+    [found] = problems(config)
+    assert found.startswith(f"{grid}: has the phones W AA SH but the take's text 'map' is M AE P")
+
+
+def test_a_video_at_another_rate_than_the_study_s_is_found(study):
+    """Before, a 25 fps video in a 30 fps study checked clean when the take's alignment span
+    fitted both rates (1.3 s takes at 50 or 60 fps), and was cut at the wrong frames."""
+    config, p = study
+    take = p / "takes/w_map_1"
+    for camera, rate in (("front", 25), ("left", 29.97)):  # 29.97: the camera's 30
+        writer = cv2.VideoWriter(
+            str(take / f"{camera}.avi"), cv2.VideoWriter_fourcc(*"MJPG"), rate, (320, 240)
+        )
+        for frame in sorted((take / camera).glob("*.png")):
+            writer.write(cv2.imread(str(frame)))
+        writer.release()
+        shutil.rmtree(take / camera)
+    found = problems(config)
+    assert found == [
+        f"{take}/front.avi: the video is 25 fps but the participant's fps is 30 (config fps, "
+        "or fps in participant.yaml): set the rate the camera recorded at"
+    ]
+
+
+def test_an_hsv_range_that_finds_no_marker_is_found_before_any_job(study):
+    """Before, the study checked clean; each track job stopped at its frame 0, after every
+    camera's calibration."""
+    config, p = study
+    take = p / "takes/w_map_1"
+    config = {**config, "hsv": {"low": [5, 40, 40], "high": [25, 255, 255]}}  # skin, not blue
+    found = problems(config)
+    assert [line.split(": ", 1)[0] for line in found] == [
+        f"{take}/{camera}/000000.png" for camera in ("front", "left", "right")
+    ]
+    assert "no marker in the HSV range (low [5, 40, 40], high [25, 255, 255]" in found[0]
+    assert f"`vtu hsv {take} --camera front` suggests one" in found[0]
+
+
+def test_an_audio_offset_for_a_take_with_its_own_alignment_is_found(study):
+    """Before, the offset was ignored in silence: a TextGrid timed by audio that started 0.35 s
+    before frame 0 was cut 0.35 s late (its span still within the tolerance)."""
+    config, p = study
+    (p / "participant.yaml").write_text("fps: 30\naudio_offset: {w_map_1: 0.35, w_other: 1}\n")
+    [found] = problems(config)
+    grid = p / "takes/w_map_1/alignment.TextGrid"
+    assert found.startswith(f"{p}/participant.yaml: audio_offset w_map_1: 0.35 s has no effect")
+    assert f"{grid} is read as timed from frame 0 of the video" in found
+
+
+def test_extrinsic_views_of_another_size_than_the_calibration_are_found(study):
+    config, p = study
+    config = {**config, "reconstruct": {"mode": "triangulate"}}
+    assert problems(config) == []
+    folder = p / "calibration/extrinsics/left"
+    for view in folder.glob("*.png"):
+        cv2.imwrite(str(view), cv2.resize(cv2.imread(str(view)), (640, 480)))
+    assert problems(config) == [
+        f"{folder}: views are 640x480 pixels but the left calibration views are 320x240 "
+        "(take both at the frames' size)"
+    ]

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections import Counter
 from pathlib import Path
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".dpx")
@@ -47,21 +48,45 @@ def take_frames(folder: Path) -> list[Path]:
     frames = list_frames(folder)
     problem = numbering_problem([p.stem for p in frames])
     if problem:
-        raise FrameError(f"{folder}: {problem}; rename the frames to one zero-padded pattern")
+        raise FrameError(f"{folder}: {problem}")
     return frames
 
 
-_LAST_NUMBER = re.compile(r"(\d+)(?!.*\d)")
+_DIGITS = re.compile(r"(\d+)")
+RENAME = "rename the frames to one zero-padded pattern"
 
 
 def numbering_problem(stems: list[str]) -> str | None:
-    """Why these frame names do not give one frame order (None when they do)."""
+    """Why these frame names do not give one frame order, or skip a frame, and what to do
+    (None when they are fine)."""
+    problem = _order_problem(stems)
+    return f"{problem}; {RENAME}" if problem else _gap_problem(stems)
+
+
+def frame_numbers(stems: list[str]) -> list[tuple[str, str | None]]:
+    """(pattern, digits) per name: the frame number is the first digit run that differs
+    between the names when they share one shape (`0001_cam2`, `frame7_2026`: the order
+    natural_key sorts by), else the last; the pattern is the name with it as "#"."""
+    splits = [_DIGITS.split(s) for s in stems]
+    run = -2  # the last digit run of a split, whose last part is text
+    if len({len(parts) for parts in splits}) == 1:
+        varying = [i for i in range(1, len(splits[0]), 2) if len({p[i] for p in splits}) > 1]
+        run = varying[0] if varying else run
+    numbered = []
+    for parts in splits:
+        if len(parts) < 3:
+            numbered.append(("".join(parts), None))
+            continue
+        digits, parts = parts[run], list(parts)
+        parts[run] = "#"
+        numbered.append(("".join(parts), digits))
+    return numbered
+
+
+def _order_problem(stems: list[str]) -> str | None:
     if len(stems) < 2:
         return None
-    numbered = [
-        (_LAST_NUMBER.sub("#", s), m.group(1) if (m := _LAST_NUMBER.search(s)) else None)
-        for s in stems
-    ]
+    numbered = frame_numbers(stems)
     digits = [d for _, d in numbered]
     if None in digits:
         unnumbered = stems[digits.index(None)]
@@ -82,6 +107,23 @@ def numbering_problem(stems: list[str]) -> str | None:
         example, other = padded[0], short[0] if short else padded[-1]
         return f"mixed-width frame numbers ({example!r} and {other!r})"
     return None
+
+
+def _gap_problem(stems: list[str]) -> str | None:
+    """A frame counter that skips a number (stems in one pattern, numbered 1 apart but here):
+    frames are timed by their order, so every frame after a dropped one would be a frame early.
+    Names that are not a counter (timestamps: 16, 17, 17 ms apart) are left as they are."""
+    numbered = sorted((int(d), s) for s, (_, d) in zip(stems, frame_numbers(stems), strict=True))
+    steps = [b[0] - a[0] for a, b in zip(numbered[:-1], numbered[1:], strict=True)]
+    if len(steps) < 2 or Counter(steps).most_common(1)[0][0] != 1 or max(steps) == 1:
+        return None
+    k = next(i for i, step in enumerate(steps) if step > 1)
+    (a, name_a), (b, name_b) = numbered[k], numbered[k + 1]
+    return (
+        f"frame numbers jump from {a} to {b} ({name_a}, {name_b}): a dropped frame? Frames are "
+        "timed by their order, so the frames after it would be early against the alignment and "
+        "the other cameras; restore the missing frame(s), or renumber the files if none is missing"
+    )
 
 
 def camera_source(take_dir: Path, camera: str) -> Path:

@@ -4,10 +4,14 @@ its path, so one run lists everything to fix:
 
 - every participant, calibration, take and camera folder (or video) exists and holds frames;
 - participant.yaml is valid against schemas/participant.schema.yaml;
-- one image size per camera, equal across its calibration views and its takes' frames;
-- a take's frame names give one natural order (no mixed-width numbering), hidden files ignored;
-- equal frame counts across a take's cameras;
-- an alignment per take whose span fits the frame count at the participant's fps.
+- one image size per camera, equal across its calibration views, its extrinsic views and its
+  takes' frames;
+- a take's frame names give one natural order (no mixed-width numbering) and skip no number
+  (a dropped frame), hidden files ignored;
+- equal frame counts across a take's cameras; a video's frame rate is the participant's;
+- the participant's HSV range finds a marker on each camera's neutral frame of its first take;
+- an alignment per take whose span fits the frame count at the participant's fps, whose phones
+  the viseme map knows and, where the study knows the take's text, are that text's phones.
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ from vtukit.capture.framefiles import (
     paired_views,
     video_info,
 )
+from vtukit.capture.hsvrange import HsvRange, hsv_range
 from vtukit.core.config import (
     ConfigError,
     camera_folders,
@@ -33,9 +38,18 @@ from vtukit.core.config import (
     stereo_pairs,
 )
 from vtukit.speech.align import AudioError, find_audio
-from vtukit.speech.study import participant_takes
+from vtukit.speech.study import participant_takes, viseme_map
 from vtukit.speech.textgrid import TextGridError
-from vtukit.vtu.segment import SegmentError, alignment_span_problem, find_alignment
+from vtukit.vtu.segment import (
+    ALIGNMENT_NAMES,
+    SegmentError,
+    alignment_span_problem,
+    find_alignment,
+    phone_mismatch_problem,
+    read_phones,
+    text_phones,
+    viseme_intervals,
+)
 
 Size = tuple[int, int]
 
@@ -63,9 +77,10 @@ def check_participant(config: dict, participant: str) -> list[Problem]:
     if not root.is_dir():
         return [Problem(root, "participant folder does not exist")]
     problems: list[Problem] = []
-    fps = float(config["fps"])
+    fps, own = float(config["fps"]), {}
     try:
-        fps = float(load_participant(root / "participant.yaml").get("fps", fps))
+        own = load_participant(root / "participant.yaml")
+        fps = float(own.get("fps", fps))
     except ConfigError as exc:
         problems.append(Problem(root / "participant.yaml", _without_path(exc, root)))
     sizes, found = calibration_sizes(config, root)
@@ -74,8 +89,33 @@ def check_participant(config: dict, participant: str) -> list[Problem]:
         takes = participant_takes(config, participant)
     except ConfigError as exc:
         return [*problems, Problem(root, str(exc))]
-    for take in takes:
-        problems += check_take(config, root / "takes" / take, sizes, fps)
+    problems += unused_offset_problems(root, own.get("audio_offset") or {}, takes)
+    try:
+        hsv = hsv_range(config, participant, root / "participant.yaml")
+    except (ConfigError, ValueError):  # participant.yaml's own problem is listed above
+        hsv = None
+    for k, take in enumerate(takes):  # a range that misses the markers misses them in take 1
+        problems += check_take(config, root / "takes" / take, sizes, fps, None if k else hsv)
+    return problems
+
+
+def unused_offset_problems(root: Path, offsets: dict, takes: list[str]) -> list[Problem]:
+    """participant.yaml audio_offset moves only alignments made from the audio (rule align): a
+    take with its own alignment file is cut at that file's times, which must be frame 0's."""
+    problems = []
+    for take in (t for t in takes if t in offsets):
+        own = [root / "takes" / take / name for name in ALIGNMENT_NAMES]
+        found = next((path for path in own if path.is_file()), None)
+        if found is not None:
+            problems.append(
+                Problem(
+                    root / "participant.yaml",
+                    f"audio_offset {take}: {offsets[take]:g} s has no effect: {found} is read "
+                    "as timed from frame 0 of the video; if it is timed by the audio, subtract "
+                    "the offset from its times and remove the offset (it moves only what rule "
+                    "align makes from the take's audio)",
+                )
+            )
     return problems
 
 
@@ -107,14 +147,29 @@ def calibration_sizes(config: dict, root: Path) -> tuple[dict[str, Size], list[P
         if size:
             sizes[camera] = size
     if (config.get("reconstruct") or {}).get("mode") == "triangulate":
-        problems += extrinsic_problems(config, root)
+        problems += extrinsic_problems(config, root, sizes)
     return sizes, problems
 
 
-def extrinsic_problems(config: dict, root: Path) -> list[Problem]:
-    """Triangulate mode: calibration/extrinsics/<camera>/ with views shared by each pair."""
+def extrinsic_problems(
+    config: dict, root: Path, sizes: dict[str, Size] | None = None
+) -> list[Problem]:
+    """Triangulate mode: calibration/extrinsics/<camera>/ with views shared by each pair, of
+    the size of the camera's calibration views (`sizes`)."""
     folder = root / "calibration" / "extrinsics"
     problems = []
+    for camera, size in (sizes or {}).items():
+        views = list_frames(folder / camera) if (folder / camera).is_dir() else []
+        common, found = one_size(views, folder / camera, f"camera {camera}'s extrinsic views")
+        problems += found
+        if common and common != size:
+            problems.append(
+                Problem(
+                    folder / camera,
+                    f"views are {_size(common)} pixels but the {camera} calibration views are "
+                    f"{_size(size)} (take both at the frames' size)",
+                )
+            )
     for a, b in stereo_pairs(config):
         missing = [folder / c for c in (a, b) if not (folder / c).is_dir()]
         if missing:
@@ -157,7 +212,11 @@ def _size(size: Size) -> str:
 
 
 def check_take(
-    config: dict, take_dir: Path, calibration: dict[str, Size], fps: float
+    config: dict,
+    take_dir: Path,
+    calibration: dict[str, Size],
+    fps: float,
+    hsv: HsvRange | None = None,
 ) -> list[Problem]:
     if not take_dir.is_dir():
         return [Problem(take_dir, "take folder does not exist")]
@@ -169,7 +228,8 @@ def check_take(
         except FileNotFoundError as exc:
             problems.append(Problem(take_dir / camera, str(exc).split(": ", 1)[-1]))
             continue
-        count, found = check_camera(source, camera, calibration.get(camera))
+        markers = (config, hsv) if hsv is not None else None
+        count, found = check_camera(source, camera, calibration.get(camera), fps, markers)
         problems += found
         if count:
             counts[camera] = count
@@ -180,14 +240,23 @@ def check_take(
     return problems
 
 
-def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[int, list[Problem]]:
-    """A camera's frames in a take: (frame count, problems)."""
+def check_camera(
+    source: Path,
+    camera: str,
+    calibration: Size | None,
+    fps: float | None = None,
+    markers: tuple[dict, HsvRange] | None = None,
+) -> tuple[int, list[Problem]]:
+    """A camera's frames in a take: (frame count, problems). `fps`: the participant's frame
+    rate, which a video's own must match; `markers`: (config, the participant's HSV range),
+    which must find a marker on the neutral frame."""
     if source.is_file():
         try:
-            count, _, size = video_info(source)
+            count, video_fps, size = video_info(source)
         except FrameError as exc:
             return 0, [Problem(source, str(exc).split(": ", 1)[-1])]
         problems = [] if count else [Problem(source, "the video has no frames")]
+        problems += video_rate_problems(source, video_fps, fps)
     else:
         frames = list_frames(source)
         if not frames:
@@ -197,11 +266,9 @@ def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[i
         problems = []
         order = numbering_problem([f.stem for f in frames])
         if order:
-            problems.append(
-                Problem(source, f"{order}; rename the frames to one zero-padded pattern")
-            )
+            problems.append(Problem(source, order))
         size, found = one_size(frames, source, f"{camera} frames")
-        problems += found + neutral_frame_problems(frames[0])
+        problems += found + neutral_frame_problems(frames[0], markers)
         count = len(frames)
     if size and calibration and size != calibration:
         problems.append(
@@ -214,16 +281,55 @@ def check_camera(source: Path, camera: str, calibration: Size | None) -> tuple[i
     return count, problems
 
 
-def neutral_frame_problems(first: Path) -> list[Problem]:
-    """Frame 0 is the tracker's template: decoded whole (the others' headers only)."""
+VIDEO_RATE_TOLERANCE = 0.01  # 59.94 for 60, 29.97 for 30: the same camera setting
+
+
+def video_rate_problems(video: Path, video_fps: float, fps: float | None) -> list[Problem]:
+    """A video whose frame rate is not the study's: the alignment (seconds x fps) would be cut
+    at the wrong frames, and a short take's span still fits (79 frames at 50 or 60 fps)."""
+    if fps is None or not video_fps > 0 or abs(video_fps / fps - 1) <= VIDEO_RATE_TOLERANCE:
+        return []
+    return [
+        Problem(
+            video,
+            f"the video is {video_fps:g} fps but the participant's fps is {fps:g} (config fps, "
+            "or fps in participant.yaml): set the rate the camera recorded at",
+        )
+    ]
+
+
+def neutral_frame_problems(
+    first: Path, markers: tuple[dict, HsvRange] | None = None
+) -> list[Problem]:
+    """Frame 0 is the tracker's template: decoded whole (the others' headers only), and with
+    `markers` (config, HSV range) searched for blobs."""
     from vtukit.capture.frames import read_frame  # OpenCV: not at DAG time unless checking
 
     try:
-        read_frame(first)
+        bgr = read_frame(first)
     except FrameError as exc:
         reason = str(exc).removeprefix(f"{first}: ")
         return [Problem(first, f"the neutral frame (frame 0) is unreadable: {reason}")]
-    return []
+    return marker_problems(first, bgr, *markers) if markers else []
+
+
+def marker_problems(first: Path, bgr, config: dict, hsv: HsvRange) -> list[Problem]:
+    """No blob in the participant's HSV range on the neutral frame: the take's track job would
+    stop at its frame 0, after the calibrations."""
+    from vtukit.capture.blobs import BlobParams, process_frame
+
+    params = BlobParams.from_config(config, bgr.shape[1])
+    if len(process_frame(bgr, hsv, None, params)):
+        return []
+    take, camera = first.parent.parent, first.parent.name
+    return [
+        Problem(
+            first,
+            f"no marker in the HSV range (low {list(hsv.low)}, high {list(hsv.high)}: config "
+            f"hsv, the participant's or participant.yaml) on the neutral frame; `vtu hsv {take} "
+            f"--camera {camera}` suggests one",
+        )
+    ]
 
 
 def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) -> list[Problem]:
@@ -238,12 +344,24 @@ def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) ->
         return [Problem(take_dir, str(exc).split(": ", 1)[-1])]
     if not frames:
         return []
-    tolerance = section_settings(config, "quality")["alignment_tolerance_s"]
+    quality = section_settings(config, "quality")
     try:
-        problem = alignment_span_problem(alignment, frames, fps, tolerance)
+        problem = alignment_span_problem(alignment, frames, fps, quality["alignment_tolerance_s"])
+        if problem is None:
+            problem = phones_problem(config, take_dir.name, alignment, fps)
     except (SegmentError, TextGridError) as exc:
         return [Problem(alignment, str(exc).removeprefix(str(alignment)).removeprefix(": "))]
     return [Problem(alignment, problem.split(f"alignment {alignment} ", 1)[-1])] if problem else []
+
+
+def phones_problem(config: dict, take: str, alignment: Path, fps: float) -> str | None:
+    """Phones the viseme map does not know (SegmentError, with the line), or phones that are
+    not the take's known text's: what segmentation would stop at, after every track job."""
+    vmap = viseme_map(config)
+    phones = read_phones(alignment, fps)
+    viseme_intervals(phones, vmap, alignment)
+    limit = section_settings(config, "quality")["max_phone_mismatch_fraction"]
+    return phone_mismatch_problem(alignment, phones, text_phones(config, take), vmap, limit)
 
 
 def report(problems: list[Problem]) -> str:
