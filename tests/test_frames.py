@@ -240,6 +240,7 @@ def test_jpeg_damaged_mid_scan_is_an_unreadable_frame(tmp_path):
         assert silently is not None and silently.shape == (240, 320, 3)
         with pytest.raises(FrameError, match=rf"{path.name}: damaged JPEG data \(Corrupt JPEG"):
             read_frame(path)
+        assert read_frame(good).shape == (240, 320, 3)  # the warning is not carried over
     frames = list(iter_frames(tmp_path))
     assert frames[0][2] is not None and frames[0][3] is None
     for index, name, bgr, error in frames[1:]:

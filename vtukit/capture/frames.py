@@ -22,6 +22,7 @@ import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import IO
 
 import cv2
 import numpy as np
@@ -182,17 +183,33 @@ def _stderr_text() -> Iterator[list[str]]:
     except OSError:  # no fd 2 (a daemon's): nothing to capture, libjpeg's warnings are lost
         yield captured
         return
+    sink = _stderr_sink()
     try:
-        with tempfile.TemporaryFile() as sink:
-            os.dup2(sink.fileno(), 2)
-            try:
-                yield captured
-            finally:
-                os.dup2(saved, 2)
-                sink.seek(0)
-                captured[0] = sink.read().decode("utf-8", "replace")
+        os.dup2(sink, 2)
+        try:
+            yield captured
+        finally:
+            os.dup2(saved, 2)
     finally:
         os.close(saved)
+    if os.lseek(sink, 0, os.SEEK_END):  # rarely: most frames print nothing
+        os.lseek(sink, 0, os.SEEK_SET)
+        captured[0] = os.read(sink, 1 << 20).decode("utf-8", "replace")
+        os.ftruncate(sink, 0)
+        os.lseek(sink, 0, os.SEEK_SET)
+
+
+_SINK: dict[int, IO[bytes]] = {}  # process id -> its temporary file (a forked child makes its own)
+
+
+def _stderr_sink() -> int:
+    """The file descriptor of this process's one temporary file for _stderr_text: making a
+    file per frame cost ~40-130 us, reusing one ~10."""
+    pid = os.getpid()
+    if pid not in _SINK:
+        _SINK.clear()
+        _SINK[pid] = tempfile.TemporaryFile()  # noqa: SIM115 - open for the process's life
+    return _SINK[pid].fileno()
 
 
 def _check_complete(path: Path, suffix: str, data: np.ndarray) -> None:
