@@ -902,10 +902,11 @@ def test_an_empty_camera_folder_is_named(tiny_study, tmp_path):
 # ----------------------------------------------------------------------------- off-axis views
 
 
-def realistic_neutral(camera: str, participant: str):
+def realistic_neutral(camera: str, participant: str, simulate: dict | None = None):
     """The realistic preset's neutral frame of one camera (82-84 deg off the front axis, tilted
     and rolled; lips taller and wider than the layout's, asymmetric, a big cupid's bow), at
-    640x480 to stay fast: its blobs and the simulator's visible-region centroids (raw px)."""
+    640x480 to stay fast: its blobs and the simulator's visible-region centroids (raw px).
+    `simulate`: keys of the preset's simulate section replaced (another speaker or rig)."""
     from vtukit.capture.blobs import BlobParams, process_frame
     from vtukit.capture.hsvrange import hsv_range
     from vtukit.core.config import load_config
@@ -913,6 +914,8 @@ def realistic_neutral(camera: str, participant: str):
     from vtukit.sim.simulate import session
 
     config = load_config(PROJECT_DIR / "config" / "presets" / "realistic.yaml")
+    config["simulate"].update(simulate or {})
+    config["participants"].setdefault(participant, {})
     rig = config["simulate"]["rig"]
     factor = 640 / rig["resolution"][0]
     rig["resolution"] = [640, 480]
@@ -948,6 +951,34 @@ def test_an_off_axis_tilted_side_view_seeds_every_marker_on_its_own_blob(camera,
     assert (placed[on_blob] == nearest_blob[on_blob]).all(), (placed, nearest_blob)
     assert set(np.flatnonzero(placed < 0)) == set(info.hidden)
     assert len(info.hidden) <= 2
+
+
+def test_a_marker_behind_a_merged_blobs_member_joins_that_blob_at_neutral():
+    """A lab-like speaker and rig (the trial study of session 6): in the right view 10 lies
+    behind 8 on one blob of twice a marker's area, and the fit's nearest centroid was 12's, a
+    blob too small for two. 10 was hidden behind 12's blob for the whole take and 8, alone on
+    the merged blob, was later reported seen 11 px off; now 8 and 10 are a merged group."""
+    from vtukit.core.config import load_config
+
+    rig = load_config(PROJECT_DIR / "config" / "presets" / "realistic.yaml")["simulate"]["rig"]
+    rig["cameras"] = {
+        "front": {"azimuth_deg": 0, "focal_px": 2500},
+        "left": {"azimuth_deg": -84, "elevation_deg": 8, "roll_deg": 3, "focal_px": 2450},
+        "right": {"azimuth_deg": 82, "elevation_deg": -6, "roll_deg": -2.5, "focal_px": 2450},
+    }
+    speaker = {"lip_ratio": 0.25, "asymmetry": 0.12, "cupid_bow_mm": 2.0}
+    found, truth = realistic_neutral(
+        "right",
+        "L01",
+        {"seed": 4242, "speaker": speaker, "rig": {**rig, "resolution": [1280, 960]}},
+    )
+    tpl = camera_template(LAYOUT, "right")
+    info = seed(tpl, found.undistorted, found.areas, blob_extent(found))
+    groups = {tuple(tpl.ids[m] for m in members): j for j, members in info.groups}
+    assert set(groups) == {(8, 10), (9, 11)} and info.hidden == []
+    nearest = np.argmin(np.linalg.norm(truth[[7, 9]][:, None] - found.centroids[None], axis=-1), 1)
+    assert nearest.tolist() == [groups[8, 10]] * 2  # the blob both true centroids are nearest
+    assert seed_problems(info, tpl) == []
 
 
 def test_track_take_writes_each_camera_as_track_camera_does(tiny_study, tmp_path):

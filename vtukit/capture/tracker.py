@@ -11,7 +11,8 @@ past the lips by a side camera short of 90 deg) are left out of the fit. With fe
 than markers (the side cameras: 4+6+8 and 5+7+9 in the left view, 8+10+12 and 9+11+13 in the
 right, lie along the viewing direction and merge already at rest) the fit matches each blob's
 centroid with the mean of the template markers inside its box, and a blob big enough for them
-holds them as a merged group.
+holds them as a merged group; a marker that joined a blob too small for it moves to a blob
+whose box its fitted place lies near and whose area has room for it (_rehome_hidden).
 
 Later frames: each marker is predicted (previous position + damped velocity), blobs are
 assigned to markers by a Hungarian assignment on squared distance with a gate, then the
@@ -492,21 +493,61 @@ def fit_merged(
     return member, aligned, rms
 
 
-def _merged_groups(
-    member: np.ndarray, owner: np.ndarray, areas: np.ndarray, min_ratio: float = 0.25
-) -> tuple[np.ndarray, list[tuple[int, list[int]]], list[int]]:
-    """Split memberships into one-to-one assignment and merged groups. A blob counts as merged
-    only if its area exceeds the median single blob's by `min_ratio` per extra member; else
-    its one-to-one owner keeps it and the others are hidden (unidentified), never placed on
-    someone else's blob."""
+# A blob holds n markers at neutral when its area exceeds the median single blob's by this
+# share per marker past the first.
+MERGED_AREA_RATIO = 0.25
+
+
+def _single_area(member: np.ndarray, areas: np.ndarray) -> float:
+    """The median area of the blobs one marker each is a member of (all blobs' if none)."""
     counts = np.bincount(member[member >= 0], minlength=len(areas))
     singles = areas[counts == 1]
-    single = float(np.median(singles)) if len(singles) else float(np.median(areas))
+    return float(np.median(singles)) if len(singles) else float(np.median(areas))
+
+
+def _holds(area: float, markers: int, single: float) -> bool:
+    return area >= single * (1 + MERGED_AREA_RATIO * (markers - 1))
+
+
+def _rehome_hidden(member, owner, areas, aligned, uv, extent) -> np.ndarray:
+    """A marker that would be hidden (it joined a blob too small for it and the blob's owner)
+    joins instead a blob whose box its fitted place lies on or near (within half the marker
+    spacing, as in the fit) and whose area holds one marker more than it has: it chose by
+    centroid distance, and a merged blob's centroid lies towards its most visible member
+    (realistic right view: 10 behind 8 on a blob of twice a marker's area, taken as hidden
+    behind 12's blob, left 8 alone on the merged blob, later `seen` 11 px off)."""
+    member = member.copy()
+    single = _single_area(member, areas)
+    margin = 0.5 * _spacing(aligned)
+    for m in range(len(member)):
+        j = member[m]
+        counts = np.bincount(member[member >= 0], minlength=len(areas))
+        if j < 0 or owner[m] == j or counts[j] < 2 or _holds(areas[j], counts[j], single):
+            continue
+        gap = _box_gap(uv, extent, aligned[m])
+        room = [
+            k
+            for k in np.argsort(gap, kind="stable").tolist()
+            if k != j and gap[k] <= margin and _holds(areas[k], counts[k] + 1, single)
+        ]
+        if room:
+            member[m] = room[0]
+    return member
+
+
+def _merged_groups(
+    member: np.ndarray, owner: np.ndarray, areas: np.ndarray
+) -> tuple[np.ndarray, list[tuple[int, list[int]]], list[int]]:
+    """Split memberships into one-to-one assignment and merged groups. A blob counts as merged
+    only if its area holds its members (_holds); else its one-to-one owner keeps it and the
+    others are hidden (unidentified), never placed on someone else's blob."""
+    counts = np.bincount(member[member >= 0], minlength=len(areas))
+    single = _single_area(member, areas)
     assignment = owner.copy()
     groups, hidden = [], []
     for j in np.flatnonzero(counts > 1):
         members = [int(m) for m in np.flatnonzero(member == j)]
-        if areas[j] >= single * (1 + min_ratio * (len(members) - 1)):
+        if _holds(areas[j], len(members), single):
             groups.append((int(j), members))
             assignment[members] = -1
         else:
@@ -585,6 +626,7 @@ def _seed_merged(template: Template, uv: np.ndarray, areas, extent) -> Seed:
     member, aligned, rms = fit_merged(template, uv, extent)
     owner = np.where(member >= 0, assign(aligned, uv, gate=np.inf), -1)
     owner[member != owner] = -1
+    member = _rehome_hidden(member, owner, areas, aligned, uv, extent)
     assignment, groups, hidden = _merged_groups(member, owner, areas)
     ids = template.ids
     for _, members in groups:
