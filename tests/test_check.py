@@ -212,3 +212,19 @@ def test_extrinsic_views_of_another_size_than_the_calibration_are_found(study):
         f"{folder}: views are 640x480 pixels but the left calibration views are 320x240 "
         "(take both at the frames' size)"
     ]
+
+
+def test_a_participant_fps_its_takes_disagree_with_is_found(study):
+    """Before, 39 frames recorded at 30 fps checked clean in a study set to 25 fps: each take's
+    alignment (1.29 s) fitted its span at 25 fps too (1.56 s, within alignment_tolerance_s),
+    and every unit was cut frames off. Frames over TextGrid length give the recorded rate."""
+    config, p = study
+    shutil.copytree(p / "takes/w_map_1", p / "takes/w_map_2")
+    config = {**config, "takes": ["w_map_1", "w_map_2"]}
+    assert problems(config) == []  # 39 frames / 1.29 s: 30.3 fps, the participant's 30
+    (p / "participant.yaml").write_text("participant: T01\nfps: 25\n")
+    assert problems(config) == [
+        f"{p}: the takes' frames look recorded at 30.3 fps (frames / TextGrid length, median "
+        "over 2 takes) but the participant's fps is 25 (config fps, or fps in participant.yaml): "
+        "set the rate the cameras recorded at"
+    ]

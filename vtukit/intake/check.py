@@ -11,11 +11,15 @@ its path, so one run lists everything to fix:
 - equal frame counts across a take's cameras; a video's frame rate is the participant's;
 - the participant's HSV range finds a marker on each camera's neutral frame of its first take;
 - an alignment per take whose span fits the frame count at the participant's fps, whose phones
-  the viseme map knows and, where the study knows the take's text, are that text's phones.
+  the viseme map knows and, where the study knows the take's text, are that text's phones;
+- the participant's fps agrees with its takes: frames over TextGrid length, the median over its
+  takes, within FPS_AGREEMENT (a wrong fps can fit each take's span tolerance and still cut
+  every unit frames off).
 """
 
 from __future__ import annotations
 
+import statistics
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -94,9 +98,36 @@ def check_participant(config: dict, participant: str) -> list[Problem]:
         hsv = hsv_range(config, participant, root / "participant.yaml")
     except (ConfigError, ValueError):  # participant.yaml's own problem is listed above
         hsv = None
+    spans = []
     for k, take in enumerate(takes):  # a range that misses the markers misses them in take 1
-        problems += check_take(config, root / "takes" / take, sizes, fps, None if k else hsv)
-    return problems
+        found, span = check_take(config, root / "takes" / take, sizes, fps, None if k else hsv)
+        problems += found
+        spans += [span] if span else []
+    return problems + frame_rate_problems(root, spans, fps)
+
+
+# The participant's fps and the rate its takes' frames and TextGrids imply (median over takes)
+# may differ by this share: a take's frames span its speech plus a little silence either side.
+FPS_AGREEMENT = 0.05
+
+
+def frame_rate_problems(root: Path, spans: list[tuple[int, float]], fps: float) -> list[Problem]:
+    """A study fps the takes disagree with: (frames, TextGrid end in seconds) per take give
+    frames / end, whose median over two or more takes (one take's extra silence cannot decide
+    it) is the rate the frames were recorded at."""
+    if len(spans) < 2:
+        return []
+    implied = statistics.median(frames / end for frames, end in spans if end > 0)
+    if abs(implied / fps - 1) <= FPS_AGREEMENT:
+        return []
+    return [
+        Problem(
+            root,
+            f"the takes' frames look recorded at {implied:.3g} fps (frames / TextGrid length, "
+            f"median over {len(spans)} takes) but the participant's fps is {fps:g} (config fps, "
+            "or fps in participant.yaml): set the rate the cameras recorded at",
+        )
+    ]
 
 
 def unused_offset_problems(root: Path, offsets: dict, takes: list[str]) -> list[Problem]:
@@ -217,9 +248,10 @@ def check_take(
     calibration: dict[str, Size],
     fps: float,
     hsv: HsvRange | None = None,
-) -> list[Problem]:
+) -> tuple[list[Problem], tuple[int, float] | None]:
+    """The take's problems, and (frames, its TextGrid's end in seconds) when it has both."""
     if not take_dir.is_dir():
-        return [Problem(take_dir, "take folder does not exist")]
+        return [Problem(take_dir, "take folder does not exist")], None
     problems: list[Problem] = []
     counts: dict[str, int] = {}
     for camera in camera_folders(config).values():
@@ -236,8 +268,9 @@ def check_take(
     if len(set(counts.values())) > 1:
         listed = ", ".join(f"{c} {n}" for c, n in counts.items())
         problems.append(Problem(take_dir, f"cameras have different frame counts ({listed})"))
-    problems += alignment_problems(config, take_dir, min(counts.values(), default=0), fps)
-    return problems
+    frames = min(counts.values(), default=0)
+    found, end_s = alignment_problems(config, take_dir, frames, fps)
+    return problems + found, (frames, end_s) if frames and end_s is not None else None
 
 
 def check_camera(
@@ -332,26 +365,34 @@ def marker_problems(first: Path, bgr, config: dict, hsv: HsvRange) -> list[Probl
     ]
 
 
-def alignment_problems(config: dict, take_dir: Path, frames: int, fps: float) -> list[Problem]:
+def alignment_problems(
+    config: dict, take_dir: Path, frames: int, fps: float
+) -> tuple[list[Problem], float | None]:
+    """The take's alignment problems, and its end in seconds when it is a TextGrid (timed in
+    seconds: a YAML alignment's frames tell nothing of the rate)."""
     try:
         alignment = find_alignment(take_dir)
     except SegmentError as exc:
         try:
             if find_audio(take_dir) is not None:
-                return []  # rule align makes the alignment; segmentation checks its span
+                return [], None  # rule align makes the alignment; segmentation checks its span
         except AudioError as audio:
-            return [Problem(take_dir, str(audio).split(": ", 1)[-1])]
-        return [Problem(take_dir, str(exc).split(": ", 1)[-1])]
+            return [Problem(take_dir, str(audio).split(": ", 1)[-1])], None
+        return [Problem(take_dir, str(exc).split(": ", 1)[-1])], None
     if not frames:
-        return []
+        return [], None
     quality = section_settings(config, "quality")
     try:
         problem = alignment_span_problem(alignment, frames, fps, quality["alignment_tolerance_s"])
         if problem is None:
             problem = phones_problem(config, take_dir.name, alignment, fps)
+        seconds = alignment.suffix.lower() == ".textgrid"
+        end_s = read_phones(alignment, fps)[-1].end / fps if seconds else None
     except (SegmentError, TextGridError) as exc:
-        return [Problem(alignment, str(exc).removeprefix(str(alignment)).removeprefix(": "))]
-    return [Problem(alignment, problem.split(f"alignment {alignment} ", 1)[-1])] if problem else []
+        return [Problem(alignment, str(exc).removeprefix(str(alignment)).removeprefix(": "))], None
+    if problem:
+        return [Problem(alignment, problem.split(f"alignment {alignment} ", 1)[-1])], end_s
+    return [], end_s
 
 
 def phones_problem(config: dict, take: str, alignment: Path, fps: float) -> str | None:
