@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -65,16 +66,23 @@ def test_true_relative_pose_maps_front_coordinates_into_the_side_camera(tiny_stu
     np.testing.assert_allclose(front.to_camera(points) @ R.T + T, left.to_camera(points), atol=1e-9)
 
 
-def test_a_view_without_the_board_in_one_camera_is_rejected(tiny_study, intrinsics, tmp_path):
-    _, root = tiny_study
+def copy_front_left_views(root: Path, into: Path) -> None:
     for camera in ("front", "left"):
-        shutil.copytree(extrinsics(root) / camera, tmp_path / camera)
-    blank = np.full((240, 320, 3), 128, np.uint8)
-    cv2.imwrite(str(tmp_path / "left" / "front_left_01.png"), blank)
-    result = stereo_calibrate(
-        tmp_path / "front", tmp_path / "left", intrinsics["front"], intrinsics["left"],
+        shutil.copytree(extrinsics(root) / camera, into / camera)
+
+
+def calibrate_front_left(views: Path, intrinsics) -> dict:
+    return stereo_calibrate(
+        views / "front", views / "left", intrinsics["front"], intrinsics["left"],
         ("front", "left"),
     )  # fmt: skip
+
+
+def test_a_view_without_the_board_in_one_camera_is_rejected(tiny_study, intrinsics, tmp_path):
+    copy_front_left_views(tiny_study[1], tmp_path)
+    blank = np.full((240, 320, 3), 128, np.uint8)
+    cv2.imwrite(str(tmp_path / "left" / "front_left_01.png"), blank)
+    result = calibrate_front_left(tmp_path, intrinsics)
     assert result["views_used"] == ["front_left_00"]
     assert result["views_rejected"] == [
         {"view": "front_left_01", "reason": "left: board not found"}
@@ -85,15 +93,10 @@ def test_a_view_of_another_size_than_the_calibration_is_rejected(tiny_study, int
     """Before, a side camera's synchronized views resized to 640x480 against its 1280x960
     intrinsics gave rms 2.02 px and a 649 mm baseline for 402 mm, found only at segmentation
     (median reprojection 133 px), after every track job."""
-    _, root = tiny_study
-    for camera in ("front", "left"):
-        shutil.copytree(extrinsics(root) / camera, tmp_path / camera)
+    copy_front_left_views(tiny_study[1], tmp_path)
     view = tmp_path / "left" / "front_left_01.png"
     cv2.imwrite(str(view), cv2.resize(cv2.imread(str(view)), (640, 480)))  # the board still in
-    result = stereo_calibrate(
-        tmp_path / "front", tmp_path / "left", intrinsics["front"], intrinsics["left"],
-        ("front", "left"),
-    )  # fmt: skip
+    result = calibrate_front_left(tmp_path, intrinsics)
     assert result["views_used"] == ["front_left_00"]
     assert result["views_rejected"] == [
         {
@@ -104,10 +107,7 @@ def test_a_view_of_another_size_than_the_calibration_is_rejected(tiny_study, int
     view = tmp_path / "left" / "front_left_00.png"
     cv2.imwrite(str(view), cv2.resize(cv2.imread(str(view)), (640, 480)))
     with pytest.raises(StereoError, match="2 rejected; front_left_00: left: 640x480 pixels"):
-        stereo_calibrate(
-            tmp_path / "front", tmp_path / "left", intrinsics["front"], intrinsics["left"],
-            ("front", "left"),
-        )  # fmt: skip
+        calibrate_front_left(tmp_path, intrinsics)
 
 
 def test_no_usable_view_raises_naming_the_folders(intrinsics, tmp_path):
