@@ -14,6 +14,7 @@ from vtukit.vtu.segment import (
     Cut,
     SegmentError,
     find_alignment,
+    phone_tier,
     segment_participant,
     take_cuts,
 )
@@ -347,3 +348,19 @@ def test_text_phones_come_from_align_text_the_script_or_a_direct_word():
     lab = validate_config({**config, "align": {"text": {"t01_map": "map wash"}}})
     assert text_phones(lab, "t01_map") == ("map wash", ["M", "AE", "P", "W", "AA", "SH"])
     assert text_phones(lab, "t02_wash") is None  # a lab's own take id: nothing to compare
+
+
+@pytest.mark.parametrize("name", ["S01 - phones", "MAU", "Phones", "phone"])
+def test_an_aligners_own_name_for_the_phone_tier_is_read(tmp_path, vmap, name):
+    """MFA (multi-speaker) names the tier "<speaker> - phones", WebMAUS "MAU": before, both
+    were refused for not being named 'phones'."""
+    explicit = tmp_path / "phones.TextGrid"
+    explicit.write_text(textgrid(PHONES, 1.8))
+    path = tmp_path / "alignment.TextGrid"
+    path.write_text(textgrid(PHONES, 1.8).replace('name = "phones"', f'name = "{name}"'))
+    assert take_cuts(path, vmap, FPS, N_FRAMES - 1) == take_cuts(explicit, vmap, FPS, N_FRAMES - 1)
+
+
+def test_two_phone_tiers_without_one_named_phones_are_refused(tmp_path):
+    with pytest.raises(SegmentError, match=r"several phone tiers \['S01 - phones', 'S02 - phones'"):
+        phone_tier(tmp_path / "a.TextGrid", ["S01 - words", "S01 - phones", "S02 - phones"])

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -117,18 +118,32 @@ def read_phones(path: str | Path, fps: float) -> list[Phone]:
 
 def _textgrid_phones(path: Path, fps: float) -> list[Phone]:
     grid = textgrid.load_textgrid(path)  # TextGridError names file:line; gaps read as silence
-    if PHONE_TIER not in grid.tiers:
-        raise SegmentError(
-            f"{path}: no interval tier {PHONE_TIER!r} (interval tiers: {sorted(grid.tiers)}); "
-            f"name the phone tier {PHONE_TIER!r}"
-        )
-    if not grid.tiers[PHONE_TIER]:
-        line = grid.tier_lines[PHONE_TIER]
-        raise SegmentError(f"{path}:{line}: tier {PHONE_TIER!r} has no intervals")
+    tier = phone_tier(path, list(grid.tiers))
+    if not grid.tiers[tier]:
+        raise SegmentError(f"{path}:{grid.tier_lines[tier]}: tier {tier!r} has no intervals")
     return [
         Phone(i.label, i.start * fps, i.end * fps, line)
-        for i, line in zip(grid.tiers[PHONE_TIER], grid.lines[PHONE_TIER], strict=True)
+        for i, line in zip(grid.tiers[tier], grid.lines[tier], strict=True)
     ]
+
+
+# What aligners call the phone tier besides "phones": MFA's multi-speaker "<speaker> - phones",
+# WebMAUS's "MAU", Praat users' "phone" / "Phones".
+_PHONE_TIER_NAMES = re.compile(r"(?:^|.* - )phones?$|^MAU$", re.IGNORECASE)
+
+
+def phone_tier(path: Path, tiers: list[str]) -> str:
+    """The interval tier holding the phones: "phones", else the one tier an aligner names so
+    (_PHONE_TIER_NAMES); none or several such is an error listing the tiers."""
+    if PHONE_TIER in tiers:
+        return PHONE_TIER
+    named = [t for t in tiers if _PHONE_TIER_NAMES.match(t.strip())]
+    if len(named) == 1:
+        return named[0]
+    which = f"several phone tiers {named}" if named else f"no interval tier {PHONE_TIER!r}"
+    raise SegmentError(
+        f"{path}: {which} (interval tiers: {sorted(tiers)}); name the phone tier {PHONE_TIER!r}"
+    )
 
 
 def _yaml_phones(path: Path) -> list[Phone]:
