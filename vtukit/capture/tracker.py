@@ -528,7 +528,7 @@ def _rehome_hidden(member, owner, areas, aligned, uv, extent) -> np.ndarray:
         room = [
             k
             for k in np.argsort(gap, kind="stable").tolist()
-            if k != j and gap[k] <= margin and _holds(areas[k], counts[k] + 1, single)
+            if k != j and gap[k] <= margin and counts[k] and _holds(areas[k], counts[k] + 1, single)
         ]
         if room:
             member[m] = room[0]
