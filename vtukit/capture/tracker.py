@@ -512,10 +512,11 @@ def _holds(area: float, markers: int, single: float) -> bool:
 def _rehome_hidden(member, owner, areas, aligned, uv, extent) -> np.ndarray:
     """A marker that would be hidden (it joined a blob too small for it and the blob's owner)
     joins instead a blob whose box its fitted place lies on or near (within half the marker
-    spacing, as in the fit) and whose area holds one marker more than it has: it chose by
-    centroid distance, and a merged blob's centroid lies towards its most visible member
-    (realistic right view: 10 behind 8 on a blob of twice a marker's area, taken as hidden
-    behind 12's blob, left 8 alone on the merged blob, later `seen` 11 px off)."""
+    spacing, as in the fit) and whose area holds one marker more than it has. The fit's
+    memberships go by centroid distance, and a merged blob's centroid lies towards its most
+    visible member (a lab-like right view: 10 behind 8 on a blob of twice a marker's area was
+    taken as hidden behind 12's blob, which left 8 alone on the merged blob, later `seen` 11 px
+    off)."""
     member = member.copy()
     single = _single_area(member, areas)
     margin = 0.5 * _spacing(aligned)
