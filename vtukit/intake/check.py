@@ -383,11 +383,13 @@ def alignment_problems(
         return [], None
     quality = section_settings(config, "quality")
     try:
-        problem = alignment_span_problem(alignment, frames, fps, quality["alignment_tolerance_s"])
+        phones = read_phones(alignment, fps)
+        tolerance_s = quality["alignment_tolerance_s"]
+        problem = alignment_span_problem(alignment, phones, frames, fps, tolerance_s)
         if problem is None:
-            problem = phones_problem(config, take_dir.name, alignment, fps)
-        seconds = alignment.suffix.lower() == ".textgrid"
-        end_s = read_phones(alignment, fps)[-1].end / fps if seconds else None
+            problem = phones_problem(config, take_dir.name, alignment, phones)
+        seconds = alignment.suffix.lower() == ".textgrid" and phones
+        end_s = phones[-1].end / fps if seconds else None
     except (SegmentError, TextGridError) as exc:
         return [Problem(alignment, str(exc).removeprefix(str(alignment)).removeprefix(": "))], None
     if problem:
@@ -395,11 +397,10 @@ def alignment_problems(
     return [], end_s
 
 
-def phones_problem(config: dict, take: str, alignment: Path, fps: float) -> str | None:
+def phones_problem(config: dict, take: str, alignment: Path, phones: list) -> str | None:
     """Phones the viseme map does not know (SegmentError, with the line), or phones that are
     not the take's known text's: what segmentation would stop at, after every track job."""
     vmap = viseme_map(config)
-    phones = read_phones(alignment, fps)
     viseme_intervals(phones, vmap, alignment)
     limit = section_settings(config, "quality")["max_phone_mismatch_fraction"]
     return phone_mismatch_problem(alignment, phones, text_phones(config, take), vmap, limit)

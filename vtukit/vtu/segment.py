@@ -305,17 +305,11 @@ def _write_cuts(motion: Motion, alignment: str | Path, vmap: VisemeMap, out_dir)
 # ---------------------------------------------------------------- bad takes
 
 
-def alignment_problem(alignment: str | Path, motion: Motion, tolerance_s: float) -> str | None:
-    """An alignment whose last phone ends more than `tolerance_s` away from the take's end
-    (its frame count at the take's fps): timed at another rate, or for another recording."""
-    frames = int(motion.source.max()) + 1
-    return alignment_span_problem(alignment, frames, float(motion.attrs["fps"]), tolerance_s)
-
-
 def alignment_span_problem(
-    alignment: str | Path, frames: int, fps: float, tolerance_s: float
+    alignment: str | Path, phones: Sequence[Phone], frames: int, fps: float, tolerance_s: float
 ) -> str | None:
-    phones = read_phones(alignment, fps)
+    """An alignment (its `phones`, read at `fps`) whose last phone ends more than
+    `tolerance_s` away from the take's end: timed at another rate, or for another recording."""
     if not phones:
         return f"alignment {alignment} has no phones"
     end_s, take_s = phones[-1].end / fps, frames / fps
@@ -418,9 +412,11 @@ def take_problems(
     if qc_summary is not None:
         problems += list((read_yaml(qc_summary) or {}).get("problems") or [])
     problems.append(reprojection_problem(motion, quality["max_reprojection_px"]))
-    problems.append(alignment_problem(alignment, motion, quality["alignment_tolerance_s"]))
+    fps, frames = float(motion.attrs["fps"]), int(motion.source.max()) + 1
+    phones = read_phones(alignment, fps)
+    tolerance_s = quality["alignment_tolerance_s"]
+    problems.append(alignment_span_problem(alignment, phones, frames, fps, tolerance_s))
     if vmap is not None and expected is not None:
-        phones = read_phones(alignment, float(motion.attrs["fps"]))
         limit = quality["max_phone_mismatch_fraction"]
         problems.append(phone_mismatch_problem(alignment, phones, expected, vmap, limit))
     return [p for p in problems if p]
