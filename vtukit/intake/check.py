@@ -45,10 +45,10 @@ from vtukit.speech.align import AudioError, find_audio
 from vtukit.speech.study import participant_takes, viseme_map
 from vtukit.speech.textgrid import TextGridError
 from vtukit.vtu.segment import (
-    ALIGNMENT_NAMES,
     SegmentError,
     alignment_span_problem,
     find_alignment,
+    own_alignment,
     phone_mismatch_problem,
     read_phones,
     text_phones,
@@ -135,8 +135,7 @@ def unused_offset_problems(root: Path, offsets: dict, takes: list[str]) -> list[
     take with its own alignment file is cut at that file's times, which must be frame 0's."""
     problems = []
     for take in (t for t in takes if t in offsets):
-        own = [root / "takes" / take / name for name in ALIGNMENT_NAMES]
-        found = next((path for path in own if path.is_file()), None)
+        found = own_alignment(root / "takes" / take)
         if found is not None:
             problems.append(
                 Problem(

@@ -91,13 +91,17 @@ class Cut:
 # ---------------------------------------------------------------- reading alignments
 
 
+def own_alignment(take_dir: str | Path) -> Path | None:
+    """The take folder's own alignment file: alignment.TextGrid, else alignment.yaml."""
+    return next((p for n in ALIGNMENT_NAMES if (p := Path(take_dir) / n).is_file()), None)
+
+
 def find_alignment(take_dir: str | Path, aligned: dict[str, Path] | None = None) -> Path:
-    """The take's alignment file: alignment.TextGrid, else alignment.yaml, else the one rule
-    align made from its audio (`aligned`: take id -> results/<p>/alignment/<take>.TextGrid)."""
-    for name in ALIGNMENT_NAMES:
-        path = Path(take_dir) / name
-        if path.is_file():
-            return path
+    """The take's alignment file: its own (own_alignment), else the one rule align made from
+    its audio (`aligned`: take id -> results/<p>/alignment/<take>.TextGrid)."""
+    own = own_alignment(take_dir)
+    if own is not None:
+        return own
     if aligned and Path(take_dir).name in aligned:
         return aligned[Path(take_dir).name]
     raise SegmentError(
@@ -450,11 +454,9 @@ def own_alignment_files(config: dict, participant: str) -> list[str]:
     (the simulator writes them inside the takes folder it outputs)."""
     if config["simulate"]["enabled"]:
         return []
-    out = []
-    for take in participant_takes(config, participant):
-        take_dir = raw_take_dir(config, participant, take)
-        out += [str(take_dir / n) for n in ALIGNMENT_NAMES if (take_dir / n).is_file()][:1]
-    return out
+    takes = participant_takes(config, participant)
+    owned = (own_alignment(raw_take_dir(config, participant, take)) for take in takes)
+    return [str(path) for path in owned if path is not None]
 
 
 def audio_aligned_takes(config: dict, participant: str) -> list[str]:
@@ -465,8 +467,7 @@ def audio_aligned_takes(config: dict, participant: str) -> list[str]:
     out = []
     for take in participant_takes(config, participant):
         take_dir = raw_take_dir(config, participant, take)
-        own = any((take_dir / name).is_file() for name in ALIGNMENT_NAMES)
-        if not own and find_audio(take_dir) is not None:
+        if own_alignment(take_dir) is None and find_audio(take_dir) is not None:
             out.append(take)
     return out
 
