@@ -38,6 +38,7 @@ from vtukit.core.motionxml import Motion, read_motion, write_motion
 from vtukit.core.yamlio import StrictLoader, parse_yaml, read_yaml
 from vtukit.speech import textgrid
 from vtukit.speech.align import AUDIO_NAMES, find_audio
+from vtukit.speech.recognize import edit_distance
 from vtukit.speech.study import participant_takes, raw_take_dir, raw_take_inputs
 from vtukit.speech.visemes import UnknownPhoneError, VisemeMap, normalise_phone
 
@@ -370,7 +371,7 @@ def phone_mismatch_problem(
     text, wanted = expected
     spoken = [normalise_phone(p.label) for p in phones]
     spoken = [p for p in spoken if p not in vmap.silence_phones]
-    edits = _edit_distance(spoken, wanted)
+    edits = edit_distance(spoken, wanted)
     if edits / len(wanted) <= limit:
         return None
     return (
@@ -378,15 +379,6 @@ def phone_mismatch_problem(
         f"{text!r} is {' '.join(wanted)}: {edits} edits for {len(wanted)} phones "
         f"(quality.max_phone_mismatch_fraction {limit}); is it this take's alignment?"
     )
-
-
-def _edit_distance(a: Sequence[str], b: Sequence[str]) -> int:
-    row = list(range(len(b) + 1))
-    for i, x in enumerate(a, start=1):
-        previous, row[0] = row[0], i
-        for j, y in enumerate(b, start=1):
-            previous, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, previous + (x != y))
-    return row[-1]
 
 
 def reprojection_problem(motion: Motion, limit_px: float) -> str | None:
